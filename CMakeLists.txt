@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.25)
+project(iac VERSION 0.1.0 LANGUAGES CXX)
+
+# C++17: Simbody 3.7's headers do not compile under C++20.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED)                 # graph and odeint are header-only here
+find_package(Simbody CONFIG REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(CLI11 CONFIG QUIET)
+
+# Debian's Simbody was built without NDEBUG and StateImpl.h changes layout under NDEBUG:
+# every translation unit that includes Simbody must be compiled with -UNDEBUG.
+foreach(simbody_target SimTKcommon SimTKmath SimTKsimbody)
+  set_property(TARGET ${simbody_target} APPEND PROPERTY INTERFACE_COMPILE_OPTIONS -UNDEBUG)
+endforeach()
+
+# Warnings on, for our own targets only.
+add_library(iac_warnings INTERFACE)
+target_compile_options(iac_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                                              -Wnon-virtual-dtor -Wno-deprecated-copy)
+
+# Sources are collected per folder; adding a block is adding its .h/.cc pair.
+function(iac_library name folder)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cc)
+  add_library(${name} ${sources})
+  add_library(iac::${name} ALIAS ${name})
+  target_include_directories(${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/iac>)
+  target_link_libraries(${name} PRIVATE $<BUILD_INTERFACE:iac_warnings>)
+  set_target_properties(${name} PROPERTIES EXPORT_NAME ${name})
+endfunction()
+
+iac_library(iac_framework framework)
+target_link_libraries(iac_framework PUBLIC Eigen3::Eigen Boost::headers)
+
+iac_library(iac_plant plant)
+target_link_libraries(iac_plant PUBLIC iac_framework SimTKsimbody SimTKmath SimTKcommon)
+
+iac_library(iac_blocks blocks)
+target_link_libraries(iac_blocks PUBLIC iac_framework iac_plant)
+
+iac_library(iac_diagrams diagrams)
+target_link_libraries(iac_diagrams PUBLIC iac_blocks iac_plant iac_framework)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(benchmarks)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
+  add_subdirectory(examples)
+endif()

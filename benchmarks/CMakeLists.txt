@@ -1,0 +1,11 @@
+# Google Benchmark programs: performance targets live here, never in timed unit tests.
+function(iac_benchmark name)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cc)
+    add_executable(${name} ${name}.cc)
+    target_link_libraries(${name} PRIVATE ${ARGN} benchmark::benchmark iac_warnings)
+  endif()
+endfunction()
+
+iac_benchmark(bench_framework iac_framework)
+iac_benchmark(bench_plant iac_plant)
+iac_benchmark(bench_experiments iac_diagrams)
