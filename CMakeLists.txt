@@ -33,27 +33,22 @@ target_compile_options(iac_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
 
 # Sources are collected per folder; adding a block is adding its .h/.cc pair.
 function(iac_library name folder)
-  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cc)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${folder}/*.cc)
   add_library(${name} ${sources})
   add_library(iac::${name} ALIAS ${name})
   target_include_directories(${name} PUBLIC
-    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/iac>)
   target_link_libraries(${name} PRIVATE $<BUILD_INTERFACE:iac_warnings>)
   set_target_properties(${name} PROPERTIES EXPORT_NAME ${name})
 endfunction()
 
-iac_library(iac_framework framework)
-target_link_libraries(iac_framework PUBLIC Eigen3::Eigen Boost::headers)
-
-iac_library(iac_plant plant)
-target_link_libraries(iac_plant PUBLIC iac_framework SimTKsimbody SimTKmath SimTKcommon)
-
-iac_library(iac_blocks blocks)
-target_link_libraries(iac_blocks PUBLIC iac_framework iac_plant)
-
-iac_library(iac_diagrams diagrams)
-target_link_libraries(iac_diagrams PUBLIC iac_blocks iac_plant iac_framework)
+# Each layer is a library built from its folder: framework <- plant <- blocks <- diagrams.
+foreach(layer framework plant blocks diagrams)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
+    add_subdirectory(${layer})
+  endif()
+endforeach()
 
 enable_testing()
 add_subdirectory(tests)

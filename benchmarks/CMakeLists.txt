@@ -1,6 +1,6 @@
 # Google Benchmark programs: performance targets live here, never in timed unit tests.
 function(iac_benchmark name)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cc)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cc AND TARGET ${ARGV1})
     add_executable(${name} ${name}.cc)
     target_link_libraries(${name} PRIVATE ${ARGN} benchmark::benchmark iac_warnings)
   endif()
