@@ -276,7 +276,7 @@ void Context::CalcTimeDerivatives(Eigen::Ref<Eigen::VectorXd> xdot) const {
   }
 }
 
-void Context::ApplyEvents(const std::vector<const EventRef*>& due) {
+bool Context::ApplyEvents(const std::vector<const EventRef*>& due) {
   next_continuous_ = continuous_;
   next_discrete_ = discrete_;
   for (const EventRef* e : due) {
@@ -291,9 +291,23 @@ void Context::ApplyEvents(const std::vector<const EventRef*>& due) {
                            time_);
     }
   }
-  continuous_.swap(next_continuous_);
-  discrete_.swap(next_discrete_);
-  ++epoch_;
+  const bool changed = next_continuous_ != continuous_ || next_discrete_ != discrete_;
+  if (changed) {
+    continuous_.swap(next_continuous_);
+    discrete_.swap(next_discrete_);
+    ++epoch_;
+  }
+  return changed;
+}
+
+void Context::CheckContinuousStateFinite() const {
+  for (const Leaf& leaf : leaves_) {
+    if (!continuous_.segment(leaf.x_offset, leaf.x_size).allFinite()) {
+      throw NonFiniteError("the continuous state of block '" + leaf.path + "' is not finite" +
+                               TimeText(time_),
+                           time_);
+    }
+  }
 }
 
 }  // namespace iac

@@ -88,7 +88,10 @@ class Context {
   void CalcTimeDerivatives(Eigen::Ref<Eigen::VectorXd> xdot) const;
   /// Applies events that are due together: every handler reads the same pre-event
   /// context; the post-event state is committed after the last one. Checks finiteness.
-  void ApplyEvents(const std::vector<const EventRef*>& due);
+  /// Returns whether the state changed.
+  bool ApplyEvents(const std::vector<const EventRef*>& due);
+  /// Throws NonFiniteError naming the first leaf whose continuous state is not finite.
+  void CheckContinuousStateFinite() const;
 
  private:
   friend class BlockContext;

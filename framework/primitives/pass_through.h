@@ -1,0 +1,15 @@
+#pragma once
+
+#include <string>
+
+#include "framework/leaf_block.h"
+
+namespace iac {
+
+/// y = u, with direct feedthrough (input "u", output "y", both of `size`).
+class PassThrough : public LeafBlock {
+ public:
+  PassThrough(std::string name, int size);
+};
+
+}  // namespace iac
