@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "framework/context.h"
 #include "framework/diagram.h"
 
 namespace iac {

@@ -5,9 +5,13 @@
 #include <unordered_map>
 #include <vector>
 
+// Boost.Graph's edge iterator trips GCC 12's -Wmaybe-uninitialized (a false positive).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/graphviz.hpp>
 #include <boost/graph/subgraph.hpp>
+#pragma GCC diagnostic pop
 
 #include "framework/diagram.h"
 #include "framework/leaf_block.h"

@@ -10,6 +10,7 @@
 #include "framework/block.h"
 #include "framework/block_context.h"
 #include "framework/block_scratch.h"
+#include "framework/context.h"
 #include "framework/event.h"
 #include "framework/feedthrough.h"
 

@@ -43,7 +43,7 @@ class Simulator::Stepper {
       ++stats_.derivative_evaluations;
     };
     double t_new;
-    if (config_.integrator == Integrator::kRungeKutta4) {
+    if (config_.integrator == IntegrationScheme::kRungeKutta4) {
       double h = config_.fixed_step;
       // Land exactly on t_stop; never leave a sliver of a step before it.
       if (t + h >= t_stop - 1e-9 * h) h = t_stop - t;
@@ -106,7 +106,7 @@ Simulator::Simulator(const Block& root, std::unique_ptr<Context> context, Simula
     throw std::invalid_argument("Simulator: the context was created for '" + context_->root().name() +
                                 "', not for '" + root_.name() + "'");
   }
-  const bool rk4 = config_.integrator == Integrator::kRungeKutta4;
+  const bool rk4 = config_.integrator == IntegrationScheme::kRungeKutta4;
   if (rk4 && !(config_.fixed_step > 0.0)) {
     throw std::invalid_argument("SimulatorConfig: fixed_step must be > 0 s");
   }
