@@ -1,0 +1,125 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "framework/context.h"
+#include "framework/leaf_block.h"
+
+namespace iac {
+
+/// The numerical form of the recursive least-squares estimator (all estimate the same x).
+enum class EstimatorForm {
+  /// Information (square-root-free inverse-covariance) form: Omega' = c c^T,
+  /// xi_i' = c z_i, xbar_i = Omega^-1 xi_i. The same estimator as eqs. (20-22), linear in
+  /// its state, so not stiff right after a reset. The default.
+  kInformation,
+  /// Covariance form, eqs. (20-22): xbar_i' = P c (z_i - c^T xbar_i), P' = -P c c^T P.
+  kCovariance,
+  /// Information form for torques held constant over each sample (a ZeroOrderHold before
+  /// the plant): over a sample of length T, the integral of c c^T is T c c^T and the
+  /// integral of c z_i is c (v_i(t_k) - v_i(t_(k-1))), with v the measured velocities whose
+  /// derivatives are z. No acceleration measurement is needed.
+  kSampled,
+};
+
+/// Configuration of an IntegratedAdaptiveEstimator (structure: fixed at construction).
+struct IntegratedAdaptiveEstimatorConfig {
+  /// n_u: size of the torque input u (the regressor is c = [u; 1], of size n_u + 1).
+  int num_inputs = 2;
+  /// m: size of the measurement z (rows estimated in parallel with one shared P).
+  int num_measurements = 2;
+  EstimatorForm form = EstimatorForm::kInformation;
+  /// Default of parameter "k0": P(0) = k0 I, eq. (17).
+  double k0 = 50.0;
+  /// Covariance resets P(t_r+) = P(0), eq. (18), at t_r = reset_period, 2 reset_period, ...
+  /// (s); 0 disables periodic resets. Ignored when reset_times is not empty.
+  double reset_period = 0.1;
+  /// An explicit list of reset times t_r (s, >= 0); replaces reset_period when not empty.
+  std::vector<double> reset_times;
+  /// Default of parameter "forgetting" (1/s, >= 0): Omega' = -lambda Omega + c c^T, i.e.
+  /// P' = lambda P - P c c^T P. In kSampled form applied per sample as exp(-lambda T).
+  double forgetting = 0.0;
+  /// kSampled only: samples at t_k = sample_offset + k sample_period (s); must equal the
+  /// period and offset of the ZeroOrderHold that holds u.
+  double sample_period = 1e-3;
+  double sample_offset = 0.0;
+  /// xbar(0), size m (n_u + 1), layout [m_1; b_1; ...; m_m; b_m]. Empty: M = I (where
+  /// i < min(m, n_u)), b = 0.
+  Eigen::VectorXd initial_estimate;
+};
+
+/// The Integrated Adaptive Control estimator, eqs. (12-22): the dynamics
+/// qdd = H^-1 u - H^-1 V are read as the linear measurement equation z = C x (eq. 12), one
+/// row per measurement, z_i = c^T x_i with the regressor c = [u; 1] (eq. 19), and x is
+/// estimated by m recursive least squares in parallel that share one (n_u+1) x (n_u+1)
+/// covariance P (eq. 22 carries no index). z may be any vector linear in u: the joint
+/// accelerations qdd_m (the paper: x = [M | b] of eqs. 8-9), joint plus spacecraft
+/// accelerations (x = [M; M_s | b; b_s]), or the end-effector acceleration (x = [A | d]).
+///
+/// P(0) = k0 I (eq. 17); covariance resets P(t_r+) = P(0) (eq. 18) at the configured
+/// times, and also at t = 0 so that a Context's "k0" takes effect from the start. A reset
+/// keeps xbar (information form: Omega = P(0)^-1, xi_i = Omega xbar_i). Between resets, with
+/// z = C x exactly, xbar is the batch least-squares solution of eq. (33).
+///
+/// Ports, continuous forms (kInformation, kCovariance):
+///   input  "u" (n_u)   torques entering the regressor c = [u; 1], N m
+///   input  "z" (m)     measurement, e.g. qdd_m in rad/s^2
+///   output "xbar" (m (n_u+1))  the estimate [m_1; b_1; ...], from state only (no feedthrough)
+///   output "innovation" (m)    z - C xbar = -C x_e, the paper's driving function g of
+///                              eqs. (24, 29); feedthrough from u and z
+/// Ports, kSampled:
+///   input  "u" (n_u)   the torque held over the sample that ends at the event (the output
+///                      of the ZeroOrderHold feeding the plant)
+///   input  "v" (m)     measured velocities whose derivative is z (e.g. qd_m)
+///   output "xbar"      as above (discrete state)
+///   output "innovation" (m)  mean over the last sample, Dv/T - C xbar(t_(k-1)) (discrete state)
+/// Parameters: "k0" (1) and "forgetting" (1, 1/s).
+class IntegratedAdaptiveEstimator : public LeafBlock {
+ public:
+  IntegratedAdaptiveEstimator(std::string name, IntegratedAdaptiveEstimatorConfig config);
+
+  const IntegratedAdaptiveEstimatorConfig& config() const { return config_; }
+  /// n_u, the size of u.
+  int num_torques() const { return n_u_; }
+  int num_measurements() const { return m_; }
+  /// n_u + 1, the size of c and of each x_i.
+  int regressor_size() const { return r_; }
+
+  /// Sets xbar in `context` and restarts the estimator there: P = k0 I with the context's
+  /// "k0" (and, for kSampled, forgets the previous sample).
+  void SetEstimate(Context* context, const Eigen::VectorXd& xbar) const;
+  /// P (allocates; for tests and diagnostics).
+  Eigen::MatrixXd CalcCovariance(const Context& context) const;
+  /// P^-1 = Omega (allocates; for tests and diagnostics).
+  Eigen::MatrixXd CalcInformation(const Context& context) const;
+  /// xbar (allocates; for tests and diagnostics; the "xbar" output gives the same).
+  Eigen::VectorXd CalcEstimate(const Context& context) const;
+
+  /// [I | 0] rows (M = I, b = 0) for m measurements and n_u inputs, in the xbar layout.
+  static Eigen::VectorXd IdentityEstimate(int num_measurements, int num_inputs);
+
+ private:
+  class Scratch;
+  std::unique_ptr<BlockScratch> AllocateScratch() const override;
+  void CalcTimeDerivatives(const BlockContext& context,
+                           Eigen::Ref<Eigen::VectorXd> xdot) const override;
+  // The estimate Xbar (r x m, column i = xbar_i) from the state; cached per epoch.
+  const Eigen::MatrixXd& Estimate(const BlockContext& context) const;
+  void Reset(const BlockContext& pre, StateUpdate& next) const;
+  void Sample(const BlockContext& pre, StateUpdate& next) const;
+  bool ResetDueIn(double t_prev, double t) const;
+  double k0(const BlockContext& context) const;
+  double forgetting(const BlockContext& context) const;
+
+  IntegratedAdaptiveEstimatorConfig config_;
+  int n_u_, m_, r_;
+  int k0_param_, forgetting_param_;
+  // Discrete state offsets (kSampled): Omega, Xi, v_prev, t_prev, started, innovation.
+  int off_xi_, off_v_prev_, off_t_prev_, off_started_, off_innovation_;
+};
+
+}  // namespace iac

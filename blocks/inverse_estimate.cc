@@ -1,0 +1,98 @@
+#include "blocks/inverse_estimate.h"
+
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+#include <Eigen/Eigenvalues>
+
+namespace iac {
+
+class InverseEstimate::Scratch : public BlockScratch {
+ public:
+  explicit Scratch(int n) : eig(n), M(n, n), H(n, n), Q(n, n), Mf(n, n), l(n), V(n), b(n) {}
+  std::uint64_t epoch = 0;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig;
+  Eigen::MatrixXd M, H, Q, Mf;
+  Eigen::VectorXd l, V, b;
+  bool floored = false;
+};
+
+InverseEstimate::InverseEstimate(std::string name, int num_joints, double alpha)
+    : LeafBlock(std::move(name)), n_(num_joints) {
+  if (n_ < 1) {
+    throw std::invalid_argument("InverseEstimate '" + path() + "': num_joints must be >= 1, got " +
+                                std::to_string(n_));
+  }
+  if (!(alpha > 0.0) || !std::isfinite(alpha)) {
+    throw std::invalid_argument("InverseEstimate '" + path() +
+                                "': alpha must be finite and > 0, got " + std::to_string(alpha));
+  }
+  DeclareInput("xbar", n_ * (n_ + 1));
+  alpha_ = DeclareParameter("alpha", Eigen::VectorXd::Constant(1, alpha));
+  // Row-major n x n matrices on ports.
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  DeclareOutput("H", n_ * n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out) {
+    Eigen::Map<RowMajor>(out.data(), n_, n_) = Update(context).H;
+  });
+  DeclareOutput("V", n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out) {
+    out = Update(context).V;
+  });
+  DeclareOutput("M", n_ * n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out) {
+    Eigen::Map<RowMajor>(out.data(), n_, n_) = Update(context).Mf;
+  });
+  DeclareOutput("b", n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out) {
+    out = Update(context).b;
+  });
+  DeclareOutput("floored", 1, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out) {
+    out(0) = Update(context).floored ? 1.0 : 0.0;
+  });
+}
+
+std::unique_ptr<BlockScratch> InverseEstimate::AllocateScratch() const {
+  return std::make_unique<Scratch>(n_);
+}
+
+const InverseEstimate::Scratch& InverseEstimate::Update(const BlockContext& context) const {
+  auto& s = context.scratch<Scratch>();
+  if (s.epoch == context.epoch()) return s;
+  const double alpha = context.parameter(alpha_)(0);
+  if (!(alpha > 0.0)) {
+    throw std::invalid_argument("InverseEstimate '" + context.path() +
+                                "': parameter 'alpha' must be > 0, got " + std::to_string(alpha));
+  }
+  const Eigen::VectorXd& xbar = context.input(0);
+  const int r = n_ + 1;
+  for (int i = 0; i < n_; ++i) {
+    s.M.row(i) = xbar.segment(i * r, n_).transpose();
+    s.b(i) = xbar(i * r + n_);
+  }
+  // Symmetrize into Mf (used as workspace), then diagonalize.
+  s.Mf = s.M;
+  s.Mf += s.M.transpose();
+  s.Mf *= 0.5;
+  s.eig.compute(s.Mf);
+  if (s.eig.info() != Eigen::Success) {
+    throw std::runtime_error(
+        "InverseEstimate '" + context.path() +
+        "': eigen-decomposition of Mbar failed at t = " + std::to_string(context.time()) + " s");
+  }
+  s.floored = false;
+  s.l = s.eig.eigenvalues();
+  for (int i = 0; i < n_; ++i) {
+    if (s.l(i) < alpha) {
+      s.l(i) = alpha;
+      s.floored = true;
+    }
+  }
+  const auto& Q = s.eig.eigenvectors();
+  s.Q = Q * s.l.asDiagonal();
+  s.Mf.noalias() = s.Q * Q.transpose();
+  s.Q = Q * s.l.cwiseInverse().asDiagonal();
+  s.H.noalias() = s.Q * Q.transpose();
+  s.V.noalias() = -s.H * s.b;
+  s.epoch = context.epoch();
+  return s;
+}
+
+}  // namespace iac

@@ -1,0 +1,65 @@
+#include "blocks/trapezoidal_line.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace iac {
+
+TrapezoidalLine::TrapezoidalLine(const Eigen::VectorXd& from, const Eigen::VectorXd& to,
+                                 double duration, double accel_fraction, double decel_fraction)
+    : from_(from), to_(to), duration_(duration) {
+  if (from.size() == 0 || from.size() != to.size()) {
+    throw std::invalid_argument(
+        "TrapezoidalLine: 'from' and 'to' must have the same, nonzero size; got " +
+        std::to_string(from.size()) + " and " + std::to_string(to.size()));
+  }
+  if (!from.allFinite() || !to.allFinite()) {
+    throw std::invalid_argument("TrapezoidalLine: 'from' and 'to' must be finite");
+  }
+  if (!(duration > 0.0) || !std::isfinite(duration)) {
+    throw std::invalid_argument("TrapezoidalLine: duration must be finite and > 0 s, got " +
+                                std::to_string(duration));
+  }
+  if (!(accel_fraction >= 0.0 && decel_fraction >= 0.0 && accel_fraction + decel_fraction <= 1.0)) {
+    throw std::invalid_argument(
+        "TrapezoidalLine: accel_fraction and decel_fraction must be >= 0 with a sum <= 1, got " +
+        std::to_string(accel_fraction) + " and " + std::to_string(decel_fraction));
+  }
+  length_ = (to - from).norm();
+  direction_ =
+      length_ > 0.0 ? Eigen::VectorXd((to - from) / length_) : Eigen::VectorXd::Zero(from.size());
+  accel_time_ = accel_fraction * duration;
+  decel_time_ = decel_fraction * duration;
+  peak_speed_ = length_ / (duration * (1.0 - 0.5 * (accel_fraction + decel_fraction)));
+}
+
+void TrapezoidalLine::Evaluate(double tau, Eigen::Ref<Eigen::VectorXd> X,
+                               Eigen::Ref<Eigen::VectorXd> Xd,
+                               Eigen::Ref<Eigen::VectorXd> Xdd) const {
+  tau = std::clamp(tau, 0.0, duration_);
+  const double v = peak_speed_;
+  double s, s_dot, s_ddot;  // arc length along the line, its rate and acceleration
+  if (tau < accel_time_) {
+    const double a = v / accel_time_;
+    s = 0.5 * a * tau * tau;
+    s_dot = a * tau;
+    s_ddot = a;
+  } else if (tau <= duration_ - decel_time_ || decel_time_ == 0.0) {
+    s = 0.5 * v * accel_time_ + v * (tau - accel_time_);
+    s_dot = v;
+    s_ddot = 0.0;
+  } else {
+    const double d = v / decel_time_;
+    const double r = duration_ - tau;
+    s = length_ - 0.5 * d * r * r;
+    s_dot = d * r;
+    s_ddot = -d;
+  }
+  X = from_ + s * direction_;
+  Xd = s_dot * direction_;
+  Xdd = s_ddot * direction_;
+}
+
+}  // namespace iac
