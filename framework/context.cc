@@ -46,6 +46,8 @@ Context::Context(const Block& root) : root_(root) {
   root_input_set_.assign(root.num_inputs(), false);
   AssignSources(root, root_sources);
 
+  for (int k = 0; k < root.num_outputs(); ++k) root_outputs_.push_back(ResolveOutput(root.output(k)));
+
   std::vector<bool> emitted(leaves_.size(), false);
   AppendOrder(root, emitted);
 
@@ -218,6 +220,7 @@ void Context::FixInput(const InputPort& root_input, const Eigen::VectorXd& value
 }
 
 const Eigen::VectorXd& Context::Eval(const OutputPort& port) const {
+  if (&port.block() == &root_) return EvalOutput(root_outputs_[port.index()]);
   return EvalOutput(ResolveOutput(port));
 }
 

@@ -136,6 +136,7 @@ class Context {
   mutable std::vector<OutputSlot> outputs_;
   std::vector<std::unique_ptr<Eigen::VectorXd>> fixed_values_;
   std::vector<Eigen::VectorXd*> root_inputs_;
+  std::vector<int> root_outputs_;  // global output index of each root output
   std::vector<bool> root_input_set_;
   std::vector<int> evaluation_order_;
   std::vector<EventRef> events_;

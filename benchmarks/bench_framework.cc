@@ -1,0 +1,62 @@
+// Framework overhead. BM_PassThrough3 mirrors Drake's framework benchmark of the same name
+// (three cascaded pass-throughs of 7 elements: change the input, evaluate the output);
+// Drake publishes about 492 ns on its machine; our target is at most 100 ns.
+
+#include <benchmark/benchmark.h>
+
+#include "framework/diagram_builder.h"
+#include "framework/primitives/integrator.h"
+#include "framework/primitives/pass_through.h"
+#include "framework/primitives/zero_order_hold.h"
+#include "framework/simulator.h"
+
+namespace iac {
+namespace {
+
+std::unique_ptr<Diagram> PassThrough3() {
+  DiagramBuilder builder("pass_through3");
+  auto& a = builder.Add<PassThrough>("a", 7);
+  auto& b = builder.Add<PassThrough>("b", 7);
+  auto& c = builder.Add<PassThrough>("c", 7);
+  builder.Connect(a.output("y"), b.input("u"));
+  builder.Connect(b.output("y"), c.input("u"));
+  builder.ExportInput(a.input("u"), "u");
+  builder.ExportOutput(c.output("y"), "y");
+  return builder.Build();
+}
+
+void BM_PassThrough3(benchmark::State& state) {
+  auto diagram = PassThrough3();
+  auto context = diagram->CreateDefaultContext();
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(7);
+  const OutputPort& y = diagram->output("y");
+  for (auto _ : state) {
+    u[0] += 1.0;
+    context->FixInput(0, u);
+    benchmark::DoNotOptimize(context->Eval(y).data());
+  }
+}
+BENCHMARK(BM_PassThrough3);
+
+/// One RK4 step of an integrator fed by a sample-and-hold of its own state.
+void BM_SampledIntegratorStep(benchmark::State& state) {
+  DiagramBuilder builder("sampled");
+  auto& integ = builder.Add<Integrator>("i", Eigen::VectorXd::Ones(7));
+  auto& hold = builder.Add<ZeroOrderHold>("hold", 1e-3, Eigen::VectorXd::Zero(7));
+  builder.Connect(integ.output("y"), hold.input("u"));
+  builder.Connect(hold.output("y"), integ.input("u"));
+  auto diagram = builder.Build();
+  Simulator sim(*diagram);
+  double t = 0.0;
+  for (auto _ : state) {
+    t += 1e-3;
+    sim.AdvanceTo(t);
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SampledIntegratorStep);
+
+}  // namespace
+}  // namespace iac
+
+BENCHMARK_MAIN();
