@@ -1,0 +1,256 @@
+#include "plant/free_floating_model.h"
+
+#include <cmath>
+#include <random>
+#include <stdexcept>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "tests/plant/closed_form_planar_robot.h"
+
+namespace iac {
+namespace {
+
+using testing::ClosedFormPlanarRobot;
+using testing::OddRobot;
+
+double RelativeError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).norm() / std::max(b.norm(), 1e-300);
+}
+
+struct RandomState {
+  Eigen::VectorXd q, v;
+};
+
+RandomState MakeRandomState(int n, std::mt19937& rng) {
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), pos(-3.0, 3.0), rate(-1.5, 1.5);
+  RandomState s{Eigen::VectorXd(3 + n), Eigen::VectorXd(3 + n)};
+  s.q[0] = angle(rng);
+  s.q[1] = pos(rng);
+  s.q[2] = pos(rng);
+  for (int i = 0; i < n; ++i) s.q[3 + i] = angle(rng);
+  for (int i = 0; i < 3 + n; ++i) s.v[i] = rate(rng);
+  return s;
+}
+
+// (links, payload mass) combinations checked against the closed form.
+struct Case {
+  int links;
+  double payload;
+};
+class ModelVsClosedForm : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ModelVsClosedForm, FullAndReducedDynamicsMatchLagrangian) {
+  const RobotParameters p = OddRobot(GetParam().links, GetParam().payload);
+  const FreeFloatingModel model(p);
+  const ClosedFormPlanarRobot reference(p, /*with_payload=*/true);
+  const int n = p.num_joints();
+  ReducedDynamics d = ReducedDynamics::Sized(n);
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 8; ++trial) {
+    const RandomState s = MakeRandomState(n, rng);
+    model.CalcReducedDynamics(s.q, s.v, &d);
+    const Eigen::MatrixXd H = reference.H(s.q);
+    const Eigen::VectorXd V = reference.V(s.q, s.v);
+    EXPECT_LT(RelativeError(d.H_ss, H.topLeftCorner(3, 3)), 1e-12) << "trial " << trial;
+    EXPECT_LT(RelativeError(d.H_sm, H.topRightCorner(3, n)), 1e-12);
+    EXPECT_LT(RelativeError(d.H_mm, H.bottomRightCorner(n, n)), 1e-12);
+    EXPECT_LT(RelativeError(d.V_s, V.head(3)), 1e-10);
+    EXPECT_LT(RelativeError(d.V_mq, V.tail(n)), 1e-10);
+    Eigen::MatrixXd H_m;
+    Eigen::VectorXd V_m;
+    reference.Reduced(s.q, s.v, &H_m, &V_m);
+    EXPECT_LT(RelativeError(d.H_m, H_m), 1e-9) << "trial " << trial;
+    EXPECT_LT(RelativeError(d.V_m, V_m), 1e-9) << "trial " << trial;
+    // H_m is symmetric positive definite.
+    EXPECT_EQ(d.H_m, d.H_m.transpose());
+    EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(d.H_m).info(), Eigen::Success);
+  }
+}
+
+TEST_P(ModelVsClosedForm, EndEffectorMatchesClosedFormAndFiniteDifferences) {
+  const RobotParameters p = OddRobot(GetParam().links, GetParam().payload);
+  const FreeFloatingModel model(p);
+  const ClosedFormPlanarRobot reference(p, true);
+  const int n = p.num_joints();
+  EndEffectorKinematics k = EndEffectorKinematics::Sized(n);
+  EndEffectorKinematics kp = k, km = k;
+  std::mt19937 rng(11);
+  const double h = 1e-6;
+  for (int trial = 0; trial < 6; ++trial) {
+    const RandomState s = MakeRandomState(n, rng);
+    model.CalcEndEffector(s.q, s.v, &k);
+    EXPECT_LT((k.position - reference.TipPosition(s.q)).norm(), 1e-12);
+    const Eigen::MatrixXd J = reference.TipJacobian(s.q);
+    EXPECT_LT(RelativeError(k.J_s, J.leftCols(3)), 1e-12);
+    EXPECT_LT(RelativeError(k.J_m, J.rightCols(n)), 1e-12);
+    EXPECT_LT(RelativeError(k.bias, reference.TipBias(s.q, s.v)), 1e-10);
+
+    // Finite differences of the model's own position and velocity (central, h = 1e-6).
+    Eigen::MatrixXd J_fd(2, 3 + n);
+    for (int j = 0; j < 3 + n; ++j) {
+      Eigen::VectorXd qp = s.q, qm = s.q;
+      qp[j] += h;
+      qm[j] -= h;
+      model.CalcEndEffector(qp, s.v, &kp);
+      model.CalcEndEffector(qm, s.v, &km);
+      J_fd.col(j) = (kp.position - km.position) / (2 * h);
+    }
+    EXPECT_LT(RelativeError(k.J_s, J_fd.leftCols(3)), 1e-8);
+    EXPECT_LT(RelativeError(k.J_m, J_fd.rightCols(n)), 1e-8);
+    // eq. (47): xd = J_s xd_s + J_m qd_m.
+    EXPECT_LT(RelativeError(k.velocity, k.J_s * s.v.head(3) + k.J_m * s.v.tail(n)), 1e-12);
+    // Bias = d/dt (J) v along q(t) = q + t v with v held: d/dt of the velocity.
+    model.CalcEndEffector(s.q + h * s.v, s.v, &kp);
+    model.CalcEndEffector(s.q - h * s.v, s.v, &km);
+    EXPECT_LT(RelativeError(k.bias, (kp.velocity - km.velocity) / (2 * h)), 1e-7);
+  }
+}
+
+TEST_P(ModelVsClosedForm, GeneralizedJacobianGivesTipVelocityAtZeroMomentum) {
+  const RobotParameters p = OddRobot(GetParam().links, GetParam().payload);
+  const FreeFloatingModel model(p);
+  const ClosedFormPlanarRobot reference(p, true);
+  const int n = p.num_joints();
+  std::mt19937 rng(13);
+  EndEffectorKinematics k = EndEffectorKinematics::Sized(n);
+  for (int trial = 0; trial < 5; ++trial) {
+    RandomState s = MakeRandomState(n, rng);
+    // Base velocity that makes the total momentum zero (the closed-form H): eq. (46)'s
+    // base rows with H_ss xd_s + H_sm qd_m = 0.
+    const Eigen::MatrixXd H = reference.H(s.q);
+    s.v.head(3) = -H.topLeftCorner(3, 3).ldlt().solve(H.topRightCorner(3, n) * s.v.tail(n));
+    EXPECT_LT(model.CalcMomentum(s.q, s.v).norm(), 1e-9);
+    model.CalcEndEffector(s.q, s.v, &k);
+    EXPECT_LT(RelativeError(k.J_star * s.v.tail(n), k.velocity), 1e-10);
+  }
+}
+
+TEST_P(ModelVsClosedForm, MomentumAndKineticEnergyMatchClosedForm) {
+  const RobotParameters p = OddRobot(GetParam().links, GetParam().payload);
+  const FreeFloatingModel model(p);
+  const ClosedFormPlanarRobot reference(p, true);
+  std::mt19937 rng(17);
+  for (int trial = 0; trial < 5; ++trial) {
+    const RandomState s = MakeRandomState(p.num_joints(), rng);
+    EXPECT_LT(RelativeError(model.CalcMomentum(s.q, s.v), reference.Momentum(s.q, s.v)), 1e-12);
+    EXPECT_NEAR(model.CalcKineticEnergy(s.q, s.v), reference.KineticEnergy(s.q, s.v),
+                1e-12 * reference.KineticEnergy(s.q, s.v));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, ModelVsClosedForm,
+                         ::testing::Values(Case{2, 0.0}, Case{2, 200.0}, Case{2, 505.0},
+                                           Case{1, 30.0}, Case{3, 0.0}, Case{3, 80.0}));
+
+TEST(FreeFloatingModel, PaperRobotStartsWithTheTipAtOnePointFiveRootThree) {
+  const FreeFloatingModel model(RobotParameters::Paper());
+  Eigen::VectorXd q(5), v = Eigen::VectorXd::Zero(5);
+  q << 0, 0, 0, 0, 2 * M_PI / 3;
+  EndEffectorKinematics k = EndEffectorKinematics::Sized(2);
+  model.CalcEndEffector(q, v, &k);
+  EXPECT_NEAR(k.position.x(), 1.5, 1e-14);
+  EXPECT_NEAR(k.position.y(), std::sqrt(3.0), 1e-14);
+  EXPECT_EQ(k.velocity, Eigen::Vector2d::Zero());
+  EXPECT_EQ(k.bias, Eigen::Vector2d::Zero());
+}
+
+TEST(FreeFloatingModel, PayloadChangesTheReducedModelAsAPointMassAtTheTip) {
+  RobotParameters p = RobotParameters::Paper();
+  const FreeFloatingModel bare(p);
+  p.payload_mass = 200.0;
+  const FreeFloatingModel loaded(p);
+  Eigen::VectorXd q(5), v(5);
+  q << 0.2, 0.1, -0.3, 0.4, 1.9;
+  v << 0.1, -0.2, 0.3, 0.5, -0.7;
+  ReducedDynamics a = ReducedDynamics::Sized(2), b = ReducedDynamics::Sized(2);
+  bare.CalcReducedDynamics(q, v, &a);
+  loaded.CalcReducedDynamics(q, v, &b);
+  // The total mass (H_ss(x, x)) grows by exactly the payload.
+  EXPECT_NEAR(b.H_ss(1, 1) - a.H_ss(1, 1), 200.0, 1e-9);
+  EXPECT_NEAR(a.H_ss(1, 1), 550.0, 1e-9);
+  EXPECT_GT((b.H_m - a.H_m).norm(), 1.0);
+}
+
+TEST(FreeFloatingModel, GeneralizedParametersAreRowWiseInverseAndBias) {
+  const RobotParameters p = OddRobot(3, 40.0);
+  const FreeFloatingModel model(p);
+  const int n = 3;
+  Eigen::VectorXd q(6), v(6);
+  q << 0.3, 1.0, -2.0, 0.5, -1.2, 2.2;
+  v << 0.2, 0.1, -0.4, 0.7, -0.3, 0.9;
+  Eigen::VectorXd x;
+  model.CalcGeneralizedParameters(q, v, &x);
+  ASSERT_EQ(x.size(), n * (n + 1));
+  ReducedDynamics d = ReducedDynamics::Sized(n);
+  model.CalcReducedDynamics(q, v, &d);
+  // x = [m_1; b_1; m_2; b_2; m_3; b_3], m_i^T = row i of H_m^-1.
+  for (int i = 0; i < n; ++i) {
+    const Eigen::RowVectorXd m_i = x.segment(i * (n + 1), n).transpose();
+    const double b_i = x[i * (n + 1) + n];
+    EXPECT_LT((m_i * d.H_m - Eigen::RowVectorXd::Unit(n, i)).norm(), 1e-12);
+    EXPECT_NEAR(b_i, -(m_i * d.V_m)(0), 1e-12);
+  }
+  Eigen::MatrixXd M;
+  Eigen::VectorXd b;
+  FreeFloatingModel::UnpackGeneralizedParameters(x, &M, &b);
+  // eq. (7): qdd = M u + b solves eq. (46) for any torque.
+  const Eigen::Vector3d u(3.0, -1.0, 0.5);
+  EXPECT_LT((d.H_m * (M * u + b) + d.V_m - u).norm(), 1e-12);
+  Eigen::VectorXd x2;
+  FreeFloatingModel::PackGeneralizedParameters(M, b, &x2);
+  EXPECT_EQ(x2, x);
+  EXPECT_THAT([&] { FreeFloatingModel::UnpackGeneralizedParameters(Eigen::VectorXd(5), &M, &b); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::HasSubstr("x must have n (n + 1) entries for some n >= 1, got 5")));
+}
+
+TEST(FreeFloatingModel, InterleavedQueriesAtDifferentStatesAreNotStale) {
+  const RobotParameters p = OddRobot(2, 60.0);
+  const FreeFloatingModel model(p);
+  std::mt19937 rng(3);
+  const RandomState s1 = MakeRandomState(2, rng), s2 = MakeRandomState(2, rng);
+  ReducedDynamics d1 = ReducedDynamics::Sized(2), d2 = d1, again = d1;
+  EndEffectorKinematics k1 = EndEffectorKinematics::Sized(2), k2 = k1;
+  model.CalcReducedDynamics(s1.q, s1.v, &d1);
+  model.CalcEndEffector(s2.q, s2.v, &k2);
+  model.CalcReducedDynamics(s2.q, s2.v, &d2);
+  model.CalcEndEffector(s1.q, s1.v, &k1);
+  model.CalcReducedDynamics(s1.q, s1.v, &again);
+  const FreeFloatingModel fresh(p);
+  ReducedDynamics expected = ReducedDynamics::Sized(2);
+  EndEffectorKinematics expected_k = EndEffectorKinematics::Sized(2);
+  fresh.CalcReducedDynamics(s1.q, s1.v, &expected);
+  fresh.CalcEndEffector(s1.q, s1.v, &expected_k);
+  EXPECT_EQ(again.H_m, expected.H_m);
+  EXPECT_EQ(again.V_m, expected.V_m);
+  EXPECT_EQ(k1.J_star, expected_k.J_star);
+  EXPECT_EQ(k1.position, expected_k.position);
+  // Only v changes: V must follow, H must not.
+  Eigen::VectorXd v = s1.v * 2.0;
+  model.CalcReducedDynamics(s1.q, v, &d2);
+  EXPECT_EQ(d2.H_m, d1.H_m);
+  EXPECT_LT(RelativeError(d2.V_m, 4.0 * d1.V_m), 1e-12);  // V is quadratic in v
+}
+
+TEST(FreeFloatingModel, RejectsBadSizesAndBadParameters) {
+  const FreeFloatingModel model(RobotParameters::Paper());
+  ReducedDynamics d = ReducedDynamics::Sized(2);
+  EXPECT_THAT([&] { model.CalcReducedDynamics(Eigen::VectorXd(4), Eigen::VectorXd(5), &d); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::StrEq(
+                  "FreeFloatingModel::CalcReducedDynamics: q must have 3 + num_joints() = 5 "
+                  "entries (theta, x, y, q_m), got 4")));
+  EndEffectorKinematics k = EndEffectorKinematics::Sized(2);
+  EXPECT_THAT([&] { model.CalcEndEffector(Eigen::VectorXd(5), Eigen::VectorXd(2), &k); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::HasSubstr("CalcEndEffector: v must have 3 + num_joints() = 5")));
+  RobotParameters bad = RobotParameters::Paper();
+  bad.links[1].inertia = 0.0;
+  EXPECT_THAT([&] { FreeFloatingModel m(bad); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::StrEq("RobotParameters: links[1].inertia must be > 0, got 0")));
+}
+
+}  // namespace
+}  // namespace iac
