@@ -1,0 +1,34 @@
+#include "blocks/damped_least_squares.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+namespace iac {
+
+bool SolveDampedLeastSquares(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Vector2d& r,
+                             double threshold, double max_damping, Eigen::Ref<Eigen::VectorXd> y) {
+  if (!(threshold > 0.0) || !(max_damping > 0.0)) {
+    throw std::invalid_argument(
+        "damped least squares: 'singular_threshold' and 'max_damping' must be > 0, got " +
+        std::to_string(threshold) + " and " + std::to_string(max_damping));
+  }
+  Eigen::Matrix2d AAt;
+  AAt.noalias() = A * A.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(AAt, Eigen::EigenvaluesOnly);
+  const double s_min = std::sqrt(std::max(eig.eigenvalues()(0), 0.0));
+  const bool singular = s_min < threshold;
+  if (singular) {
+    const double ratio = s_min / threshold;
+    AAt.diagonal().array() += (1.0 - ratio * ratio) * max_damping * max_damping;
+  }
+  const Eigen::Vector2d w = AAt.ldlt().solve(r);
+  y.noalias() = A.transpose() * w;
+  return singular;
+}
+
+}  // namespace iac

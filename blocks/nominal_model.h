@@ -1,0 +1,52 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "framework/leaf_block.h"
+#include "plant/free_floating_model.h"
+#include "plant/robot_parameters.h"
+
+namespace iac {
+
+/// The reduced model of eq. (46) computed from a given parameter set at the measured
+/// state: Hbar = H_m and Vbar = V_m of a FreeFloatingModel of `parameters`. With the
+/// nominal (wrong) parameters it is the non-adaptive controller's model; with the true
+/// ones, the "ideal" controller's (Sec. VI). It also gives the estimator's initial
+/// estimate xbar(0) (eq. 17).
+///
+/// Inputs: "q" (3+n) and "v" (3+n), [theta, x, y, q_m] and rates.
+/// Outputs: "H" (n*n, row-major, kg m^2), "V" (n, N m), "x" (n(n+1): [M | b] of eqs. 8-9,
+/// row-wise), all feeding through from q and v.
+class NominalModel : public LeafBlock {
+ public:
+  NominalModel(std::string name, const RobotParameters& parameters);
+
+  int num_joints() const { return n_; }
+  const FreeFloatingModel& model() const { return model_; }
+
+  /// xbar(0) for an estimator of z = qdd_m: [M | b] of this model at (q, v), size n(n+1).
+  Eigen::VectorXd JointEstimate(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
+  /// xbar(0) for z = [qdd_m; xdd_s] (ExtendedOperationalSpaceComputedTorque, composed):
+  /// the rows [M | b] then [M_s | b_s] with M_s = -H_ss^-1 H_sm M and
+  /// b_s = -H_ss^-1 (H_sm b + V_s) (the base rows of H qdd + V = [0; u]); size (n+3)(n+1).
+  Eigen::VectorXd JointAndBaseEstimate(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
+  /// xbar(0) for z = Xdd (the direct form): [A | d] with A = J_m M + J_s M_s and
+  /// d = J_m b + J_s b_s + bias; size 2(n+1).
+  Eigen::VectorXd EndEffectorEstimate(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
+  /// M = I, b = 0 (the paper's arbitrary initial estimate), size n(n+1).
+  static Eigen::VectorXd IdentityEstimate(int num_joints);
+
+ private:
+  class Scratch;
+  std::unique_ptr<BlockScratch> AllocateScratch() const override;
+  const Scratch& Update(const BlockContext& context) const;
+  void CheckState(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
+
+  FreeFloatingModel model_;
+  int n_;
+};
+
+}  // namespace iac
