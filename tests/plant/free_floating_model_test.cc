@@ -39,6 +39,9 @@ struct Case {
   int links;
   double payload;
 };
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.links << " links, payload " << c.payload << " kg";
+}
 class ModelVsClosedForm : public ::testing::TestWithParam<Case> {};
 
 TEST_P(ModelVsClosedForm, FullAndReducedDynamicsMatchLagrangian) {
