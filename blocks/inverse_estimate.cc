@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 
 namespace iac {
 
@@ -13,13 +14,14 @@ class InverseEstimate::Scratch : public BlockScratch {
   explicit Scratch(int n) : eig(n), M(n, n), H(n, n), Q(n, n), Mf(n, n), l(n), V(n), b(n) {}
   std::uint64_t epoch = 0;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   Eigen::MatrixXd M, H, Q, Mf;
   Eigen::VectorXd l, V, b;
   bool floored = false;
 };
 
-InverseEstimate::InverseEstimate(std::string name, int num_joints, double alpha)
-    : LeafBlock(std::move(name)), n_(num_joints) {
+InverseEstimate::InverseEstimate(std::string name, int num_joints, double alpha, Symmetry symmetry)
+    : LeafBlock(std::move(name)), n_(num_joints), symmetry_(symmetry) {
   if (n_ < 1) {
     throw std::invalid_argument("InverseEstimate '" + path() + "': num_joints must be >= 1, got " +
                                 std::to_string(n_));
@@ -88,8 +90,18 @@ const InverseEstimate::Scratch& InverseEstimate::Update(const BlockContext& cont
   const auto& Q = s.eig.eigenvectors();
   s.Q = Q * s.l.asDiagonal();
   s.Mf.noalias() = s.Q * Q.transpose();
-  s.Q = Q * s.l.cwiseInverse().asDiagonal();
-  s.H.noalias() = s.Q * Q.transpose();
+  if (symmetry_ == Symmetry::kSymmetrize) {
+    s.Q = Q * s.l.cwiseInverse().asDiagonal();
+    s.H.noalias() = s.Q * Q.transpose();
+  } else {
+    // Mf = S_f + K with K = (Mbar - Mbar^T) / 2; its symmetric part is >= alpha I, so it
+    // is nonsingular.
+    s.Mf += 0.5 * s.M;
+    s.Mf -= 0.5 * s.M.transpose();
+    s.lu.compute(s.Mf);
+    s.Q.setIdentity();
+    s.H = s.lu.solve(s.Q);
+  }
   s.V.noalias() = -s.H * s.b;
   s.epoch = context.epoch();
   return s;

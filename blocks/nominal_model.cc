@@ -34,6 +34,10 @@ NominalModel::NominalModel(std::string name, const RobotParameters& parameters)
                 [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out) {
                   out = Update(context).x;
                 });
+  DeclareOutput("x_extended", (n_ + 3) * (n_ + 1),
+                [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out) {
+                  out = JointAndBaseEstimate(context.input(0), context.input(1));
+                });
 }
 
 std::unique_ptr<BlockScratch> NominalModel::AllocateScratch() const {

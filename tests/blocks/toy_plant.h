@@ -1,0 +1,65 @@
+#pragma once
+
+// Test helper: a double integrator with constant generalized parameters,
+// qdd = M u + b, i.e. H = M^-1 and V = -H b exactly (eqs. 7-9).
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "framework/leaf_block.h"
+
+namespace iac::testing {
+
+/// Input "u" (n); continuous state [q; v]; outputs "q", "v" (state only) and "qdd" = M u + b
+/// (feedthrough). The true x of eq. (13) is x().
+class ToyPlant : public LeafBlock {
+ public:
+  ToyPlant(std::string name, const Eigen::MatrixXd& M, const Eigen::VectorXd& b,
+           const Eigen::VectorXd& q0, const Eigen::VectorXd& v0)
+      : LeafBlock(std::move(name)), M_(M), b_(b), n_(static_cast<int>(b.size())) {
+    DeclareInput("u", n_);
+    Eigen::VectorXd x0(2 * n_);
+    x0 << q0, v0;
+    DeclareContinuousState(x0);
+    DeclareOutput(
+        "q", n_,
+        [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
+          y = c.continuous_state().head(n_);
+        },
+        Feedthrough::None());
+    DeclareOutput(
+        "v", n_,
+        [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
+          y = c.continuous_state().tail(n_);
+        },
+        Feedthrough::None());
+    DeclareOutput("qdd", n_, [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
+      y = M_ * c.input(0) + b_;
+    });
+  }
+
+  void CalcTimeDerivatives(const BlockContext& c, Eigen::Ref<Eigen::VectorXd> xdot) const override {
+    xdot.head(n_) = c.continuous_state().tail(n_);
+    xdot.tail(n_) = M_ * c.input(0) + b_;
+  }
+
+  /// [m_1; b_1; ...; m_n; b_n].
+  Eigen::VectorXd x() const {
+    Eigen::VectorXd x(n_ * (n_ + 1));
+    for (int i = 0; i < n_; ++i) {
+      x.segment(i * (n_ + 1), n_) = M_.row(i).transpose();
+      x(i * (n_ + 1) + n_) = b_(i);
+    }
+    return x;
+  }
+  const Eigen::MatrixXd& M() const { return M_; }
+  const Eigen::VectorXd& b() const { return b_; }
+
+ private:
+  Eigen::MatrixXd M_;
+  Eigen::VectorXd b_;
+  int n_;
+};
+
+}  // namespace iac::testing
