@@ -1,0 +1,49 @@
+#!/bin/sh
+# End-to-end test of the `iac` command line: cli_test.sh IAC_PROGRAM WORK_DIR.
+# Checks list, keys, a short run (CSV and summary JSON), the rejection of an unknown --set
+# key with the valid keys in the message (exit code 2), DOT accepted by `dot -Tsvg`, and
+# `iac plot` writing at least fig2.png and fig2.svg.
+set -u
+iac=$1
+work=$2
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+rm -rf "$work" && mkdir -p "$work" || fail "cannot create $work"
+
+"$iac" list > "$work/list.txt" || fail "iac list exited $?"
+grep -q '^fig2 ' "$work/list.txt" || fail "iac list does not show fig2"
+grep -q '^fig8-ext ' "$work/list.txt" || fail "iac list does not show fig8-ext"
+
+"$iac" keys > "$work/keys.txt" || fail "iac keys exited $?"
+grep -q 'payload_mass' "$work/keys.txt" || fail "iac keys does not show payload_mass"
+
+"$iac" run fig2 --set t_end=0.5 --out "$work/run" > "$work/run.txt" 2> "$work/run.err" ||
+  fail "iac run fig2 exited $?: $(cat "$work/run.err")"
+test -s "$work/run/fig2.csv" || fail "no $work/run/fig2.csv"
+head -n 1 "$work/run/fig2.csv" | grep -q '^t,ee_x,ee_y,ee_x_des,ee_y_des' ||
+  fail "fig2.csv header: $(head -n 1 "$work/run/fig2.csv")"
+grep -q '"rms_error_m"' "$work/run/fig2.summary.json" || fail "no rms_error_m in the summary JSON"
+grep -q '^fig2: rms ' "$work/run.txt" || fail "no summary line: $(cat "$work/run.txt")"
+
+"$iac" run fig2 --set nope=1 --out "$work/bad" > /dev/null 2> "$work/bad.err"
+status=$?
+test $status -eq 2 || fail "iac run --set nope=1 exited $status, expected 2"
+grep -q "nope" "$work/bad.err" || fail "the error does not name the key: $(cat "$work/bad.err")"
+grep -q "payload_mass" "$work/bad.err" || fail "the error does not list the keys: $(cat "$work/bad.err")"
+test ! -e "$work/bad" || fail "a rejected run wrote $work/bad"
+
+"$iac" run nosuch > /dev/null 2> "$work/name.err"
+test $? -eq 2 || fail "iac run nosuch did not exit 2"
+grep -q "fig4" "$work/name.err" || fail "unknown experiment error lists no names: $(cat "$work/name.err")"
+
+"$iac" dot fig4 > "$work/fig4.dot" || fail "iac dot fig4 exited $?"
+dot -Tsvg "$work/fig4.dot" -o "$work/fig4.svg" || fail "dot -Tsvg rejected iac dot fig4"
+grep -q '<svg' "$work/fig4.svg" || fail "dot wrote no SVG"
+
+"$iac" plot "$work/run" 2> "$work/plot.err" || fail "iac plot exited $?: $(cat "$work/plot.err")"
+test -s "$work/run/figures/fig2.png" || fail "no fig2.png: $(cat "$work/plot.err")"
+test -s "$work/run/figures/fig2.svg" || fail "no fig2.svg"
+grep -q 'skipping fig3' "$work/plot.err" || fail "no note for the missing fig3 CSV"
+
+"$iac" plot "$work/nosuch" 2> /dev/null && fail "iac plot on a missing directory succeeded"
+echo "cli_test: all checks passed"
