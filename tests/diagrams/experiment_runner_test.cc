@@ -1,0 +1,123 @@
+// The paper's Section VI claims, as far as our reconstruction reproduces them. Every
+// experiment runs its full 10 s (about 1 s of wall time each in Release).
+
+#include "diagrams/experiment_runner.h"
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include <gtest/gtest.h>
+
+#include "diagrams/experiment_catalog.h"
+#include "diagrams/log_table.h"
+
+namespace iac {
+namespace {
+
+/// Runs each experiment once per test program and keeps its result.
+const ExperimentRun& Cached(const std::string& name) {
+  static std::map<std::string, ExperimentRun> runs;
+  auto it = runs.find(name);
+  if (it == runs.end()) {
+    ExperimentRun run = RunExperiment(FindExperiment(name), ::testing::TempDir() + "/iac_runs");
+    const RunSummary& s = run.summary;
+    std::printf("%-10s rms %.4f max %.4f final %.4f clearance %.4f torque %.1f param %.3g rho %.3f %s\n",
+                name.c_str(), s.rms_error_m, s.max_error_m, s.final_error_m, s.obstacle_clearance_m,
+                s.peak_torque_Nm, s.param_error_final, s.max_rho_G,
+                s.diverged ? ("diverged at " + std::to_string(s.diverged_at_s)).c_str() : "");
+    it = runs.emplace(name, std::move(run)).first;
+  }
+  return it->second;
+}
+
+TEST(ExperimentRunnerTest, Fig2IsTheIdealPdResponse) {
+  const RunSummary& s = Cached("fig2").summary;
+  EXPECT_FALSE(s.diverged);
+  // The path's velocity steps make even the ideal controller lag by a few centimetres.
+  EXPECT_LT(s.max_error_m, 0.05);
+  EXPECT_LT(s.final_error_m, 1e-3);
+  EXPECT_GT(s.obstacle_clearance_m, 0.0);
+  EXPECT_LT(s.momentum_drift_rel, 1e-9);
+}
+
+TEST(ExperimentRunnerTest, Fig3UnknownPayloadDegradesAndCollides) {
+  const RunSummary& s = Cached("fig3").summary;
+  EXPECT_GE(s.rms_error_m, 3.0 * Cached("fig2").summary.rms_error_m);
+  EXPECT_LT(s.obstacle_clearance_m, 0.0);  // the paper: "a collision with the obstacle"
+}
+
+TEST(ExperimentRunnerTest, Fig4ExtendedAdaptiveIsCloseToIdeal) {
+  const RunSummary& s = Cached("fig4-ext").summary;
+  EXPECT_FALSE(s.diverged);
+  EXPECT_LE(s.rms_error_m, 1.2 * Cached("fig2").summary.rms_error_m);
+  EXPECT_GT(s.obstacle_clearance_m, 0.0);
+}
+
+TEST(ExperimentRunnerTest, Fig7DroppedPayloadWithoutAdaptationIsUnstable) {
+  const RunSummary& s = Cached("fig7").summary;
+  EXPECT_TRUE(s.diverged || s.rms_error_m >= 5.0 * Cached("fig2").summary.rms_error_m);
+}
+
+TEST(ExperimentRunnerTest, Fig8ExtendedAdaptiveRecoversTheIdealTrajectory) {
+  // Within 1 cm of the ideal response (fig2) from 2 s after the release on.
+  const ExperimentRun& ideal = Cached("fig2");
+  const ExperimentRun& run = Cached("fig8-ext");
+  ASSERT_FALSE(run.summary.diverged);
+  const LogTable a = LogTable::ReadCsv(ideal.csv_path), b = LogTable::ReadCsv(run.csv_path);
+  ASSERT_EQ(a.num_rows(), b.num_rows());
+  double worst = 0.0;
+  for (int k = 0; k < a.num_rows(); ++k) {
+    if (a.at(k, "t") < 2.5) continue;
+    worst = std::max(worst, std::hypot(a.at(k, "ee_x") - b.at(k, "ee_x"), a.at(k, "ee_y") - b.at(k, "ee_y")));
+  }
+  EXPECT_LT(worst, 0.01);
+}
+
+TEST(ExperimentRunnerTest, EveryExperimentRunsAndWritesItsFiles) {
+  for (const auto& e : PaperExperiments()) {
+    const ExperimentRun& run = Cached(e.name);
+    EXPECT_FALSE(run.csv_path.empty()) << e.name;
+    const LogTable log = LogTable::ReadCsv(run.csv_path);
+    EXPECT_GT(log.num_rows(), 10) << e.name;
+    // A diverged run stops early but still writes its log up to the stop.
+    EXPECT_NEAR(log.at(log.num_rows() - 1, "t"), run.summary.diverged ? run.summary.diverged_at_s : 10.0,
+                e.log_period)
+        << e.name;
+    // Total momentum of robot plus payload is conserved, released payload included (a
+    // diverging run's huge torques leave RK4 a larger but still small error).
+    EXPECT_LT(run.summary.momentum_drift_rel, run.summary.diverged ? 1e-4 : 1e-8) << e.name;
+  }
+}
+
+TEST(ExperimentRunnerTest, SummaryIsRecomputedFromTheCsv) {
+  for (const std::string name : {"fig3", "fig4", "fig8-ext"}) {
+    const ExperimentRun& run = Cached(name);
+    const RobotParameters truth = run.config.TrueRobot();
+    const RunSummary again = RunSummary::FromLog(LogTable::ReadCsv(run.csv_path),
+                                                 run.config.adaptation == Adaptation::kIntegrated,
+                                                 truth.base_mass + truth.payload_mass + 50.0, 4.0);
+    EXPECT_NEAR(again.rms_error_m, run.summary.rms_error_m, 1e-12) << name;
+    EXPECT_NEAR(again.max_error_m, run.summary.max_error_m, 1e-12) << name;
+    EXPECT_NEAR(again.final_error_m, run.summary.final_error_m, 1e-12) << name;
+    EXPECT_NEAR(again.obstacle_clearance_m, run.summary.obstacle_clearance_m, 1e-12) << name;
+    EXPECT_NEAR(again.peak_torque_Nm, run.summary.peak_torque_Nm, 1e-9) << name;
+    if (std::isfinite(run.summary.param_error_final)) {
+      EXPECT_NEAR(again.param_error_final, run.summary.param_error_final, 1e-9) << name;
+    }
+  }
+}
+
+TEST(ExperimentRunnerTest, DivergenceStopsCleanlyWithAReport) {
+  ExperimentConfig c = FindExperiment("fig3");
+  c.name = "fig3-weak-bound";
+  c.Set("divergence_error", "0.05");
+  const ExperimentRun run = RunExperiment(c, ::testing::TempDir() + "/iac_runs");
+  EXPECT_TRUE(run.summary.diverged);
+  EXPECT_LT(run.summary.diverged_at_s, 10.0);
+  EXPECT_NE(run.summary.stop_reason.find("passed divergence_error"), std::string::npos);
+  EXPECT_NEAR(LogTable::ReadCsv(run.csv_path).at(0, "t"), 0.0, 0.0);
+}
+
+}  // namespace
+}  // namespace iac
