@@ -294,8 +294,10 @@ std::string AvailableRuns(const fs::path& dir, const Figure& figure,
   for (const std::string& run : runs) {
     const fs::path csv = dir / (run + ".csv");
     if (!fs::exists(csv)) {
-      std::cerr << "iac plot: " << figure.name << ": no " << csv.string() << ", skipping " << run
-                << " (run `iac run " << run << " --out " << dir.string() << "`)\n";
+      static std::set<std::string> noted;  // one note per missing CSV
+      if (!noted.insert(run).second) continue;
+      std::cerr << "iac plot: no " << csv.string() << ", skipping " << run << " (run `iac run "
+                << run << " --out " << dir.string() << "`)\n";
       continue;
     }
     const std::set<std::string> columns = CsvColumns(csv);
@@ -349,7 +351,7 @@ int Plot(const std::string& dir_text) {
   for (const Figure& figure : Figures()) {
     const std::string left = AvailableRuns(dir, figure, figure.left);
     if (left.empty()) {
-      std::cerr << "iac plot: skipping " << figure.name << " (no data)\n";
+      std::cerr << "iac plot: skipping figure " << figure.name << " (none of its runs)\n";
       continue;
     }
     std::string right = AvailableRuns(dir, figure, figure.right);
