@@ -11,7 +11,8 @@
 namespace iac {
 
 bool SolveDampedLeastSquares(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Vector2d& r,
-                             double threshold, double max_damping, Eigen::Ref<Eigen::VectorXd> y) {
+                             double threshold, double max_damping, bool relative,
+                             Eigen::Ref<Eigen::VectorXd> y) {
   if (!(threshold > 0.0) || !(max_damping > 0.0)) {
     throw std::invalid_argument(
         "damped least squares: 'singular_threshold' and 'max_damping' must be > 0, got " +
@@ -21,10 +22,15 @@ bool SolveDampedLeastSquares(const Eigen::Ref<const Eigen::MatrixXd>& A, const E
   AAt.noalias() = A * A.transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(AAt, Eigen::EigenvaluesOnly);
   const double s_min = std::sqrt(std::max(eig.eigenvalues()(0), 0.0));
-  const bool singular = s_min < threshold;
+  const double scale = relative ? std::sqrt(std::max(eig.eigenvalues()(1), 0.0)) : 1.0;
+  const bool singular = s_min < threshold * scale;
   if (singular) {
-    const double ratio = s_min / threshold;
-    AAt.diagonal().array() += (1.0 - ratio * ratio) * max_damping * max_damping;
+    const double ratio = s_min / (threshold * scale);
+    const double lambda = max_damping * scale;
+    AAt.diagonal().array() += (1.0 - ratio * ratio) * lambda * lambda;
+  }
+  if (!(AAt.diagonal().minCoeff() > 0.0)) {
+    throw std::runtime_error("damped least squares: the task matrix is zero");
   }
   const Eigen::Vector2d w = AAt.ldlt().solve(r);
   y.noalias() = A.transpose() * w;

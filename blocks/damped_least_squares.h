@@ -4,21 +4,30 @@
 
 namespace iac {
 
-/// Settings of the damped least-squares inverse used by the operational-space laws.
+/// Settings of the damped least-squares inverse used by the operational-space laws. With
+/// s_min, s_max the singular values of the 2 x n task matrix and a scale s (1 for absolute
+/// settings, s_max for relative ones):
+///   singular  <=>  s_min < threshold * s,
+///   lambda^2 = (1 - (s_min / (threshold s))^2) (max_damping s)^2 when singular, else 0
+/// (Nakamura / Chiaverini), and y = A^T (A A^T + lambda^2 I)^-1 r.
 struct DampedLeastSquares {
-  /// Smallest singular value (of the 2 x n task matrix) below which damping acts and the
-  /// "singular" flag is raised; in the task matrix's units (m/rad for J_m).
+  /// Absolute (in the task matrix's units, e.g. m/rad for J_m) or relative to s_max.
   double threshold = 0.05;
-  /// Damping lambda at a singular value of zero; lambda^2 = (1 - (s_min/threshold)^2)
-  /// lambda_max^2 in between (Nakamura / Chiaverini), 0 above the threshold.
   double max_damping = 0.1;
+  /// Defaults for a Jacobian J_m in m/rad (OperationalSpaceComputedTorque).
+  static DampedLeastSquares Absolute() { return {0.05, 0.1}; }
+  /// Defaults relative to s_max, dimensionless (ExtendedOperationalSpaceComputedTorque,
+  /// whose A = J_m M + J_s M_s is in m/s^2 per N m and scales with the inertia): damping
+  /// acts when the condition number of A exceeds 1000.
+  static DampedLeastSquares Relative() { return {1e-3, 1e-2}; }
 };
 
 /// y = A^T (A A^T + lambda^2 I)^-1 r for a 2 x n matrix A (= A^-1 r when A is square and
-/// s_min >= threshold). Returns true when s_min < threshold (damping active). Writes y
-/// (size n, preallocated); does not allocate. Throws std::invalid_argument if the settings
-/// are not positive.
+/// not singular), with the settings above (`relative`: scale s = s_max). Returns true when
+/// singular (damping active). Writes y (size n, preallocated); does not allocate. Throws
+/// std::invalid_argument if the settings are not positive.
 bool SolveDampedLeastSquares(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Vector2d& r,
-                             double threshold, double max_damping, Eigen::Ref<Eigen::VectorXd> y);
+                             double threshold, double max_damping, bool relative,
+                             Eigen::Ref<Eigen::VectorXd> y);
 
 }  // namespace iac

@@ -111,7 +111,7 @@ ExtendedOperationalSpaceComputedTorque::Update(const BlockContext& context) cons
   }
   const Eigen::Vector2d r = context.input(0) - s.d;
   s.singular = SolveDampedLeastSquares(s.A, r, context.parameter(threshold_)(0),
-                                       context.parameter(damping_)(0), s.u);
+                                       context.parameter(damping_)(0), /*relative=*/true, s.u);
   s.epoch = context.epoch();
   return s;
 }

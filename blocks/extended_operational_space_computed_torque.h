@@ -30,20 +30,19 @@ namespace iac {
 ///    from increments of the end-effector velocity), so xbar = [a_1; d_1; a_2; d_2] and no
 ///    geometry is needed. Inputs "Xdd_c" (2), "xbar" (2(n+1)).
 /// Outputs: "u" (n, N m), "singular" (1: 1 when damping acts), feedthrough from all inputs.
-/// Parameters: "singular_threshold" (1; default 1e-4), "max_damping" (1; default 2e-4), in
-/// the units of A (m/s^2 per N m): A's singular values are ~2e-3 for the paper's robot with
-/// its 200 kg payload, so the J_m defaults (0.05, in m/rad) would damp it everywhere.
+/// Parameters: "singular_threshold" (1; default 1e-3) and "max_damping" (1; default 1e-2),
+/// both relative to the largest singular value of A (DampedLeastSquares::Relative): A is in
+/// m/s^2 per N m and scales with the inertia (its singular values are ~2e-3 for the paper's
+/// robot with its 200 kg payload, larger without), so absolute settings would not carry
+/// from one payload to another. Damping acts when s_min(A) < 1e-3 s_max(A).
 class ExtendedOperationalSpaceComputedTorque : public LeafBlock {
  public:
-  /// Damping defaults in A's units (see above).
-  static constexpr DampedLeastSquares kTaskDamping{1e-4, 2e-4};
-
   /// The composed form.
   ExtendedOperationalSpaceComputedTorque(std::string name, const RobotParameters& nominal,
-                                         DampedLeastSquares dls = kTaskDamping);
+                                         DampedLeastSquares dls = DampedLeastSquares::Relative());
   /// The direct form.
   ExtendedOperationalSpaceComputedTorque(std::string name, int num_joints,
-                                         DampedLeastSquares dls = kTaskDamping);
+                                         DampedLeastSquares dls = DampedLeastSquares::Relative());
 
   int num_joints() const { return n_; }
   bool is_direct() const { return !model_.has_value(); }

@@ -13,10 +13,15 @@ namespace iac {
 
 class NominalModel::Scratch : public BlockScratch {
  public:
-  explicit Scratch(int n) : dynamics(ReducedDynamics::Sized(n)), x(n * (n + 1)) {}
+  explicit Scratch(int n)
+      : dynamics(ReducedDynamics::Sized(n)),
+        x(n * (n + 1)),
+        x_extended((n + 3) * (n + 1)),
+        HsmM(3, n + 1) {}
   std::uint64_t epoch = 0;
   ReducedDynamics dynamics;
-  Eigen::VectorXd x;
+  Eigen::VectorXd x, x_extended;
+  Eigen::MatrixXd HsmM;  // H_sm [M | b], 3 x (n+1)
 };
 
 NominalModel::NominalModel(std::string name, const RobotParameters& parameters)
@@ -36,7 +41,7 @@ NominalModel::NominalModel(std::string name, const RobotParameters& parameters)
                 });
   DeclareOutput("x_extended", (n_ + 3) * (n_ + 1),
                 [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out) {
-                  out = JointAndBaseEstimate(context.input(0), context.input(1));
+                  out = Update(context).x_extended;
                 });
 }
 
@@ -49,6 +54,18 @@ const NominalModel::Scratch& NominalModel::Update(const BlockContext& context) c
   if (s.epoch == context.epoch()) return s;
   model_.CalcReducedDynamics(context.input(0), context.input(1), &s.dynamics);
   model_.CalcGeneralizedParameters(context.input(0), context.input(1), &s.x);
+  // The base rows: [M_s | b_s] = -H_ss^-1 (H_sm [M | b] + [0 | V_s]).
+  const int r = n_ + 1;
+  const Eigen::Map<const Eigen::MatrixXd> X(s.x.data(), r, n_);  // column i = row i of [M | b]
+  s.HsmM.noalias() = s.dynamics.H_sm * X.transpose();
+  s.HsmM.col(n_) += s.dynamics.V_s;
+  const Eigen::Matrix3d H_ss = s.dynamics.H_ss;
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(H_ss);
+  s.x_extended.head(n_ * r) = s.x;
+  for (int j = 0; j < r; ++j) {
+    const Eigen::Vector3d column = -ldlt.solve(Eigen::Vector3d(s.HsmM.col(j)));
+    for (int i = 0; i < 3; ++i) s.x_extended((n_ + i) * r + j) = column(i);
+  }
   s.epoch = context.epoch();
   return s;
 }

@@ -19,8 +19,9 @@ namespace iac {
 ///
 /// Inputs: "q" (3+n) and "v" (3+n), [theta, x, y, q_m] and rates.
 /// Outputs: "H" (n*n, row-major, kg m^2), "V" (n, N m), "x" (n(n+1): [M | b] of eqs. 8-9,
-/// row-wise), "x_extended" ((n+3)(n+1): JointAndBaseEstimate, the model the extended law
-/// needs; allocates), all feeding through from q and v.
+/// row-wise), "x_extended" ((n+3)(n+1): as JointAndBaseEstimate, [M | b] then
+/// [M_s | b_s], the model ExtendedOperationalSpaceComputedTorque needs), all feeding through
+/// from q and v.
 class NominalModel : public LeafBlock {
  public:
   NominalModel(std::string name, const RobotParameters& parameters);

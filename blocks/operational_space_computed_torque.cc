@@ -56,7 +56,7 @@ const OperationalSpaceComputedTorque::Scratch& OperationalSpaceComputedTorque::U
   Eigen::Vector2d r = Xdd_c - s.kin.bias;
   r.noalias() -= s.kin.J_s * context.input(5);
   s.singular = SolveDampedLeastSquares(s.kin.J_m, r, context.parameter(threshold_)(0),
-                                       context.parameter(damping_)(0), s.qdd);
+                                       context.parameter(damping_)(0), /*relative=*/false, s.qdd);
   // Eq. (51).
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   const Eigen::Map<const RowMajor> H(context.input(1).data(), n_, n_);

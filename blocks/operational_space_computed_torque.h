@@ -33,7 +33,7 @@ namespace iac {
 class OperationalSpaceComputedTorque : public LeafBlock {
  public:
   OperationalSpaceComputedTorque(std::string name, const RobotParameters& nominal,
-                                 DampedLeastSquares dls = {});
+                                 DampedLeastSquares dls = DampedLeastSquares::Absolute());
 
   int num_joints() const { return n_; }
   const FreeFloatingModel& model() const { return model_; }
