@@ -59,3 +59,37 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
   add_subdirectory(examples)
 endif()
+
+# ---- Install and package: headers under include/iac/, the layer libraries, the iac
+# program, its plot scripts, and a CMake package so that a user's project does
+# find_package(iac) and links iac::iac_framework, iac::iac_plant, iac::iac_blocks,
+# iac::iac_diagrams (see examples/consumer).
+set(iac_install_libraries)
+foreach(layer framework plant blocks diagrams)
+  if(TARGET iac_${layer})
+    list(APPEND iac_install_libraries iac_${layer})
+    install(DIRECTORY ${PROJECT_SOURCE_DIR}/${layer}/
+            DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/iac/${layer}
+            FILES_MATCHING PATTERN "*.h")
+  endif()
+endforeach()
+install(TARGETS ${iac_install_libraries} EXPORT iacTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TARGET iac)
+  install(TARGETS iac EXPORT iacTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+set(IAC_INSTALL_PLOT_DIR ${CMAKE_INSTALL_DATADIR}/iac/plot)  # iac plot looks in ../share/iac/plot
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/plot/ DESTINATION ${IAC_INSTALL_PLOT_DIR}
+        FILES_MATCHING PATTERN "*.gp")
+
+set(IAC_INSTALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/iac)
+install(EXPORT iacTargets NAMESPACE iac:: DESTINATION ${IAC_INSTALL_CMAKE_DIR})
+configure_package_config_file(cmake/iacConfig.cmake.in ${PROJECT_BINARY_DIR}/iacConfig.cmake
+                              INSTALL_DESTINATION ${IAC_INSTALL_CMAKE_DIR}
+                              PATH_VARS IAC_INSTALL_PLOT_DIR)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/iacConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/iacConfig.cmake ${PROJECT_BINARY_DIR}/iacConfigVersion.cmake
+        DESTINATION ${IAC_INSTALL_CMAKE_DIR})

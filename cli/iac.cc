@@ -381,7 +381,8 @@ int Plot(const std::string& dir_text) {
       }
     }
   }
-  std::cerr << "iac plot: wrote " << written << " files to " << figures_dir.string() << "/\n";
+  std::cerr << "iac plot: wrote " << written << " files to " << figures_dir.string()
+            << "/ (scripts from " << scripts.string() << ")\n";
   if (written == 0) {
     std::cerr << "iac plot: no figure written: no experiment CSV in '" << dir_text << "'\n";
     return kExitFailure;
