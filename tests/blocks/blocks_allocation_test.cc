@@ -1,0 +1,171 @@
+// Proves that the blocks' output, derivative and event calculations allocate nothing on
+// the heap once a context exists: global operator new is replaced by a counting one in
+// this test executable (it only counts; every other test is unaffected).
+
+#include <atomic>
+#include <cstdlib>
+#include <memory>
+#include <new>
+
+#include <gtest/gtest.h>
+#include <Eigen/Dense>
+
+#include "blocks/circular_arc.h"
+#include "blocks/end_effector_trajectory.h"
+#include "blocks/extended_operational_space_computed_torque.h"
+#include "blocks/integrated_adaptive_estimator.h"
+#include "blocks/inverse_estimate.h"
+#include "blocks/joint_space_computed_torque.h"
+#include "blocks/nominal_model.h"
+#include "blocks/operational_pd_law.h"
+#include "blocks/operational_space_computed_torque.h"
+#include "blocks/trapezoidal_line.h"
+#include "framework/diagram_builder.h"
+#include "framework/primitives/zero_order_hold.h"
+#include "framework/simulator.h"
+#include "plant/end_effector_kinematics.h"
+#include "plant/free_floating_model.h"
+#include "plant/reduced_dynamics.h"
+#include "tests/blocks/robot_test_state.h"
+#include "tests/blocks/toy_plant.h"
+
+namespace {
+std::atomic<long> allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  ++allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace iac {
+namespace {
+
+// Trajectory -> PD law -> joint-space computed torque on qdd = M u + b, with the
+// estimator (continuous or sampled, resets every 0.1 s) and the inverse estimate in the loop.
+std::unique_ptr<Diagram> AdaptiveLoop(EstimatorForm form) {
+  DiagramBuilder builder("adaptive");
+  const Eigen::Vector2d p0(0, 0), p1(0.5, 0), c(0.75, 0), p2(1.0, 0);
+  auto& trajectory = builder.Add<EndEffectorTrajectory>(
+      "trajectory", std::vector<std::shared_ptr<const TrajectorySegment>>{
+                        std::make_shared<TrapezoidalLine>(p0, p1, 0.3),
+                        std::make_shared<CircularArc>(CircularArc::FromStart(p1, c, M_PI, 0.3)),
+                        std::make_shared<TrapezoidalLine>(p2, p0, 0.3)});
+  const Eigen::Matrix2d M = (Eigen::Matrix2d() << 2.0, 0.5, 0.5, 1.0).finished();
+  auto& plant = builder.Add<testing::ToyPlant>("plant", M, Eigen::Vector2d(0.3, -0.2),
+                                               Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero());
+  auto& pd = builder.Add<OperationalPdLaw>("pd");
+  auto& law = builder.Add<JointSpaceComputedTorque>("law", 2);
+  auto& hold = builder.Add<ZeroOrderHold>("hold", 1e-3, Eigen::VectorXd::Zero(2));
+  IntegratedAdaptiveEstimatorConfig config;
+  config.form = form;
+  auto& est = builder.Add<IntegratedAdaptiveEstimator>("estimator", config);
+  auto& inverse = builder.Add<InverseEstimate>("inverse", 2);
+  builder.Connect(plant.output("q"), pd.input("X"));
+  builder.Connect(plant.output("v"), pd.input("Xd"));
+  builder.Connect(trajectory.output("X_d"), pd.input("X_d"));
+  builder.Connect(trajectory.output("Xd_d"), pd.input("Xd_d"));
+  builder.Connect(trajectory.output("Xdd_d"), pd.input("Xdd_d"));
+  builder.Connect(plant.output("q"), law.input("q"));
+  builder.Connect(plant.output("v"), law.input("v"));
+  builder.Connect(trajectory.output("X_d"), law.input("q_d"));
+  builder.Connect(trajectory.output("Xd_d"), law.input("v_d"));
+  builder.Connect(pd.output("Xdd_c"), law.input("qdd_d"));
+  builder.Connect(est.output("xbar"), inverse.input("xbar"));
+  builder.Connect(inverse.output("H"), law.input("H"));
+  builder.Connect(inverse.output("V"), law.input("V"));
+  builder.Connect(law.output("u"), hold.input("u"));
+  builder.Connect(hold.output("y"), plant.input("u"));
+  builder.Connect(hold.output("y"), est.input("u"));
+  if (form == EstimatorForm::kSampled) {
+    builder.Connect(plant.output("v"), est.input("v"));
+  } else {
+    builder.Connect(plant.output("qdd"), est.input("z"));
+  }
+  return builder.Build();
+}
+
+TEST(BlocksAllocation, AdaptiveLoopStepsDoNotAllocate) {
+  for (EstimatorForm form :
+       {EstimatorForm::kInformation, EstimatorForm::kCovariance, EstimatorForm::kSampled}) {
+    auto diagram = AdaptiveLoop(form);
+    // The covariance form is stiff: right after a reset its time constant is
+    // 1 / (k0 |c|^2) ~ 20 us here, so RK4 needs a small step (the information form does not).
+    const bool stiff = form == EstimatorForm::kCovariance;
+    SimulatorConfig config;
+    config.fixed_step = stiff ? 5e-6 : 2.5e-4;
+    Simulator sim(*diagram, nullptr, config);
+    const SimulationResult warmup = sim.AdvanceTo(0.01);  // initialization may allocate
+    ASSERT_TRUE(warmup.reached_end()) << warmup.message;
+    const long before = allocations.load();
+    // Crosses resets and every segment boundary.
+    ASSERT_TRUE(sim.AdvanceTo(stiff ? 0.21 : 1.0).reached_end());
+    EXPECT_EQ(allocations.load() - before, 0) << "form " << static_cast<int>(form);
+  }
+}
+
+TEST(BlocksAllocation, ModelBasedBlocksDoNotAllocate) {
+  const RobotParameters p = testing::PaperRobot(200.0);
+  NominalModel model("model", p);
+  OperationalSpaceComputedTorque os("os", p);
+  ExtendedOperationalSpaceComputedTorque ext("ext", p);
+  auto cm = model.CreateDefaultContext();
+  auto co = os.CreateDefaultContext();
+  auto ce = ext.CreateDefaultContext();
+  Eigen::VectorXd q = testing::TestQ(), v = testing::TestV();
+  cm->FixInput(model.input("q"), q);
+  cm->FixInput(model.input("v"), v);
+  co->FixInput(os.input("Xdd_c"), Eigen::Vector2d(0.1, 0.2));
+  co->FixInput(os.input("H"), cm->Eval(model.output("H")));
+  co->FixInput(os.input("V"), cm->Eval(model.output("V")));
+  co->FixInput(os.input("q"), q);
+  co->FixInput(os.input("v"), v);
+  co->FixInput(os.input("xdd_s"), Eigen::Vector3d(0.01, 0.02, 0.03));
+  ce->FixInput(ext.input("Xdd_c"), Eigen::Vector2d(0.1, 0.2));
+  ce->FixInput(ext.input("xbar"), cm->Eval(model.output("x_extended")));
+  ce->FixInput(ext.input("q"), q);
+  ce->FixInput(ext.input("v"), v);
+  auto evaluate_all = [&] {
+    cm->Eval(model.output("H"));
+    cm->Eval(model.output("x_extended"));
+    co->Eval(os.output("u"));
+    ce->Eval(ext.output("u"));
+  };
+  evaluate_all();  // the first queries may size buffers
+  // plant/'s model queries are outside blocks/: count what they allocate by themselves and
+  // require the blocks to add nothing on top.
+  FreeFloatingModel bare(p);
+  ReducedDynamics d = ReducedDynamics::Sized(2);
+  EndEffectorKinematics kin = EndEffectorKinematics::Sized(2);
+  Eigen::VectorXd x(6);
+  bare.CalcReducedDynamics(q, v, &d);
+  bare.CalcGeneralizedParameters(q, v, &x);
+  bare.CalcEndEffector(q, v, &kin);
+  long queries = 0, blocks = 0;
+  for (int k = 1; k <= 20; ++k) {
+    q(4) = 2.0 + 0.01 * k;
+    long before = allocations.load();
+    bare.CalcReducedDynamics(q, v, &d);
+    bare.CalcGeneralizedParameters(q, v, &x);  // NominalModel's queries
+    q(4) += 1e-3;
+    bare.CalcEndEffector(q, v, &kin);  // OperationalSpaceComputedTorque's
+    q(4) += 1e-3;
+    bare.CalcEndEffector(q, v, &kin);  // ExtendedOperationalSpaceComputedTorque's
+    queries += allocations.load() - before;
+    q(4) -= 2e-3;
+    before = allocations.load();
+    cm->FixInput(model.input("q"), q);
+    co->FixInput(os.input("q"), q);
+    ce->FixInput(ext.input("q"), q);
+    evaluate_all();
+    blocks += allocations.load() - before;
+  }
+  EXPECT_EQ(blocks, queries) << "the plant/ queries alone allocate " << queries << " times";
+  RecordProperty("plant_query_allocations", static_cast<int>(queries));
+}
+
+}  // namespace
+}  // namespace iac
