@@ -31,7 +31,8 @@ Enum ParseChoice(const std::string& key, const std::string& text,
     if (name == text) return value;
     names += (names.empty() ? "" : ", ") + name;
   }
-  throw std::invalid_argument("--set " + key + ": expected one of " + names + ", got '" + text + "'");
+  throw std::invalid_argument("--set " + key + ": expected one of " + names + ", got '" + text +
+                              "'");
 }
 
 template <class Enum>
@@ -71,7 +72,9 @@ std::string Text(double v) {
 
 Key Number(std::string description, double ExperimentConfig::*field) {
   return {std::move(description),
-          [field](ExperimentConfig& c, const std::string& k, const std::string& t) { c.*field = ParseNumber(k, t); },
+          [field](ExperimentConfig& c, const std::string& k, const std::string& t) {
+            c.*field = ParseNumber(k, t);
+          },
           [field](const ExperimentConfig& c) { return Text(c.*field); }};
 }
 
@@ -97,36 +100,40 @@ Key Choice(std::string description, Enum ExperimentConfig::*field,
 
 const std::map<std::string, Key>& Registry() {
   static const std::map<std::string, Key> keys{
-      {"spacecraft_mass", Number("kg, spacecraft mass (true and model)", &ExperimentConfig::spacecraft_mass)},
-      {"spacecraft_inertia",
-       Number("kg m^2, spacecraft inertia (true and model)", &ExperimentConfig::spacecraft_inertia)},
-      {"payload_mass", Number("kg, true payload at the end effector", &ExperimentConfig::payload_mass)},
+      {"spacecraft_mass",
+       Number("kg, spacecraft mass (true and model)", &ExperimentConfig::spacecraft_mass)},
+      {"spacecraft_inertia", Number("kg m^2, spacecraft inertia (true and model)",
+                                    &ExperimentConfig::spacecraft_inertia)},
+      {"payload_mass",
+       Number("kg, true payload at the end effector", &ExperimentConfig::payload_mass)},
       {"release_time", Number("s, payload release; < 0: never", &ExperimentConfig::release_time)},
-      {"model_payload_mass",
-       Number("kg, payload mass assumed by the controller's nominal model",
-              &ExperimentConfig::model_payload_mass)},
+      {"model_payload_mass", Number("kg, payload mass assumed by the controller's nominal model",
+                                    &ExperimentConfig::model_payload_mass)},
       {"law", Choice("control law", &ExperimentConfig::law, kLaws)},
       {"adaptation", Choice("adaptation", &ExperimentConfig::adaptation, kAdaptations)},
       {"initial_estimate",
        Choice("estimator's initial estimate", &ExperimentConfig::initial_estimate, kInitials)},
       {"estimator_form", Choice("estimator form", &ExperimentConfig::estimator_form, kForms)},
       {"k0", Number("P(0) = k0 I, eq. (17)", &ExperimentConfig::k0)},
-      {"reset_period", Number("s, covariance resets, eq. (18); 0: none", &ExperimentConfig::reset_period)},
+      {"reset_period",
+       Number("s, covariance resets, eq. (18); 0: none", &ExperimentConfig::reset_period)},
       {"alpha", Number("eigenvalue floor of Mbar", &ExperimentConfig::alpha)},
       {"kp", Number("1/s^2, position gain, eq. (50)", &ExperimentConfig::kp)},
       {"kv", Number("1/s, velocity gain, eq. (50)", &ExperimentConfig::kv)},
-      {"sample_period", Number("s, controller sample-and-hold period", &ExperimentConfig::sample_period)},
+      {"sample_period",
+       Number("s, controller sample-and-hold period", &ExperimentConfig::sample_period)},
       {"t_end", Number("s, end of the run", &ExperimentConfig::t_end)},
       {"log_period", Number("s, CSV row period", &ExperimentConfig::log_period)},
-      {"divergence_error",
-       Number("m, tracking error at which a run counts as diverged", &ExperimentConfig::divergence_error)},
-      {"divergence_torque",
-       Number("N m, joint torque at which a run counts as diverged", &ExperimentConfig::divergence_torque)},
-      {"integrator", Key{"integrator (rk4|dopri5)",
-                         [](ExperimentConfig& c, const std::string& k, const std::string& t) {
-                           c.simulator.integrator = ParseChoice(k, t, kSchemes);
-                         },
-                         [](const ExperimentConfig& c) { return ChoiceName(c.simulator.integrator, kSchemes); }}},
+      {"divergence_error", Number("m, tracking error at which a run counts as diverged",
+                                  &ExperimentConfig::divergence_error)},
+      {"divergence_torque", Number("N m, joint torque at which a run counts as diverged",
+                                   &ExperimentConfig::divergence_torque)},
+      {"integrator",
+       Key{"integrator (rk4|dopri5)",
+           [](ExperimentConfig& c, const std::string& k, const std::string& t) {
+             c.simulator.integrator = ParseChoice(k, t, kSchemes);
+           },
+           [](const ExperimentConfig& c) { return ChoiceName(c.simulator.integrator, kSchemes); }}},
       {"fixed_step", Simulator("s, RK4 step", &SimulatorConfig::fixed_step)},
       {"abs_tol", Simulator("dopri5 absolute tolerance", &SimulatorConfig::abs_tol)},
       {"rel_tol", Simulator("dopri5 relative tolerance", &SimulatorConfig::rel_tol)},

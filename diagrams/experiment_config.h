@@ -34,30 +34,30 @@ struct ExperimentConfig {
   std::string description;
 
   // The true robot (Tables 1-2) and its payload.
-  double spacecraft_mass = 500.0;     ///< kg; also the controller's model
-  double spacecraft_inertia = 41.5;   ///< kg m^2; also the controller's model
-  double payload_mass = 0.0;          ///< kg, the true payload at the tip
-  double release_time = -1.0;         ///< s; < 0: never released
+  double spacecraft_mass = 500.0;    ///< kg; also the controller's model
+  double spacecraft_inertia = 41.5;  ///< kg m^2; also the controller's model
+  double payload_mass = 0.0;         ///< kg, the true payload at the tip
+  double release_time = -1.0;        ///< s; < 0: never released
 
   // The controller.
   ControlLaw law = ControlLaw::kPaper;
   Adaptation adaptation = Adaptation::kNone;
-  double model_payload_mass = 0.0;    ///< kg, the payload the nominal model assumes
+  double model_payload_mass = 0.0;  ///< kg, the payload the nominal model assumes
   InitialEstimate initial_estimate = InitialEstimate::kNominal;
   EstimatorForm estimator_form = EstimatorForm::kInformation;
-  double k0 = 50.0;                   ///< P(0) = k0 I, eq. (17)
-  double reset_period = 0.1;          ///< s, covariance resets t_r (eq. 18)
-  double alpha = 1e-6;                ///< floor of the eigenvalues of Mbar
-  double kp = 4.0;                    ///< 1/s^2, eq. (50)
-  double kv = 4.0;                    ///< 1/s, eq. (50)
-  double sample_period = 1e-3;        ///< s, controller sample-and-hold
+  double k0 = 50.0;             ///< P(0) = k0 I, eq. (17)
+  double reset_period = 0.1;    ///< s, covariance resets t_r (eq. 18)
+  double alpha = 1e-6;          ///< floor of the eigenvalues of Mbar
+  double kp = 4.0;              ///< 1/s^2, eq. (50)
+  double kv = 4.0;              ///< 1/s, eq. (50)
+  double sample_period = 1e-3;  ///< s, controller sample-and-hold
 
   // Simulation and output.
-  double t_end = 10.0;                ///< s
-  double log_period = 1e-3;           ///< s
-  SimulatorConfig simulator;          ///< integrator; RK4 at 1e-3 s by default
-  double divergence_error = 2.0;      ///< m, tracking error that counts as diverged
-  double divergence_torque = 1e5;     ///< N m, torque that counts as diverged
+  double t_end = 10.0;             ///< s
+  double log_period = 1e-3;        ///< s
+  SimulatorConfig simulator;       ///< integrator; RK4 at 1e-3 s by default
+  double divergence_error = 2.0;   ///< m, tracking error that counts as diverged
+  double divergence_torque = 1e5;  ///< N m, torque that counts as diverged
 
   /// The true robot: Tables 1-2 with this spacecraft and payload.
   RobotParameters TrueRobot() const;

@@ -47,7 +47,8 @@ class LogWiring {
   }
   const SignalLogger& Build(DiagramBuilder& builder, double period, double t_end) {
     auto& mux = builder.Add<Mux>("log_signals", sizes_);
-    for (size_t k = 0; k < ports_.size(); ++k) builder.Connect(*ports_[k], mux.input(static_cast<int>(k)));
+    for (size_t k = 0; k < ports_.size(); ++k)
+      builder.Connect(*ports_[k], mux.input(static_cast<int>(k)));
     const int rows = static_cast<int>(std::ceil(t_end / period)) + 2;
     auto& logger = builder.Add<SignalLogger>("log", names_, period, rows);
     builder.Connect(mux.output("y"), logger.input("u"));
@@ -130,7 +131,8 @@ ExperimentDiagram::ExperimentDiagram(const ExperimentConfig& config) : config_(c
     ec.reset_period = config_.reset_period;
     ec.sample_period = config_.sample_period;
     if (config_.initial_estimate == InitialEstimate::kNominal) {
-      ec.initial_estimate = extended ? model.JointAndBaseEstimate(q0, v0) : model.JointEstimate(q0, v0);
+      ec.initial_estimate =
+          extended ? model.JointAndBaseEstimate(q0, v0) : model.JointEstimate(q0, v0);
     }  // else empty: M = I, b = 0 (and M_s = 0, b_s = 0)
     auto& estimator = b.Add<IntegratedAdaptiveEstimator>("estimator", ec);
     b.Connect(hold.output("y"), estimator.input("u"));

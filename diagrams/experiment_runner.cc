@@ -50,8 +50,10 @@ ExperimentRun RunExperiment(const ExperimentConfig& config, const std::string& o
     total_mass += link.mass;
     reach += link.length;
   }
-  const LogTable table = LogTable::FromLog(experiment.logger().log(simulator.context()), experiment.column_names());
-  run.summary = RunSummary::FromLog(table, config.adaptation == Adaptation::kIntegrated, total_mass, reach);
+  const LogTable table =
+      LogTable::FromLog(experiment.logger().log(simulator.context()), experiment.column_names());
+  run.summary =
+      RunSummary::FromLog(table, config.adaptation == Adaptation::kIntegrated, total_mass, reach);
   run.summary.diverged = !run.simulation.reached_end();
   run.summary.diverged_at_s = run.simulation.time;
   run.summary.stop_reason = run.simulation.message;

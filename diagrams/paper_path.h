@@ -31,8 +31,8 @@ struct PaperPath {
   static constexpr double kLine2Accel = 0.25, kLine2Decel = 0.25;
   static constexpr double kObstacleRadius = 0.08;
 
-  static Eigen::Vector2d Start();      ///< S, m
-  static Eigen::Vector2d Direction();  ///< u
+  static Eigen::Vector2d Start();           ///< S, m
+  static Eigen::Vector2d Direction();       ///< u
   static Eigen::Vector2d ObstacleCenter();  ///< C, m
   /// Time at which the arc ends and line 2 begins, s.
   static double ArcDuration();

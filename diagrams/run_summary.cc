@@ -9,7 +9,8 @@
 
 namespace iac {
 
-RunSummary RunSummary::FromLog(const LogTable& log, bool adaptive, double total_mass, double reach) {
+RunSummary RunSummary::FromLog(const LogTable& log, bool adaptive, double total_mass,
+                               double reach) {
   RunSummary s;
   const int rows = log.num_rows();
   if (rows == 0) return s;
@@ -19,7 +20,8 @@ RunSummary RunSummary::FromLog(const LogTable& log, bool adaptive, double total_
   double sum_squares = 0.0;
   s.obstacle_clearance_m = std::numeric_limits<double>::infinity();
   std::vector<int> torque;
-  for (int i = 1; log.has("u_" + std::to_string(i)); ++i) torque.push_back(log.index("u_" + std::to_string(i)));
+  for (int i = 1; log.has("u_" + std::to_string(i)); ++i)
+    torque.push_back(log.index("u_" + std::to_string(i)));
   double max_speed = 0.0;
   const int px = log.index("p_x"), py = log.index("p_y"), lz = log.index("L_z");
   double drift_p = 0.0, drift_l = 0.0;
@@ -28,14 +30,17 @@ RunSummary RunSummary::FromLog(const LogTable& log, bool adaptive, double total_
     const double e = (ee - Eigen::Vector2d(log.at(k, dx), log.at(k, dy))).norm();
     sum_squares += e * e;
     s.max_error_m = std::max(s.max_error_m, e);
-    s.obstacle_clearance_m = std::min(s.obstacle_clearance_m, (ee - center).norm() - PaperPath::kObstacleRadius);
+    s.obstacle_clearance_m =
+        std::min(s.obstacle_clearance_m, (ee - center).norm() - PaperPath::kObstacleRadius);
     for (int c : torque) s.peak_torque_Nm = std::max(s.peak_torque_Nm, std::abs(log.at(k, c)));
     max_speed = std::max(max_speed, std::hypot(log.at(k, "ee_vx"), log.at(k, "ee_vy")));
-    drift_p = std::max(drift_p, std::hypot(log.at(k, px) - log.at(0, px), log.at(k, py) - log.at(0, py)));
+    drift_p =
+        std::max(drift_p, std::hypot(log.at(k, px) - log.at(0, px), log.at(k, py) - log.at(0, py)));
     drift_l = std::max(drift_l, std::abs(log.at(k, lz) - log.at(0, lz)));
   }
   s.rms_error_m = std::sqrt(sum_squares / rows);
-  s.final_error_m = std::hypot(log.at(rows - 1, ex) - log.at(rows - 1, dx), log.at(rows - 1, ey) - log.at(rows - 1, dy));
+  s.final_error_m = std::hypot(log.at(rows - 1, ex) - log.at(rows - 1, dx),
+                               log.at(rows - 1, ey) - log.at(rows - 1, dy));
   const double scale = total_mass * std::max(max_speed, 1e-12);
   s.momentum_drift_rel = std::max(drift_p / scale, drift_l / (scale * reach));
   if (log.has("rho_G")) {

@@ -67,10 +67,12 @@ const OutputPort& Block::output(std::string_view name) const {
 }
 
 const InputPort& Block::AddInput(std::string name, int size) {
-  if (size < 0) throw std::invalid_argument("block '" + path() + "': input '" + name + "' has negative size");
+  if (size < 0)
+    throw std::invalid_argument("block '" + path() + "': input '" + name + "' has negative size");
   for (const auto& p : inputs_) {
     if (p->name() == name) {
-      throw std::invalid_argument("block '" + path() + "' already has an input port '" + name + "'");
+      throw std::invalid_argument("block '" + path() + "' already has an input port '" + name +
+                                  "'");
     }
   }
   inputs_.push_back(std::make_unique<InputPort>(this, num_inputs(), std::move(name), size));
@@ -78,10 +80,12 @@ const InputPort& Block::AddInput(std::string name, int size) {
 }
 
 const OutputPort& Block::AddOutput(std::string name, int size) {
-  if (size < 0) throw std::invalid_argument("block '" + path() + "': output '" + name + "' has negative size");
+  if (size < 0)
+    throw std::invalid_argument("block '" + path() + "': output '" + name + "' has negative size");
   for (const auto& p : outputs_) {
     if (p->name() == name) {
-      throw std::invalid_argument("block '" + path() + "' already has an output port '" + name + "'");
+      throw std::invalid_argument("block '" + path() + "' already has an output port '" + name +
+                                  "'");
     }
   }
   outputs_.push_back(std::make_unique<OutputPort>(this, num_outputs(), std::move(name), size));

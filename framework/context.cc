@@ -38,7 +38,8 @@ Context::Context(const Block& root) : root_(root) {
   // The root's inputs are fixed by the user of this context.
   std::vector<InputSource> root_sources(root.num_inputs());
   for (int k = 0; k < root.num_inputs(); ++k) {
-    fixed_values_.push_back(std::make_unique<Eigen::VectorXd>(Eigen::VectorXd::Zero(root.input(k).size())));
+    fixed_values_.push_back(
+        std::make_unique<Eigen::VectorXd>(Eigen::VectorXd::Zero(root.input(k).size())));
     root_inputs_.push_back(fixed_values_.back().get());
     root_sources[k].fixed = fixed_values_.back().get();
     root_sources[k].root_input = k;
@@ -46,7 +47,8 @@ Context::Context(const Block& root) : root_(root) {
   root_input_set_.assign(root.num_inputs(), false);
   AssignSources(root, root_sources);
 
-  for (int k = 0; k < root.num_outputs(); ++k) root_outputs_.push_back(ResolveOutput(root.output(k)));
+  for (int k = 0; k < root.num_outputs(); ++k)
+    root_outputs_.push_back(ResolveOutput(root.output(k)));
 
   std::vector<bool> emitted(leaves_.size(), false);
   AppendOrder(root, emitted);
@@ -125,7 +127,8 @@ void Context::AppendOrder(const Block& block, std::vector<bool>& emitted) {
     const int l = leaf_index(block);
     if (emitted[l]) return;
     emitted[l] = true;
-    for (int o = 0; o < block.num_outputs(); ++o) evaluation_order_.push_back(leaves_[l].first_output + o);
+    for (int o = 0; o < block.num_outputs(); ++o)
+      evaluation_order_.push_back(leaves_[l].first_output + o);
     return;
   }
   for (const OutputPort* port : diagram->evaluation_order()) AppendOrder(port->block(), emitted);
@@ -135,8 +138,9 @@ void Context::AppendOrder(const Block& block, std::vector<bool>& emitted) {
 int Context::leaf_index(const Block& leaf) const {
   auto it = leaf_of_block_.find(&leaf);
   if (it == leaf_of_block_.end()) {
-    throw std::invalid_argument("block '" + leaf.path() + "' is not a leaf block of the tree rooted at '" +
-                                root_.name() + "'");
+    throw std::invalid_argument("block '" + leaf.path() +
+                                "' is not a leaf block of the tree rooted at '" + root_.name() +
+                                "'");
   }
   return it->second;
 }
@@ -188,8 +192,8 @@ void Context::SetParameter(const Block& leaf, std::string_view name, const Eigen
   Eigen::VectorXd& p = l.parameters[l.block->parameter_index(name)];
   if (p.size() != value.size()) {
     throw std::invalid_argument("parameter '" + std::string(name) + "' of block '" + l.path +
-                                "' has size " + std::to_string(p.size()) + " but the value has size " +
-                                std::to_string(value.size()));
+                                "' has size " + std::to_string(p.size()) +
+                                " but the value has size " + std::to_string(value.size()));
   }
   if (!value.allFinite()) {
     throw std::invalid_argument("parameter '" + std::string(name) + "' of block '" + l.path +
@@ -273,8 +277,8 @@ void Context::CalcTimeDerivatives(Eigen::Ref<Eigen::VectorXd> xdot) const {
     auto segment = xdot.segment(leaf.x_offset, leaf.x_size);
     leaf.block->CalcTimeDerivatives(*leaf.view, segment);
     if (!segment.allFinite()) {
-      throw NonFiniteError("time derivatives of block '" + leaf.path + "' are not finite" + TimeText(time_),
-                           time_);
+      throw NonFiniteError(
+          "time derivatives of block '" + leaf.path + "' are not finite" + TimeText(time_), time_);
     }
   }
 }
@@ -289,9 +293,9 @@ bool Context::ApplyEvents(const std::vector<const EventRef*>& due) {
                      next_discrete_.data() + leaf.d_offset, leaf.d_size);
     e->event->handler(*leaf.view, next);
     if (!next.continuous().allFinite() || !next.discrete().allFinite()) {
-      throw NonFiniteError("an event of block '" + leaf.path + "' produced a non-finite state" +
-                               TimeText(time_),
-                           time_);
+      throw NonFiniteError(
+          "an event of block '" + leaf.path + "' produced a non-finite state" + TimeText(time_),
+          time_);
     }
   }
   const bool changed = next_continuous_ != continuous_ || next_discrete_ != discrete_;
@@ -306,9 +310,9 @@ bool Context::ApplyEvents(const std::vector<const EventRef*>& due) {
 void Context::CheckContinuousStateFinite() const {
   for (const Leaf& leaf : leaves_) {
     if (!continuous_.segment(leaf.x_offset, leaf.x_size).allFinite()) {
-      throw NonFiniteError("the continuous state of block '" + leaf.path + "' is not finite" +
-                               TimeText(time_),
-                           time_);
+      throw NonFiniteError(
+          "the continuous state of block '" + leaf.path + "' is not finite" + TimeText(time_),
+          time_);
     }
   }
 }

@@ -96,7 +96,7 @@ class Context {
  private:
   friend class BlockContext;
   struct InputSource {
-    int output = -1;                        // global output index, or
+    int output = -1;                         // global output index, or
     const Eigen::VectorXd* fixed = nullptr;  // a fixed value
     int root_input = -1;                     // >= 0 when fed by a root input (maybe unset)
   };

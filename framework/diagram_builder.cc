@@ -30,7 +30,8 @@ struct PortIndex {
 /// Records the DFS tree and throws with the whole cycle at the first back edge.
 class LoopDetector : public boost::default_dfs_visitor {
  public:
-  LoopDetector(const PortIndex& index, std::vector<Vertex>& parent) : index_(index), parent_(parent) {}
+  LoopDetector(const PortIndex& index, std::vector<Vertex>& parent)
+      : index_(index), parent_(parent) {}
   void tree_edge(PortGraph::edge_descriptor e, const PortGraph& g) {
     parent_[boost::target(e, g)] = boost::source(e, g);
   }
@@ -70,8 +71,7 @@ class ReachVisitor : public boost::default_bfs_visitor {
 
 }  // namespace
 
-DiagramBuilder::DiagramBuilder(std::string name)
-    : diagram_(new Diagram(std::move(name))) {}
+DiagramBuilder::DiagramBuilder(std::string name) : diagram_(new Diagram(std::move(name))) {}
 
 void DiagramBuilder::ThrowIfBuilt() const {
   if (!diagram_) throw std::logic_error("DiagramBuilder: Build() was already called");
@@ -97,14 +97,16 @@ void DiagramBuilder::CheckOwned(const Port& port, const char* what) const {
   ThrowIfBuilt();
   if (port.block().parent() != diagram_.get()) {
     throw std::invalid_argument(std::string(what) + ": port '" + port.path() +
-                                "' does not belong to a block of diagram '" + diagram_->name() + "'");
+                                "' does not belong to a block of diagram '" + diagram_->name() +
+                                "'");
   }
 }
 
 void DiagramBuilder::CheckInputFree(const InputPort& to) const {
-  const char* how = diagram_->sources_.count(&to)           ? "connected to " :
-                    diagram_->exported_inputs_.count(&to)   ? "exported" :
-                    diagram_->fixed_inputs_.count(&to)      ? "fixed" : nullptr;
+  const char* how = diagram_->sources_.count(&to)           ? "connected to "
+                    : diagram_->exported_inputs_.count(&to) ? "exported"
+                    : diagram_->fixed_inputs_.count(&to)    ? "fixed"
+                                                            : nullptr;
   if (how == nullptr) return;
   std::string detail = how;
   if (diagram_->sources_.count(&to)) detail += "'" + diagram_->sources_.at(&to)->path() + "'";
@@ -180,8 +182,9 @@ std::unique_ptr<Diagram> DiagramBuilder::Build() {
     for (int i = 0; i < c->num_inputs(); ++i) {
       const InputPort& in = c->input(i);
       if (!d.sources_.count(&in) && !d.exported_inputs_.count(&in) && !d.fixed_inputs_.count(&in)) {
-        throw std::logic_error("input port '" + in.path() + "' (size " + std::to_string(in.size()) +
-                               ") is not connected; connect it, export it, or fix it with FixInput");
+        throw std::logic_error(
+            "input port '" + in.path() + "' (size " + std::to_string(in.size()) +
+            ") is not connected; connect it, export it, or fix it with FixInput");
       }
     }
   }

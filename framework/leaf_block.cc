@@ -27,7 +27,9 @@ void LeafBlock::CalcTimeDerivatives(const BlockContext&, Eigen::Ref<Eigen::Vecto
 
 const OutputPort& LeafBlock::DeclareOutput(std::string name, int size, OutputCalc calc,
                                            Feedthrough feedthrough) {
-  if (!calc) throw std::invalid_argument("block '" + path() + "': output '" + name + "' has no calc function");
+  if (!calc)
+    throw std::invalid_argument("block '" + path() + "': output '" + name +
+                                "' has no calc function");
   const OutputPort& port = AddOutput(std::move(name), size);
   output_calcs_.push_back(std::move(calc));
   feedthrough_.push_back(std::move(feedthrough));
@@ -35,13 +37,15 @@ const OutputPort& LeafBlock::DeclareOutput(std::string name, int size, OutputCal
 }
 
 void LeafBlock::DeclareContinuousState(const Eigen::VectorXd& initial) {
-  if (continuous_declared_) throw std::logic_error("block '" + path() + "' declares continuous state twice");
+  if (continuous_declared_)
+    throw std::logic_error("block '" + path() + "' declares continuous state twice");
   continuous_declared_ = true;
   initial_continuous_ = initial;
 }
 
 void LeafBlock::DeclareDiscreteState(const Eigen::VectorXd& initial) {
-  if (discrete_declared_) throw std::logic_error("block '" + path() + "' declares discrete state twice");
+  if (discrete_declared_)
+    throw std::logic_error("block '" + path() + "' declares discrete state twice");
   discrete_declared_ = true;
   initial_discrete_ = initial;
 }
@@ -57,11 +61,13 @@ int LeafBlock::DeclareParameter(std::string name, const Eigen::VectorXd& default
 
 void LeafBlock::DeclarePeriodicEvent(double period, double offset, EventHandler handler) {
   if (!(period > 0.0) || !std::isfinite(period)) {
-    throw std::invalid_argument("block '" + path() + "': periodic event period must be > 0 s, got " +
+    throw std::invalid_argument("block '" + path() +
+                                "': periodic event period must be > 0 s, got " +
                                 std::to_string(period));
   }
   if (!(offset >= 0.0) || !std::isfinite(offset)) {
-    throw std::invalid_argument("block '" + path() + "': periodic event offset must be >= 0 s, got " +
+    throw std::invalid_argument("block '" + path() +
+                                "': periodic event offset must be >= 0 s, got " +
                                 std::to_string(offset));
   }
   Event e;
@@ -75,7 +81,8 @@ void LeafBlock::DeclarePeriodicEvent(double period, double offset, EventHandler 
 void LeafBlock::DeclareEventTimes(std::vector<double> times, EventHandler handler) {
   for (double t : times) {
     if (!(t >= 0.0) || !std::isfinite(t)) {
-      throw std::invalid_argument("block '" + path() + "': event times must be finite and >= 0 s, got " +
+      throw std::invalid_argument("block '" + path() +
+                                  "': event times must be finite and >= 0 s, got " +
                                   std::to_string(t));
     }
   }

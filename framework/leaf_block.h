@@ -17,7 +17,8 @@
 namespace iac {
 
 /// Computes an output port's value from a block's context. `out` has the port's size.
-using OutputCalc = std::function<void(const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out)>;
+using OutputCalc =
+    std::function<void(const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out)>;
 
 /// Base of every block that is not a diagram. A leaf block declares, in its constructor,
 /// its ports (with the calc function and direct feedthrough of each output), its
@@ -35,7 +36,9 @@ class LeafBlock : public Block {
 
   int num_parameters() const { return static_cast<int>(parameter_names_.size()); }
   const std::string& parameter_name(int index) const { return parameter_names_.at(index); }
-  const Eigen::VectorXd& default_parameter(int index) const { return parameter_defaults_.at(index); }
+  const Eigen::VectorXd& default_parameter(int index) const {
+    return parameter_defaults_.at(index);
+  }
   /// Index of the parameter called `name`; throws naming the block and its parameters.
   int parameter_index(std::string_view name) const;
 
@@ -54,7 +57,9 @@ class LeafBlock : public Block {
  protected:
   explicit LeafBlock(std::string name) : Block(std::move(name)) {}
 
-  const InputPort& DeclareInput(std::string name, int size) { return AddInput(std::move(name), size); }
+  const InputPort& DeclareInput(std::string name, int size) {
+    return AddInput(std::move(name), size);
+  }
   const OutputPort& DeclareOutput(std::string name, int size, OutputCalc calc,
                                   Feedthrough feedthrough = Feedthrough::All());
   /// Declares the block's continuous state (once) with its initial value.

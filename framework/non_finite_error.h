@@ -10,8 +10,7 @@ namespace iac {
 /// and stops with a report instead of integrating garbage.
 class NonFiniteError : public std::runtime_error {
  public:
-  NonFiniteError(const std::string& what, double time)
-      : std::runtime_error(what), time_(time) {}
+  NonFiniteError(const std::string& what, double time) : std::runtime_error(what), time_(time) {}
   double time() const { return time_; }
 
  private:

@@ -29,9 +29,11 @@ std::unique_ptr<BlockScratch> SignalLogger::AllocateScratch() const {
 
 void SignalLogger::WriteCsv(const Context& context, const std::string& path) const {
   std::ofstream out(path);
-  if (!out) throw std::runtime_error("SignalLogger '" + this->path() + "': cannot write '" + path + "'");
+  if (!out)
+    throw std::runtime_error("SignalLogger '" + this->path() + "': cannot write '" + path + "'");
   log(context).WriteCsv(out, column_names_);
-  if (!out) throw std::runtime_error("SignalLogger '" + this->path() + "': writing '" + path + "' failed");
+  if (!out)
+    throw std::runtime_error("SignalLogger '" + this->path() + "': writing '" + path + "' failed");
 }
 
 }  // namespace iac

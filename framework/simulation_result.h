@@ -7,9 +7,9 @@ namespace iac {
 
 /// Why Simulator::AdvanceTo returned.
 enum class SimulationOutcome {
-  kReachedEnd,         ///< time reached the requested end
-  kStoppedByMonitor,   ///< the monitor asked to stop (message: its reason)
-  kNonFinite,          ///< a state, derivative or port value became NaN or infinite
+  kReachedEnd,        ///< time reached the requested end
+  kStoppedByMonitor,  ///< the monitor asked to stop (message: its reason)
+  kNonFinite,         ///< a state, derivative or port value became NaN or infinite
 };
 
 /// Counters accumulated over a Simulator's life.

@@ -83,8 +83,8 @@ class Simulator::Stepper {
       dt_ = h;
       if (dt_ < config_.min_step) {
         throw std::runtime_error("Simulator: the adaptive step fell to " + std::to_string(dt_) +
-                                 " s at t = " + std::to_string(t) + " s, below min_step = " +
-                                 std::to_string(config_.min_step) +
+                                 " s at t = " + std::to_string(t) +
+                                 " s, below min_step = " + std::to_string(config_.min_step) +
                                  " s; loosen abs_tol/rel_tol or lower min_step");
       }
     }
@@ -103,8 +103,8 @@ Simulator::Simulator(const Block& root, std::unique_ptr<Context> context, Simula
     : root_(root), context_(std::move(context)), config_(config) {
   if (!context_) context_ = root_.CreateDefaultContext();
   if (&context_->root() != &root_) {
-    throw std::invalid_argument("Simulator: the context was created for '" + context_->root().name() +
-                                "', not for '" + root_.name() + "'");
+    throw std::invalid_argument("Simulator: the context was created for '" +
+                                context_->root().name() + "', not for '" + root_.name() + "'");
   }
   const bool rk4 = config_.integrator == IntegrationScheme::kRungeKutta4;
   if (rk4 && !(config_.fixed_step > 0.0)) {
@@ -130,8 +130,8 @@ void Simulator::Initialize() {
     timed_.push_back(&e);
     if (e.event->trigger == EventTrigger::kPeriodic) {
       // First k with offset + k * period >= t0.
-      long long k = std::max(0LL, static_cast<long long>(
-                                      std::ceil((t0 - e.event->offset) / e.event->period)));
+      long long k = std::max(
+          0LL, static_cast<long long>(std::ceil((t0 - e.event->offset) / e.event->period)));
       while (k > 0 && e.event->offset + (k - 1) * e.event->period >= t0) --k;  // rounding
       while (e.event->offset + k * e.event->period < t0) ++k;
       next_index_.push_back(k);

@@ -6,7 +6,8 @@ namespace iac {
 
 Adder::Adder(std::string name, int size, std::vector<double> signs)
     : LeafBlock(std::move(name)), signs_(std::move(signs)) {
-  if (signs_.empty()) throw std::invalid_argument("Adder '" + this->name() + "' needs at least one input");
+  if (signs_.empty())
+    throw std::invalid_argument("Adder '" + this->name() + "' needs at least one input");
   for (size_t k = 0; k < signs_.size(); ++k) {
     if (signs_[k] != 1.0 && signs_[k] != -1.0) {
       throw std::invalid_argument("Adder '" + this->name() + "': sign " + std::to_string(k) +

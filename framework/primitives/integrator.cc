@@ -9,11 +9,14 @@ Integrator::Integrator(std::string name, const Eigen::VectorXd& initial_value)
   DeclareContinuousState(initial_value);
   DeclareOutput(
       "y", n,
-      [](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> y) { y = context.continuous_state(); },
+      [](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> y) {
+        y = context.continuous_state();
+      },
       Feedthrough::None());
 }
 
-void Integrator::CalcTimeDerivatives(const BlockContext& context, Eigen::Ref<Eigen::VectorXd> xdot) const {
+void Integrator::CalcTimeDerivatives(const BlockContext& context,
+                                     Eigen::Ref<Eigen::VectorXd> xdot) const {
   xdot = context.input(0);
 }
 

@@ -12,7 +12,8 @@ namespace iac {
 class Integrator : public LeafBlock {
  public:
   Integrator(std::string name, const Eigen::VectorXd& initial_value);
-  void CalcTimeDerivatives(const BlockContext& context, Eigen::Ref<Eigen::VectorXd> xdot) const override;
+  void CalcTimeDerivatives(const BlockContext& context,
+                           Eigen::Ref<Eigen::VectorXd> xdot) const override;
 };
 
 }  // namespace iac

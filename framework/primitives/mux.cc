@@ -5,7 +5,8 @@
 namespace iac {
 
 Mux::Mux(std::string name, std::vector<int> input_sizes) : LeafBlock(std::move(name)) {
-  for (size_t k = 0; k < input_sizes.size(); ++k) DeclareInput("u" + std::to_string(k), input_sizes[k]);
+  for (size_t k = 0; k < input_sizes.size(); ++k)
+    DeclareInput("u" + std::to_string(k), input_sizes[k]);
   const int total = std::accumulate(input_sizes.begin(), input_sizes.end(), 0);
   DeclareOutput("y", total, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> y) {
     int offset = 0;

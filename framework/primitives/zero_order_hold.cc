@@ -12,7 +12,9 @@ ZeroOrderHold::ZeroOrderHold(std::string name, double period, const Eigen::Vecto
   DeclareDiscreteState(initial_value);
   DeclareOutput(
       "y", n,
-      [](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> y) { y = context.discrete_state(); },
+      [](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> y) {
+        y = context.discrete_state();
+      },
       Feedthrough::None());
   DeclarePeriodicEvent(period, offset, [](const BlockContext& context, StateUpdate& next) {
     next.discrete() = context.input(0);

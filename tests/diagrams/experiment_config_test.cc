@@ -56,8 +56,8 @@ TEST(ExperimentConfigTest, ValidateRejectsOutOfRangeValues) {
 }
 
 TEST(ExperimentConfigTest, CatalogHasThePapersExperiments) {
-  for (const std::string name : {"fig2", "fig3", "fig4", "fig4b", "fig7", "fig8", "fig4-ext", "fig4b-ext",
-                                 "fig7-ext", "fig8-ext"}) {
+  for (const std::string name : {"fig2", "fig3", "fig4", "fig4b", "fig7", "fig8", "fig4-ext",
+                                 "fig4b-ext", "fig7-ext", "fig8-ext"}) {
     EXPECT_EQ(FindExperiment(name).name, name);
   }
   EXPECT_EQ(FindExperiment("fig8").release_time, 0.5);

@@ -22,10 +22,11 @@ const ExperimentRun& Cached(const std::string& name) {
   if (it == runs.end()) {
     ExperimentRun run = RunExperiment(FindExperiment(name), ::testing::TempDir() + "/iac_runs");
     const RunSummary& s = run.summary;
-    std::printf("%-10s rms %.4f max %.4f final %.4f clearance %.4f torque %.1f param %.3g rho %.3f %s\n",
-                name.c_str(), s.rms_error_m, s.max_error_m, s.final_error_m, s.obstacle_clearance_m,
-                s.peak_torque_Nm, s.param_error_final, s.max_rho_G,
-                s.diverged ? ("diverged at " + std::to_string(s.diverged_at_s)).c_str() : "");
+    std::printf(
+        "%-10s rms %.4f max %.4f final %.4f clearance %.4f torque %.1f param %.3g rho %.3f %s\n",
+        name.c_str(), s.rms_error_m, s.max_error_m, s.final_error_m, s.obstacle_clearance_m,
+        s.peak_torque_Nm, s.param_error_final, s.max_rho_G,
+        s.diverged ? ("diverged at " + std::to_string(s.diverged_at_s)).c_str() : "");
     it = runs.emplace(name, std::move(run)).first;
   }
   return it->second;
@@ -86,7 +87,8 @@ TEST(ExperimentRunnerTest, Fig8ExtendedAdaptiveRecoversTheIdealTrajectory) {
   double worst = 0.0;
   for (int k = 0; k < a.num_rows(); ++k) {
     if (a.at(k, "t") < 2.5) continue;
-    worst = std::max(worst, std::hypot(a.at(k, "ee_x") - b.at(k, "ee_x"), a.at(k, "ee_y") - b.at(k, "ee_y")));
+    worst = std::max(
+        worst, std::hypot(a.at(k, "ee_x") - b.at(k, "ee_x"), a.at(k, "ee_y") - b.at(k, "ee_y")));
   }
   EXPECT_LT(worst, 0.01);
 }
@@ -98,8 +100,8 @@ TEST(ExperimentRunnerTest, EveryExperimentRunsAndWritesItsFiles) {
     const LogTable log = LogTable::ReadCsv(run.csv_path);
     EXPECT_GT(log.num_rows(), 10) << e.name;
     // A diverged run stops early but still writes its log up to the stop.
-    EXPECT_NEAR(log.at(log.num_rows() - 1, "t"), run.summary.diverged ? run.summary.diverged_at_s : 10.0,
-                e.log_period)
+    EXPECT_NEAR(log.at(log.num_rows() - 1, "t"),
+                run.summary.diverged ? run.summary.diverged_at_s : 10.0, e.log_period)
         << e.name;
     // Total momentum of robot plus payload is conserved, released payload included (a
     // diverging run's huge torques leave RK4 a larger but still small error).

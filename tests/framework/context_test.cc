@@ -46,7 +46,8 @@ TEST(ContextTest, UnfixedRootInputIsANamedError) {
     context->Eval(block.output("y"));
     FAIL() << "expected an error";
   } catch (const std::logic_error& e) {
-    EXPECT_STREQ(e.what(), "input 'p.u' (feeding 'p.u') has no value; call Context::FixInput first");
+    EXPECT_STREQ(e.what(),
+                 "input 'p.u' (feeding 'p.u') has no value; call Context::FixInput first");
   }
   EXPECT_THROW(context->FixInput(0, Eigen::VectorXd::Zero(3)), std::invalid_argument);
 }
@@ -77,7 +78,8 @@ TEST(ContextTest, NestedDiagramsResolveThroughExportedPorts) {
   // Parameters live in the context: change the constant without rebuilding.
   context->SetParameter(source, "value", Eigen::VectorXd::Constant(1, -1.0));
   EXPECT_DOUBLE_EQ(context->Eval(outer->output("y"))[0], -15.0);
-  EXPECT_THROW(context->SetParameter(source, "value", Eigen::VectorXd::Zero(2)), std::invalid_argument);
+  EXPECT_THROW(context->SetParameter(source, "value", Eigen::VectorXd::Zero(2)),
+               std::invalid_argument);
   try {
     context->SetParameter(source, "gain", Eigen::VectorXd::Zero(1));
     FAIL();

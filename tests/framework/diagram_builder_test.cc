@@ -92,7 +92,9 @@ TEST(DiagramBuilderTest, ZeroOrderHoldBreaksTheLoop) {
   auto diagram = builder.Build();
   // The hold's output comes before the adder's in the evaluation order.
   const auto& order = diagram->evaluation_order();
-  auto position = [&](const OutputPort& p) { return std::find(order.begin(), order.end(), &p) - order.begin(); };
+  auto position = [&](const OutputPort& p) {
+    return std::find(order.begin(), order.end(), &p) - order.begin();
+  };
   EXPECT_LT(position(hold.output("y")), position(sum.output("y")));
 }
 
@@ -150,7 +152,8 @@ TEST(DiagramBuilderTest, PortsOfOtherBuildersAndReuseAfterBuildAreRejected) {
 
 TEST(DiagramBuilderTest, UnknownPortNamesListTheBlocksPorts) {
   Adder adder("sum", 2, 3);
-  EXPECT_EQ(ErrorOf([&] { adder.input("x"); }), "block 'sum' has no input port 'x'; its inputs are: u0, u1");
+  EXPECT_EQ(ErrorOf([&] { adder.input("x"); }),
+            "block 'sum' has no input port 'x'; its inputs are: u0, u1");
 }
 
 }  // namespace

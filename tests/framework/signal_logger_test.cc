@@ -6,18 +6,19 @@
 #include <gtest/gtest.h>
 
 #include "framework/diagram_builder.h"
-#include "framework/simulator.h"
 #include "framework/primitives/time_function_source.h"
+#include "framework/simulator.h"
 
 namespace iac {
 namespace {
 
 std::unique_ptr<Diagram> RampWithLogger(double period, SignalLogger** logger) {
   DiagramBuilder builder("logged");
-  auto& ramp = builder.Add<TimeFunctionSource>("ramp", 2, [](double t, Eigen::Ref<Eigen::VectorXd> y) {
-    y[0] = t;
-    y[1] = 2.0 * t;
-  });
+  auto& ramp =
+      builder.Add<TimeFunctionSource>("ramp", 2, [](double t, Eigen::Ref<Eigen::VectorXd> y) {
+        y[0] = t;
+        y[1] = 2.0 * t;
+      });
   *logger = &builder.Add<SignalLogger>("log", std::vector<std::string>{"a", "b"}, period, 16);
   builder.Connect(ramp.output("y"), (*logger)->input("u"));
   return builder.Build();

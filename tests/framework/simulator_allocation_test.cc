@@ -63,7 +63,9 @@ void ExpectNoAllocationPerStep(IntegrationScheme scheme) {
                        << " steps";
 }
 
-TEST(SimulatorAllocationTest, Rk4StepsDoNotAllocate) { ExpectNoAllocationPerStep(IntegrationScheme::kRungeKutta4); }
+TEST(SimulatorAllocationTest, Rk4StepsDoNotAllocate) {
+  ExpectNoAllocationPerStep(IntegrationScheme::kRungeKutta4);
+}
 
 TEST(SimulatorAllocationTest, AdaptiveStepsDoNotAllocate) {
   ExpectNoAllocationPerStep(IntegrationScheme::kDormandPrince54);

@@ -134,10 +134,11 @@ TEST(SimulatorTest, HoldIntoIntegratorGivesTheExactStaircaseIntegral) {
 
 TEST(SimulatorTest, NonFiniteOutputStopsWithAReportNamingThePort) {
   DiagramBuilder builder("bad");
-  auto& source = builder.Add<TimeFunctionSource>("source", 2, [](double t, Eigen::Ref<Eigen::VectorXd> y) {
-    y[0] = 1.0;
-    y[1] = t < 0.5 ? 1.0 : std::nan("");
-  });
+  auto& source =
+      builder.Add<TimeFunctionSource>("source", 2, [](double t, Eigen::Ref<Eigen::VectorXd> y) {
+        y[0] = 1.0;
+        y[1] = t < 0.5 ? 1.0 : std::nan("");
+      });
   auto& integral = builder.Add<Integrator>("integral", Eigen::VectorXd::Zero(2));
   builder.Connect(source.output("y"), integral.input("u"));
   auto diagram = builder.Build();
@@ -145,7 +146,8 @@ TEST(SimulatorTest, NonFiniteOutputStopsWithAReportNamingThePort) {
   const SimulationResult result = sim.AdvanceTo(1.0);
   EXPECT_EQ(result.outcome, SimulationOutcome::kNonFinite);
   EXPECT_NEAR(result.time, 0.5, 1e-3);
-  EXPECT_NE(result.message.find("output 'source.y' is not finite"), std::string::npos) << result.message;
+  EXPECT_NE(result.message.find("output 'source.y' is not finite"), std::string::npos)
+      << result.message;
 }
 
 TEST(SimulatorTest, MonitorCanStopTheRun) {

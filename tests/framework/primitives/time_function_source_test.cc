@@ -8,8 +8,8 @@ namespace iac {
 namespace {
 
 TEST(TimeFunctionSourceTest, EvaluatesAtTheContextTimeAndDeclaresBreakpoints) {
-  TimeFunctionSource step("step", 1, [](double t, Eigen::Ref<Eigen::VectorXd> y) { y[0] = t < 0.35 ? 0 : 1; },
-                          {0.35});
+  TimeFunctionSource step(
+      "step", 1, [](double t, Eigen::Ref<Eigen::VectorXd> y) { y[0] = t < 0.35 ? 0 : 1; }, {0.35});
   auto context = step.CreateDefaultContext();
   context->SetTime(0.2);
   EXPECT_EQ(context->Eval(step.output("y"))[0], 0.0);

@@ -3,15 +3,16 @@
 #include <gtest/gtest.h>
 
 #include "framework/diagram_builder.h"
-#include "framework/simulator.h"
 #include "framework/primitives/time_function_source.h"
+#include "framework/simulator.h"
 
 namespace iac {
 namespace {
 
 TEST(ZeroOrderHoldTest, HoldsTheSampleTakenAtEachPeriod) {
   DiagramBuilder builder("d");
-  auto& ramp = builder.Add<TimeFunctionSource>("ramp", 1, [](double t, Eigen::Ref<Eigen::VectorXd> y) { y[0] = t; });
+  auto& ramp = builder.Add<TimeFunctionSource>(
+      "ramp", 1, [](double t, Eigen::Ref<Eigen::VectorXd> y) { y[0] = t; });
   auto& hold = builder.Add<ZeroOrderHold>("hold", 0.2, Eigen::VectorXd::Constant(1, -1.0), 0.1);
   builder.Connect(ramp.output("y"), hold.input("u"));
   auto diagram = builder.Build();
