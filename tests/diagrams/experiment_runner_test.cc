@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <map>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "diagrams/experiment_catalog.h"
@@ -15,12 +17,15 @@
 namespace iac {
 namespace {
 
+/// A directory of this test process's own (ctest runs the tests in parallel processes).
+std::string OutDir() { return ::testing::TempDir() + "/iac_runs_" + std::to_string(getpid()); }
+
 /// Runs each experiment once per test program and keeps its result.
 const ExperimentRun& Cached(const std::string& name) {
   static std::map<std::string, ExperimentRun> runs;
   auto it = runs.find(name);
   if (it == runs.end()) {
-    ExperimentRun run = RunExperiment(FindExperiment(name), ::testing::TempDir() + "/iac_runs");
+    ExperimentRun run = RunExperiment(FindExperiment(name), OutDir());
     const RunSummary& s = run.summary;
     std::printf(
         "%-10s rms %.4f max %.4f final %.4f clearance %.4f torque %.1f param %.3g rho %.3f %s\n",
@@ -131,7 +136,7 @@ TEST(ExperimentRunnerTest, DivergenceStopsCleanlyWithAReport) {
   ExperimentConfig c = FindExperiment("fig3");
   c.name = "fig3-weak-bound";
   c.Set("divergence_error", "0.05");
-  const ExperimentRun run = RunExperiment(c, ::testing::TempDir() + "/iac_runs");
+  const ExperimentRun run = RunExperiment(c, OutDir());
   EXPECT_TRUE(run.summary.diverged);
   EXPECT_LT(run.summary.diverged_at_s, 10.0);
   EXPECT_NE(run.summary.stop_reason.find("passed divergence_error"), std::string::npos);
