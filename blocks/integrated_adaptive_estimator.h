@@ -39,6 +39,7 @@ struct IntegratedAdaptiveEstimatorConfig {
   /// (s); 0 disables periodic resets. Ignored when reset_times is not empty.
   double reset_period = 0.1;
   /// An explicit list of reset times t_r (s, >= 0); replaces reset_period when not empty.
+  /// kSampled applies a reset at the first sample at or after t_r (within 1e-9 periods).
   std::vector<double> reset_times;
   /// Default of parameter "forgetting" (1/s, >= 0): Omega' = -lambda Omega + c c^T, i.e.
   /// P' = lambda P - P c c^T P. In kSampled form applied per sample as exp(-lambda T).
