@@ -9,3 +9,8 @@ endfunction()
 iac_benchmark(bench_framework iac_framework)
 iac_benchmark(bench_plant iac_plant)
 iac_benchmark(bench_experiments iac_diagrams)
+
+# The fused loop of bench_experiments must compute what the diagram computes.
+if(TARGET bench_experiments)
+  add_test(NAME bench_experiments_fused_agrees COMMAND bench_experiments --check)
+endif()

@@ -1,0 +1,266 @@
+// The cost of the framework on a whole experiment: the fig4-ext run (200 kg payload
+// unknown, Integrated Adaptive Control, extended law, 10 s, 1 ms sampling, RK4 at 1 ms)
+// through the block diagram, against a hand-fused loop that does the same arithmetic with
+// the same Simbody calls and the same integrator but no framework. Both log nothing
+// (log_period = t_end), both check divergence after every step as RunExperiment does.
+// Target: BM_Fig4ExtDiagram / BM_Fig4ExtFused <= 1.15.
+//
+// `bench_experiments --check` runs each once and fails unless both end in the same state
+// (it is a ctest test, so the fused loop cannot drift from what the diagram computes).
+
+#include <benchmark/benchmark.h>
+
+#include <Simbody.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include <Eigen/Cholesky>
+#include <boost/numeric/odeint.hpp>
+
+#include "blocks/damped_least_squares.h"
+#include "blocks/nominal_model.h"
+#include "diagrams/experiment_catalog.h"
+#include "diagrams/experiment_diagram.h"
+#include "diagrams/paper_path.h"
+#include "framework/simulator.h"
+#include "plant/end_effector_kinematics.h"
+#include "plant/free_floating_model.h"
+#include "plant/simbody_robot.h"
+
+namespace iac {
+namespace {
+
+ExperimentConfig Fig4Ext() {
+  ExperimentConfig config = FindExperiment("fig4-ext");
+  config.log_period = config.t_end;  // no logging cost on either side
+  return config;
+}
+
+/// The end-effector position of a simulation, the figure both sides must agree on.
+struct RunEnd {
+  Eigen::Vector2d ee;
+  double time;
+};
+
+/// The diagram side: the Simulator on a fresh context of a built ExperimentDiagram, with
+/// RunExperiment's divergence monitor.
+class DiagramRun {
+ public:
+  explicit DiagramRun(const ExperimentConfig& config) : config_(config), experiment_(config) {}
+
+  RunEnd Run() const {
+    const Diagram& diagram = experiment_.diagram();
+    Simulator simulator(diagram, nullptr, config_.simulator);
+    const OutputPort& ee = diagram.child("plant").output("ee_position");
+    const OutputPort& ee_des = diagram.child("trajectory").output("X_d");
+    const OutputPort& torque = diagram.child("hold").output("y");
+    simulator.set_monitor([&](const Context& context) {
+      MonitorVerdict verdict;
+      verdict.stop = (context.Eval(ee) - context.Eval(ee_des)).norm() > config_.divergence_error ||
+                     context.Eval(torque).cwiseAbs().maxCoeff() > config_.divergence_torque;
+      return verdict;
+    });
+    simulator.AdvanceTo(config_.t_end);
+    return {simulator.context().Eval(ee), simulator.context().time()};
+  }
+
+ private:
+  ExperimentConfig config_;
+  ExperimentDiagram experiment_;
+};
+
+/// The fused side: one loop over the same Simbody robot (locked payload), the same nominal
+/// FreeFloatingModel, trajectory and damped least squares, with the information-form
+/// estimator (eqs. 12-22 with z = [qdd_m; xdd_s]) and the extended law written out.
+class FusedRun {
+ public:
+  explicit FusedRun(const ExperimentConfig& config)
+      : config_(config),
+        robot_(config.TrueRobot(), SimbodyRobot::Payload::kReleasable),
+        nominal_(config.NominalRobot()),
+        trajectory_(PaperPath::MakeTrajectory("trajectory")),
+        n_(robot_.num_joints()),
+        r_(n_ + 1),
+        m_(n_ + 3),
+        nq_(robot_.default_state().getNQ()),
+        nu_(robot_.default_state().getNU()),
+        kinematics_(EndEffectorKinematics::Sized(n_)) {
+    // xbar(0) from the nominal model at the initial state, as the diagram does.
+    Eigen::VectorXd q0 = Eigen::VectorXd::Zero(3 + n_), v0 = Eigen::VectorXd::Zero(3 + n_);
+    q0.tail(n_) = config.NominalRobot().initial_joint_angles;
+    xbar0_ = NominalModel("model", config.NominalRobot()).JointAndBaseEstimate(q0, v0);
+  }
+
+  RunEnd Run() const {
+    using State = std::vector<double>;
+    SimTK::State state = robot_.default_state();
+    SimTK::Vector torques(nu_, 0.0);
+    const int e = nq_ + nu_;  // the estimator's [Omega, Xi] follow the plant's [q; u]
+    const int size = e + r_ * r_ + r_ * m_;
+    State x(size, 0.0);
+    for (int i = 0; i < nq_; ++i) x[i] = state.getQ()[i];
+    for (int i = 0; i < nu_; ++i) x[nq_ + i] = state.getU()[i];
+    const Eigen::MatrixXd Omega0 = Eigen::MatrixXd::Identity(r_, r_) / config_.k0;
+    Map(x, e, r_, r_) = Omega0;
+    Map(x, e + r_ * r_, r_, m_) = Omega0 * Eigen::Map<const Eigen::MatrixXd>(xbar0_.data(), r_, m_);
+
+    Eigen::VectorXd u_held = Eigen::VectorXd::Zero(n_), u_next(n_), c(r_), z(m_);
+    Eigen::VectorXd q(3 + n_), v(3 + n_), X(2), Xd(2), Xdd(2);
+    Eigen::MatrixXd Xbar(r_, m_), J(2, n_ + 3), A(2, n_);
+    Eigen::LLT<Eigen::MatrixXd> llt(r_);
+    auto realize_velocity = [&](const State& s) {
+      for (int i = 0; i < nq_; ++i) state.updQ()[i] = s[i];
+      for (int i = 0; i < nu_; ++i) state.updU()[i] = s[nq_ + i];
+      robot_.system().realize(state, SimTK::Stage::Velocity);
+    };
+    auto system = [&](const State& s, State& dsdt, double) {
+      realize_velocity(s);
+      for (int i = 0; i < n_; ++i) torques[3 + i] = u_held[i];
+      robot_.torques().setAllMobilityForces(state, torques);
+      robot_.system().realize(state, SimTK::Stage::Acceleration);
+      const SimTK::Vector& qdot = state.getQDot();
+      const SimTK::Vector& udot = state.getUDot();
+      for (int i = 0; i < nq_; ++i) dsdt[i] = qdot[i];
+      for (int i = 0; i < nu_; ++i) dsdt[nq_ + i] = udot[i];
+      c.head(n_) = u_held;
+      c(n_) = 1.0;
+      for (int i = 0; i < n_; ++i) z[i] = udot[3 + i];
+      for (int i = 0; i < 3; ++i) z[n_ + i] = udot[i];
+      Map(dsdt, e, r_, r_).noalias() = c * c.transpose();            // Omega' = c c^T
+      Map(dsdt, e + r_ * r_, r_, m_).noalias() = c * z.transpose();  // xi_i' = c z_i
+    };
+    auto estimate = [&](const State& s) {
+      llt.compute(Map(s, e, r_, r_));
+      Xbar = Map(s, e + r_ * r_, r_, m_);
+      llt.solveInPlace(Xbar);
+    };
+    auto end_effector = [&](const State& s, Eigen::Vector2d* p, Eigen::Vector2d* pd) {
+      realize_velocity(s);
+      const SimTK::Vec3 a =
+          robot_.last_link().findStationLocationInGround(state, robot_.tip_station());
+      const SimTK::Vec3 b =
+          robot_.last_link().findStationVelocityInGround(state, robot_.tip_station());
+      *p << a[0], a[1];
+      if (pd != nullptr) *pd << b[0], b[1];
+    };
+
+    boost::numeric::odeint::runge_kutta4<State> rk4;
+    const double sample = config_.sample_period, reset = config_.reset_period;
+    const double h = config_.simulator.fixed_step;
+    const std::vector<double>& breakpoints = trajectory_->boundary_times();
+    long long k_sample = 0, k_reset = 0;
+    size_t k_break = 0;
+    double t = 0.0;
+    Eigen::Vector2d ee, ee_velocity;
+    for (;;) {
+      // Timed events due at t, all from the pre-event state.
+      const bool sample_due = k_sample * sample <= t;
+      const bool reset_due = k_reset * reset <= t;
+      while (k_break < breakpoints.size() && breakpoints[k_break] <= t) ++k_break;
+      if (sample_due || reset_due) {
+        estimate(x);
+        if (sample_due) {
+          // Eq. (50) and the extended law u = A^-1 (Xdd_c - d).
+          end_effector(x, &ee, &ee_velocity);
+          trajectory_->Evaluate(t, X, Xd, Xdd);
+          const Eigen::Vector2d Xdd_c =
+              Xdd - config_.kv * (ee_velocity - Xd) - config_.kp * (ee - X);
+          for (int i = 0; i < 3 + n_; ++i) {
+            q[i] = x[i];
+            v[i] = x[nq_ + i];
+          }
+          nominal_.CalcEndEffector(q, v, &kinematics_);
+          J.leftCols(n_) = kinematics_.J_m;
+          J.rightCols(3) = kinematics_.J_s;
+          A.noalias() = J * Xbar.topRows(n_).transpose();
+          Eigen::Vector2d d = kinematics_.bias;
+          d.noalias() += J * Xbar.row(n_).transpose();
+          const DampedLeastSquares dls = DampedLeastSquares::Relative();
+          SolveDampedLeastSquares(A, Xdd_c - d, dls.threshold, dls.max_damping, true, u_next);
+        }
+        if (reset_due) {  // eq. (18): P = k0 I, xbar kept
+          Map(x, e, r_, r_) = Omega0;
+          Map(x, e + r_ * r_, r_, m_) = Xbar / config_.k0;
+          ++k_reset;
+        }
+        if (sample_due) {
+          u_held = u_next;
+          ++k_sample;
+        }
+      }
+      // The divergence monitor.
+      end_effector(x, &ee, nullptr);
+      trajectory_->Evaluate(t, X, Xd, Xdd);
+      if ((ee - X).norm() > config_.divergence_error ||
+          u_held.cwiseAbs().maxCoeff() > config_.divergence_torque || t >= config_.t_end) {
+        break;
+      }
+      double t_stop = std::min({k_sample * sample, k_reset * reset, config_.t_end});
+      if (k_break < breakpoints.size()) t_stop = std::min(t_stop, breakpoints[k_break]);
+      double step = h;
+      if (t + step >= t_stop - 1e-9 * step) step = t_stop - t;
+      rk4.do_step(system, x, t, step);
+      t = (step == t_stop - t) ? t_stop : t + step;
+    }
+    return {ee, t};
+  }
+
+ private:
+  static Eigen::Map<Eigen::MatrixXd> Map(std::vector<double>& s, int offset, int rows, int cols) {
+    return Eigen::Map<Eigen::MatrixXd>(s.data() + offset, rows, cols);
+  }
+  static Eigen::Map<const Eigen::MatrixXd> Map(const std::vector<double>& s, int offset, int rows,
+                                               int cols) {
+    return Eigen::Map<const Eigen::MatrixXd>(s.data() + offset, rows, cols);
+  }
+
+  ExperimentConfig config_;
+  SimbodyRobot robot_;
+  FreeFloatingModel nominal_;
+  std::unique_ptr<EndEffectorTrajectory> trajectory_;
+  int n_, r_, m_, nq_, nu_;
+  mutable EndEffectorKinematics kinematics_;
+  Eigen::VectorXd xbar0_;
+};
+
+void BM_Fig4ExtDiagram(benchmark::State& state) {
+  const DiagramRun run(Fig4Ext());
+  for (auto _ : state) benchmark::DoNotOptimize(run.Run().ee.data());
+}
+BENCHMARK(BM_Fig4ExtDiagram)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_Fig4ExtFused(benchmark::State& state) {
+  const FusedRun run(Fig4Ext());
+  for (auto _ : state) benchmark::DoNotOptimize(run.Run().ee.data());
+}
+BENCHMARK(BM_Fig4ExtFused)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+/// Both sides once: same end time, end-effector positions within 1e-9 m.
+int Check() {
+  const RunEnd a = DiagramRun(Fig4Ext()).Run();
+  const RunEnd b = FusedRun(Fig4Ext()).Run();
+  const double gap = (a.ee - b.ee).norm();
+  std::printf(
+      "diagram: t = %.6f s, ee = (%.12f, %.12f)\nfused:   t = %.6f s, ee = (%.12f, %.12f)\n",
+      a.time, a.ee.x(), a.ee.y(), b.time, b.ee.x(), b.ee.y());
+  const bool same = a.time == b.time && gap < 1e-9;
+  std::printf("%s: end-effector gap %.3g m\n", same ? "agree" : "DIFFER", gap);
+  return same ? 0 : 1;
+}
+
+}  // namespace
+}  // namespace iac
+
+int main(int argc, char** argv) {
+  if (argc > 1 && std::strcmp(argv[1], "--check") == 0) return iac::Check();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
