@@ -44,16 +44,9 @@ ExperimentRun RunExperiment(const ExperimentConfig& config, const std::string& o
   run.config = config;
   run.simulation = simulator.AdvanceTo(config.t_end);
 
-  const RobotParameters truth = config.TrueRobot();
-  double total_mass = truth.base_mass + truth.payload_mass, reach = 0.0;
-  for (const auto& link : truth.links) {
-    total_mass += link.mass;
-    reach += link.length;
-  }
   const LogTable table =
       LogTable::FromLog(experiment.logger().log(simulator.context()), experiment.column_names());
-  run.summary =
-      RunSummary::FromLog(table, config.adaptation == Adaptation::kIntegrated, total_mass, reach);
+  run.summary = RunSummary::FromLog(table, config);
   run.summary.diverged = !run.simulation.reached_end();
   run.summary.diverged_at_s = run.simulation.time;
   run.summary.stop_reason = run.simulation.message;

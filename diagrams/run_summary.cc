@@ -9,8 +9,14 @@
 
 namespace iac {
 
-RunSummary RunSummary::FromLog(const LogTable& log, bool adaptive, double total_mass,
-                               double reach) {
+RunSummary RunSummary::FromLog(const LogTable& log, const ExperimentConfig& config) {
+  const bool adaptive = config.adaptation == Adaptation::kIntegrated;
+  const RobotParameters truth = config.TrueRobot();
+  double total_mass = truth.base_mass + truth.payload_mass, reach = 0.0;
+  for (const auto& link : truth.links) {
+    total_mass += link.mass;
+    reach += link.length;
+  }
   RunSummary s;
   const int rows = log.num_rows();
   if (rows == 0) return s;
@@ -51,11 +57,11 @@ RunSummary RunSummary::FromLog(const LogTable& log, bool adaptive, double total_
     double err = 0.0, norm = 0.0;
     for (size_t c = 0; c < log.names().size(); ++c) {
       const std::string& name = log.names()[c];
-      std::string truth;
-      if (name.rfind("M_hat_", 0) == 0) truth = "M_" + name.substr(6);
-      if (name.rfind("b_hat_", 0) == 0) truth = "b_" + name.substr(6);
-      if (truth.empty()) continue;
-      const double x = log.at(rows - 1, truth), xhat = log.at(rows - 1, static_cast<int>(c));
+      std::string true_name;
+      if (name.rfind("M_hat_", 0) == 0) true_name = "M_" + name.substr(6);
+      if (name.rfind("b_hat_", 0) == 0) true_name = "b_" + name.substr(6);
+      if (true_name.empty()) continue;
+      const double x = log.at(rows - 1, true_name), xhat = log.at(rows - 1, static_cast<int>(c));
       err += (xhat - x) * (xhat - x);
       norm += x * x;
     }

@@ -3,6 +3,7 @@
 #include <iosfwd>
 #include <string>
 
+#include "diagrams/experiment_config.h"
 #include "diagrams/log_table.h"
 
 namespace iac {
@@ -29,9 +30,10 @@ struct RunSummary {
   long long steps = 0;
   double wall_time_s = 0;
 
-  /// The log-derived figures. `adaptive` selects param_error_final; `total_mass` (kg) and
-  /// `reach` (m) set the momentum scale.
-  static RunSummary FromLog(const LogTable& log, bool adaptive, double total_mass, double reach);
+  /// The log-derived figures of a run of `config`: its adaptation selects
+  /// param_error_final; its true robot's total mass (kg) and reach (sum of link lengths,
+  /// m) set the momentum scale.
+  static RunSummary FromLog(const LogTable& log, const ExperimentConfig& config);
   /// JSON object with the fields above (NaN written as null).
   void WriteJson(std::ostream& out, const std::string& name) const;
 };

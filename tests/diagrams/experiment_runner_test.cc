@@ -117,15 +117,13 @@ TEST(ExperimentRunnerTest, EveryExperimentRunsAndWritesItsFiles) {
 TEST(ExperimentRunnerTest, SummaryIsRecomputedFromTheCsv) {
   for (const std::string name : {"fig3", "fig4", "fig8-ext"}) {
     const ExperimentRun& run = Cached(name);
-    const RobotParameters truth = run.config.TrueRobot();
-    const RunSummary again = RunSummary::FromLog(LogTable::ReadCsv(run.csv_path),
-                                                 run.config.adaptation == Adaptation::kIntegrated,
-                                                 truth.base_mass + truth.payload_mass + 50.0, 4.0);
+    const RunSummary again = RunSummary::FromLog(LogTable::ReadCsv(run.csv_path), run.config);
     EXPECT_NEAR(again.rms_error_m, run.summary.rms_error_m, 1e-12) << name;
     EXPECT_NEAR(again.max_error_m, run.summary.max_error_m, 1e-12) << name;
     EXPECT_NEAR(again.final_error_m, run.summary.final_error_m, 1e-12) << name;
     EXPECT_NEAR(again.obstacle_clearance_m, run.summary.obstacle_clearance_m, 1e-12) << name;
     EXPECT_NEAR(again.peak_torque_Nm, run.summary.peak_torque_Nm, 1e-9) << name;
+    EXPECT_NEAR(again.momentum_drift_rel, run.summary.momentum_drift_rel, 1e-12) << name;
     if (std::isfinite(run.summary.param_error_final)) {
       EXPECT_NEAR(again.param_error_final, run.summary.param_error_final, 1e-9) << name;
     }
