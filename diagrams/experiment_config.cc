@@ -63,11 +63,14 @@ struct Key {
   std::function<std::string(const ExperimentConfig&)> get;
 };
 
+/// The shortest text that reads back as exactly `v` (1e-06, not 9.9999999999999995e-07).
 std::string Text(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
+  for (int digits = 6;; ++digits) {
+    std::ostringstream s;
+    s.precision(digits);
+    s << v;
+    if (digits >= 17 || std::stod(s.str()) == v) return s.str();
+  }
 }
 
 Key Number(std::string description, double ExperimentConfig::*field) {
