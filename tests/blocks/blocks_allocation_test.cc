@@ -1,11 +1,8 @@
 // Proves that the blocks' output, derivative and event calculations allocate nothing on
-// the heap once a context exists: global operator new is replaced by a counting one in
-// this test executable (it only counts; every other test is unaffected).
+// the heap once a context exists, with the counting operator new of
+// tests/allocation_counter.h (this is the one file of blocks_tests that includes it).
 
-#include <atomic>
-#include <cstdlib>
 #include <memory>
-#include <new>
 
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
@@ -26,20 +23,9 @@
 #include "plant/end_effector_kinematics.h"
 #include "plant/free_floating_model.h"
 #include "plant/reduced_dynamics.h"
+#include "tests/allocation_counter.h"
 #include "tests/blocks/robot_test_state.h"
 #include "tests/blocks/toy_plant.h"
-
-namespace {
-std::atomic<long> allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace iac {
 namespace {
@@ -100,10 +86,10 @@ TEST(BlocksAllocation, AdaptiveLoopStepsDoNotAllocate) {
     Simulator sim(*diagram, nullptr, config);
     const SimulationResult warmup = sim.AdvanceTo(0.01);  // initialization may allocate
     ASSERT_TRUE(warmup.reached_end()) << warmup.message;
-    const long before = allocations.load();
+    const long before = testing::allocation_count().load();
     // Crosses resets and every segment boundary.
     ASSERT_TRUE(sim.AdvanceTo(stiff ? 0.21 : 1.0).reached_end());
-    EXPECT_EQ(allocations.load() - before, 0) << "form " << static_cast<int>(form);
+    EXPECT_EQ(testing::allocation_count().load() - before, 0) << "form " << static_cast<int>(form);
   }
 }
 
@@ -147,21 +133,21 @@ TEST(BlocksAllocation, ModelBasedBlocksDoNotAllocate) {
   long queries = 0, blocks = 0;
   for (int k = 1; k <= 20; ++k) {
     q(4) = 2.0 + 0.01 * k;
-    long before = allocations.load();
+    long before = testing::allocation_count().load();
     bare.CalcReducedDynamics(q, v, &d);
     bare.CalcGeneralizedParameters(q, v, &x);  // NominalModel's queries
     q(4) += 1e-3;
     bare.CalcEndEffector(q, v, &kin);  // OperationalSpaceComputedTorque's
     q(4) += 1e-3;
     bare.CalcEndEffector(q, v, &kin);  // ExtendedOperationalSpaceComputedTorque's
-    queries += allocations.load() - before;
+    queries += testing::allocation_count().load() - before;
     q(4) -= 2e-3;
-    before = allocations.load();
+    before = testing::allocation_count().load();
     cm->FixInput(model.input("q"), q);
     co->FixInput(os.input("q"), q);
     ce->FixInput(ext.input("q"), q);
     evaluate_all();
-    blocks += allocations.load() - before;
+    blocks += testing::allocation_count().load() - before;
   }
   EXPECT_EQ(blocks, queries) << "the plant/ queries alone allocate " << queries << " times";
   RecordProperty("plant_query_allocations", static_cast<int>(queries));

@@ -1,9 +1,6 @@
 // Proves that a simulation step allocates nothing on the heap once initialized: global
-// operator new is replaced by a counting one for this test executable.
-
-#include <atomic>
-#include <cstdlib>
-#include <new>
+// operator new is replaced by the counting one of tests/allocation_counter.h (this is the
+// one file of framework_tests that includes it).
 
 #include <gtest/gtest.h>
 
@@ -13,19 +10,8 @@
 #include "framework/primitives/integrator.h"
 #include "framework/primitives/zero_order_hold.h"
 #include "framework/simulator.h"
+#include "tests/allocation_counter.h"
 #include "tests/framework/test_blocks.h"
-
-namespace {
-std::atomic<long> allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace iac {
 namespace {
@@ -54,9 +40,9 @@ void ExpectNoAllocationPerStep(IntegrationScheme scheme) {
   Simulator sim(*diagram, nullptr, config);
   ASSERT_TRUE(sim.AdvanceTo(0.01).reached_end());  // initialization may allocate
   const auto steps_before = sim.statistics().steps_taken;
-  const long before = allocations.load();
+  const long before = testing::allocation_count().load();
   const SimulationResult result = sim.AdvanceTo(1.0);
-  const long during = allocations.load() - before;
+  const long during = testing::allocation_count().load() - before;
   ASSERT_TRUE(result.reached_end());
   EXPECT_GE(sim.statistics().steps_taken - steps_before, 990);  // at least one per sample
   EXPECT_EQ(during, 0) << "heap allocations during " << sim.statistics().steps_taken - steps_before
@@ -72,9 +58,9 @@ TEST(SimulatorAllocationTest, AdaptiveStepsDoNotAllocate) {
 }
 
 TEST(SimulatorAllocationTest, TheCounterSeesAllocations) {
-  const long before = allocations.load();
+  const long before = testing::allocation_count().load();
   auto p = std::make_unique<int>(3);
-  EXPECT_EQ(allocations.load() - before, 1);
+  EXPECT_EQ(testing::allocation_count().load() - before, 1);
 }
 
 }  // namespace
