@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
 
+#include "tests/blocks/port_layout.h"
+
 namespace iac {
 namespace {
 
-using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using testing::Unflatten;
 
 Eigen::VectorXd Pack(const Eigen::MatrixXd& M, const Eigen::VectorXd& b) {
   const int n = static_cast<int>(b.size());
@@ -17,10 +19,6 @@ Eigen::VectorXd Pack(const Eigen::MatrixXd& M, const Eigen::VectorXd& b) {
     x(i * (n + 1) + n) = b(i);
   }
   return x;
-}
-
-Eigen::MatrixXd Unflatten(const Eigen::VectorXd& v, int n) {
-  return Eigen::Map<const RowMajor>(v.data(), n, n);
 }
 
 TEST(InverseEstimate, InactiveForAWellConditionedEstimate) {

@@ -6,22 +6,17 @@
 
 #include "plant/free_floating_model.h"
 #include "plant/reduced_dynamics.h"
+#include "tests/blocks/port_layout.h"
 #include "tests/blocks/robot_test_state.h"
 
 namespace iac {
 namespace {
 
+using testing::Flatten;
 using testing::PaperRobot;
 using testing::PlantOracle;
 using testing::TestQ;
 using testing::TestV;
-using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-Eigen::VectorXd Flatten(const Eigen::MatrixXd& H) {
-  Eigen::VectorXd out(H.size());
-  Eigen::Map<RowMajor>(out.data(), H.rows(), H.cols()) = H;
-  return out;
-}
 
 TEST(JointSpaceComputedTorque, ComputesEq4) {
   JointSpaceComputedTorque law("law", Eigen::Vector2d(4.0, 9.0), Eigen::Vector2d(2.0, 6.0));

@@ -5,6 +5,7 @@
 
 #include "plant/end_effector_kinematics.h"
 #include "plant/reduced_dynamics.h"
+#include "tests/blocks/port_layout.h"
 #include "tests/blocks/robot_test_state.h"
 
 namespace iac {
@@ -14,7 +15,7 @@ using testing::PaperRobot;
 using testing::PlantOracle;
 using testing::TestQ;
 using testing::TestV;
-using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+using testing::Unflatten;
 
 // Rows of [X | y] from the xbar layout (m rows of size n + 1).
 void Unpack(const Eigen::VectorXd& x, int m, int n, Eigen::MatrixXd* X, Eigen::VectorXd* y) {
@@ -32,8 +33,7 @@ TEST(NominalModel, OutputsTheReducedModelOfEq46) {
   FreeFloatingModel reference(p);
   ReducedDynamics d = ReducedDynamics::Sized(2);
   reference.CalcReducedDynamics(TestQ(), TestV(), &d);
-  const Eigen::MatrixXd H =
-      Eigen::Map<const RowMajor>(context->Eval(model.output("H")).data(), 2, 2);
+  const Eigen::MatrixXd H = Unflatten(context->Eval(model.output("H")), 2);
   EXPECT_LT((H - d.H_m).norm(), 1e-12 * d.H_m.norm());
   EXPECT_LT((context->Eval(model.output("V")) - d.V_m).norm(), 1e-12 * (1 + d.V_m.norm()));
   EXPECT_LT((context->Eval(model.output("x")) - model.JointEstimate(TestQ(), TestV())).norm(),

@@ -7,22 +7,17 @@
 
 #include "plant/end_effector_kinematics.h"
 #include "plant/reduced_dynamics.h"
+#include "tests/blocks/port_layout.h"
 #include "tests/blocks/robot_test_state.h"
 
 namespace iac {
 namespace {
 
+using testing::Flatten;
 using testing::PaperRobot;
 using testing::PlantOracle;
 using testing::TestQ;
 using testing::TestV;
-using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-Eigen::VectorXd Flatten(const Eigen::MatrixXd& H) {
-  Eigen::VectorXd out(H.size());
-  Eigen::Map<RowMajor>(out.data(), H.rows(), H.cols()) = H;
-  return out;
-}
 
 // The law fed with exact Hbar = H_m, Vbar = V_m at (q, v), and the oracle of the true plant.
 struct Rig {
