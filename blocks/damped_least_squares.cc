@@ -37,4 +37,22 @@ bool SolveDampedLeastSquares(const Eigen::Ref<const Eigen::MatrixXd>& A, const E
   return singular;
 }
 
+DampedLeastSquaresParameters::DampedLeastSquaresParameters(const DampedLeastSquares& defaults,
+                                                           const std::string& owner,
+                                                           const Declare& declare) {
+  if (!(defaults.threshold > 0.0) || !(defaults.max_damping > 0.0)) {
+    throw std::invalid_argument(owner + ": singular_threshold and max_damping must be > 0");
+  }
+  threshold_ = declare("singular_threshold", Eigen::VectorXd::Constant(1, defaults.threshold));
+  damping_ = declare("max_damping", Eigen::VectorXd::Constant(1, defaults.max_damping));
+}
+
+bool DampedLeastSquaresParameters::Solve(const BlockContext& context,
+                                         const Eigen::Ref<const Eigen::MatrixXd>& A,
+                                         const Eigen::Vector2d& r, bool relative,
+                                         Eigen::Ref<Eigen::VectorXd> y) const {
+  return SolveDampedLeastSquares(A, r, context.parameter(threshold_)(0),
+                                 context.parameter(damping_)(0), relative, y);
+}
+
 }  // namespace iac

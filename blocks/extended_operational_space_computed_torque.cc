@@ -36,18 +36,17 @@ ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
     throw std::invalid_argument("ExtendedOperationalSpaceComputedTorque '" + path() +
                                 "': num_joints must be >= 1, got " + std::to_string(n_));
   }
-  if (!(dls.threshold > 0.0) || !(dls.max_damping > 0.0)) {
-    throw std::invalid_argument("ExtendedOperationalSpaceComputedTorque '" + path() +
-                                "': singular_threshold and max_damping must be > 0");
-  }
   DeclareInput("Xdd_c", 2);
   DeclareInput("xbar", (is_direct() ? 2 : n_ + 3) * (n_ + 1));
   if (!is_direct()) {
     DeclareInput("q", 3 + n_);
     DeclareInput("v", 3 + n_);
   }
-  threshold_ = DeclareParameter("singular_threshold", Eigen::VectorXd::Constant(1, dls.threshold));
-  damping_ = DeclareParameter("max_damping", Eigen::VectorXd::Constant(1, dls.max_damping));
+  dls_ =
+      DampedLeastSquaresParameters(dls, "ExtendedOperationalSpaceComputedTorque '" + path() + "'",
+                                   [this](std::string parameter, const Eigen::VectorXd& value) {
+                                     return DeclareParameter(std::move(parameter), value);
+                                   });
   DeclareOutput("u", n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> u) {
     u = Update(context).u;
   });
@@ -110,8 +109,7 @@ ExtendedOperationalSpaceComputedTorque::Update(const BlockContext& context) cons
     TaskModel(xbar, context.input(2), context.input(3), &s);
   }
   const Eigen::Vector2d r = context.input(0) - s.d;
-  s.singular = SolveDampedLeastSquares(s.A, r, context.parameter(threshold_)(0),
-                                       context.parameter(damping_)(0), /*relative=*/true, s.u);
+  s.singular = dls_.Solve(context, s.A, r, /*relative=*/true, s.u);
   s.epoch = context.epoch();
   return s;
 }

@@ -63,7 +63,7 @@ class ExtendedOperationalSpaceComputedTorque : public LeafBlock {
 
   std::optional<FreeFloatingModel> model_;
   int n_;
-  int threshold_, damping_;
+  DampedLeastSquaresParameters dls_;
 };
 
 }  // namespace iac

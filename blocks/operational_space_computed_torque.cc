@@ -1,7 +1,6 @@
 #include "blocks/operational_space_computed_torque.h"
 
 #include <cstdint>
-#include <stdexcept>
 
 #include "plant/end_effector_kinematics.h"
 
@@ -20,18 +19,16 @@ OperationalSpaceComputedTorque::OperationalSpaceComputedTorque(std::string name,
                                                                const RobotParameters& nominal,
                                                                DampedLeastSquares dls)
     : LeafBlock(std::move(name)), model_(nominal), n_(model_.num_joints()) {
-  if (!(dls.threshold > 0.0) || !(dls.max_damping > 0.0)) {
-    throw std::invalid_argument("OperationalSpaceComputedTorque '" + path() +
-                                "': singular_threshold and max_damping must be > 0");
-  }
   DeclareInput("Xdd_c", 2);
   DeclareInput("H", n_ * n_);
   DeclareInput("V", n_);
   DeclareInput("q", 3 + n_);
   DeclareInput("v", 3 + n_);
   DeclareInput("xdd_s", 3);
-  threshold_ = DeclareParameter("singular_threshold", Eigen::VectorXd::Constant(1, dls.threshold));
-  damping_ = DeclareParameter("max_damping", Eigen::VectorXd::Constant(1, dls.max_damping));
+  dls_ = DampedLeastSquaresParameters(dls, "OperationalSpaceComputedTorque '" + path() + "'",
+                                      [this](std::string parameter, const Eigen::VectorXd& value) {
+                                        return DeclareParameter(std::move(parameter), value);
+                                      });
   DeclareOutput("u", n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> u) {
     u = Update(context).u;
   });
@@ -55,8 +52,7 @@ const OperationalSpaceComputedTorque::Scratch& OperationalSpaceComputedTorque::U
   // Eq. (49): the end-effector acceleration the joints must supply.
   Eigen::Vector2d r = Xdd_c - s.kin.bias;
   r.noalias() -= s.kin.J_s * context.input(5);
-  s.singular = SolveDampedLeastSquares(s.kin.J_m, r, context.parameter(threshold_)(0),
-                                       context.parameter(damping_)(0), /*relative=*/false, s.qdd);
+  s.singular = dls_.Solve(context, s.kin.J_m, r, /*relative=*/false, s.qdd);
   // Eq. (51).
   using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   const Eigen::Map<const RowMajor> H(context.input(1).data(), n_, n_);

@@ -45,7 +45,7 @@ class OperationalSpaceComputedTorque : public LeafBlock {
 
   FreeFloatingModel model_;
   int n_;
-  int threshold_, damping_;
+  DampedLeastSquaresParameters dls_;
 };
 
 }  // namespace iac

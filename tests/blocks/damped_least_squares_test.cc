@@ -1,5 +1,9 @@
 #include "blocks/damped_least_squares.h"
 
+#include <stdexcept>
+#include <string>
+#include <vector>
+
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
 
@@ -34,6 +38,32 @@ TEST(DampedLeastSquares, ExactInverseAwayFromSingularityDampedNearIt) {
   EXPECT_EQ(f1, f2);
   EXPECT_LT((1e-3 * y2 - y1).norm(), 1e-9 * y1.norm());
   EXPECT_THROW(SolveDampedLeastSquares(A, r, 0.0, 0.1, false, y), std::invalid_argument);
+}
+
+TEST(DampedLeastSquaresParameters, DeclaresBothNamesWithTheDefaultsAndRejectsNonPositive) {
+  std::vector<std::string> names;
+  std::vector<double> defaults;
+  const DampedLeastSquaresParameters::Declare declare = [&](std::string name,
+                                                            const Eigen::VectorXd& value) {
+    names.push_back(std::move(name));
+    defaults.push_back(value(0));
+    return static_cast<int>(names.size()) - 1;
+  };
+  DampedLeastSquaresParameters(DampedLeastSquares::Absolute(), "law", declare);
+  EXPECT_EQ(names, (std::vector<std::string>{"singular_threshold", "max_damping"}));
+  EXPECT_EQ(defaults, (std::vector<double>{0.05, 0.1}));
+  for (const DampedLeastSquares bad :
+       {DampedLeastSquares{0.0, 0.1}, DampedLeastSquares{0.05, -1.0}}) {
+    try {
+      DampedLeastSquaresParameters(bad, "OperationalSpaceComputedTorque 'os'", declare);
+      ADD_FAILURE() << "accepted " << bad.threshold << ", " << bad.max_damping;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_STREQ(e.what(),
+                   "OperationalSpaceComputedTorque 'os': singular_threshold and max_damping "
+                   "must be > 0");
+    }
+  }
+  EXPECT_EQ(names.size(), 2u);  // nothing declared when rejected
 }
 
 }  // namespace
