@@ -24,6 +24,9 @@ struct FreeFloatingModel::Impl {
     M_simbody.resize(nu, nu);
     J_simbody.resize(3, nu);
     C_simbody.resize(nu);
+    tip_body.assign(1, robot.last_link().getMobilizedBodyIndex());
+    tip_station.assign(1, robot.tip_station());
+    tip_bias.resize(1);
     solved_sm.setZero(3, n);
     solved_s.setZero(3);
     reduced = ReducedDynamics::Sized(n);
@@ -92,6 +95,11 @@ struct FreeFloatingModel::Impl {
   SimTK::Vector C_simbody;
   const SimTK::Vector no_forces, no_udot;
   const SimTK::Vector_<SimTK::SpatialVec> no_body_forces;
+  // The tip as one-task arrays: the array form of calcBiasForStationJacobian then fills
+  // tip_bias without allocating (the single-station overload allocates its result).
+  SimTK::Array_<SimTK::MobilizedBodyIndex> tip_body;
+  SimTK::Array_<SimTK::Vec3> tip_station;
+  SimTK::Vector_<SimTK::Vec3> tip_bias;
   Eigen::MatrixXd H;  // (3 + n) x (3 + n)
   Eigen::VectorXd C;  // 3 + n
   Eigen::LLT<Eigen::Matrix3d> h_ss_llt;
@@ -161,9 +169,8 @@ void FreeFloatingModel::CalcEndEffector(const Eigen::VectorXd& q, const Eigen::V
     for (int c = 0; c < 3; ++c) out->J_s(r, c) = m.J_simbody(r, c);
     for (int c = 0; c < n; ++c) out->J_m(r, c) = m.J_simbody(r, 3 + c);
   }
-  const SimTK::Vec3 bias = robot.matter().calcBiasForStationJacobian(
-      m.state, last.getMobilizedBodyIndex(), robot.tip_station());
-  out->bias = Eigen::Vector2d(bias[0], bias[1]);
+  robot.matter().calcBiasForStationJacobian(m.state, m.tip_body, m.tip_station, m.tip_bias);
+  out->bias = Eigen::Vector2d(m.tip_bias[0][0], m.tip_bias[0][1]);
   out->J_star = out->J_m;
   out->J_star.noalias() -= out->J_s * m.solved_sm;
 }

@@ -23,7 +23,18 @@ namespace iac {
 ///
 /// Queries are const but use a mutable Simbody State inside (re-realized only when q or v
 /// differ from the previous query's): one FreeFloatingModel must not be queried from two
-/// threads at once. After the first call with sized outputs, queries do not allocate.
+/// threads at once.
+///
+/// Heap allocation, after the first call with outputs sized by ReducedDynamics::Sized /
+/// EndEffectorKinematics::Sized: our code and the realization of a new (q, v) allocate
+/// nothing, but Simbody's matrix operators allocate temporaries on every call. Measured with
+/// Simbody 3.7 for the paper's robot (tests/plant/free_floating_model_test.cc):
+///  - CalcReducedDynamics, CalcGeneralizedParameters: at a new (q, v), ~31 allocations
+///    (calcM 19, calcResidualForceIgnoringConstraints 12; once per (q, v), shared by both
+///    queries); none when (q, v) equals the previous query's.
+///  - CalcEndEffector: ~19 allocations on every call (calcStationJacobian), plus the ~31
+///    above at a new (q, v), because it also needs H_ss^-1 H_sm for J*.
+///  - CalcMomentum, CalcKineticEnergy: none.
 class FreeFloatingModel {
  public:
   /// Throws std::invalid_argument (naming the field) if `nominal` is invalid.

@@ -7,6 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/allocation_counter.h"  // the one file of plant_tests that includes it
 #include "tests/plant/closed_form_planar_robot.h"
 
 namespace iac {
@@ -253,6 +254,49 @@ TEST(FreeFloatingModel, RejectsBadSizesAndBadParameters) {
   EXPECT_THAT([&] { FreeFloatingModel m(bad); },
               ::testing::ThrowsMessage<std::invalid_argument>(
                   ::testing::StrEq("RobotParameters: links[1].inertia must be > 0, got 0")));
+}
+
+// Pins what the header documents about heap allocation (operator new calls; the model's
+// Eigen code allocates nothing either, so this is every allocation of a query).
+TEST(FreeFloatingModel, AllocatesOnlyInsideSimbodyOperatorsAtANewState) {
+  RobotParameters p = RobotParameters::Paper();
+  p.payload_mass = 200.0;
+  const FreeFloatingModel model(p);
+  ReducedDynamics d = ReducedDynamics::Sized(2);
+  EndEffectorKinematics kin = EndEffectorKinematics::Sized(2);
+  Eigen::VectorXd x(6);
+  Eigen::VectorXd q(5), v(5);
+  q << 0.1, 0.2, -0.3, 0.3, 1.9;
+  v << 0.05, 0.1, -0.05, 0.2, -0.3;
+  auto count = [](auto&& query) {
+    const long before = testing::allocation_count().load();
+    query();
+    return testing::allocation_count().load() - before;
+  };
+  count([&] {  // warm-up: the first realization sizes Simbody's caches
+    model.CalcReducedDynamics(q, v, &d);
+    model.CalcEndEffector(q, v, &kin);
+    model.CalcGeneralizedParameters(q, v, &x);
+  });
+  long new_state = 0, end_effector = 0;
+  for (int k = 1; k <= 5; ++k) {
+    q(4) = 1.9 + 0.01 * k;
+    new_state += count([&] { model.CalcReducedDynamics(q, v, &d); });
+    // At the same (q, v): cached, no allocation.
+    EXPECT_EQ(count([&] { model.CalcReducedDynamics(q, v, &d); }), 0);
+    EXPECT_EQ(count([&] { model.CalcGeneralizedParameters(q, v, &x); }), 0);
+    // Simbody's station Jacobian allocates on every call.
+    end_effector += count([&] { model.CalcEndEffector(q, v, &kin); });
+    q(3) += 1e-3;  // a new state: realization itself does not allocate
+    EXPECT_EQ(count([&] {
+                model.CalcMomentum(q, v);
+                model.CalcKineticEnergy(q, v);
+              }),
+              0);
+  }
+  EXPECT_GT(new_state, 0) << "no longer allocates: update plant/free_floating_model.h";
+  RecordProperty("new_state_reduced_dynamics_allocations", static_cast<int>(new_state / 5));
+  RecordProperty("same_state_end_effector_allocations", static_cast<int>(end_effector / 5));
 }
 
 }  // namespace
