@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
@@ -11,11 +12,23 @@ namespace iac {
 
 class InverseEstimate::Scratch : public BlockScratch {
  public:
-  explicit Scratch(int n) : eig(n), M(n, n), H(n, n), Q(n, n), Mf(n, n), l(n), V(n), b(n) {}
+  explicit Scratch(int n)
+      : eig(n),
+        llt(n),
+        lu(n),
+        M(n, n),
+        H(n, n),
+        Q(n, n),
+        Mf(n, n),
+        shifted(n, n),
+        l(n),
+        V(n),
+        b(n) {}
   std::uint64_t epoch = 0;
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig;
+  Eigen::LLT<Eigen::MatrixXd> llt;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
-  Eigen::MatrixXd M, H, Q, Mf;
+  Eigen::MatrixXd M, H, Q, Mf, shifted;
   Eigen::VectorXd l, V, b;
   bool floored = false;
 };
@@ -69,42 +82,44 @@ const InverseEstimate::Scratch& InverseEstimate::Update(const BlockContext& cont
     s.M.row(i) = xbar.segment(i * r, n_).transpose();
     s.b(i) = xbar(i * r + n_);
   }
-  // Symmetrize into Mf (used as workspace), then diagonalize.
+  // The symmetric part S of Mbar, into Mf.
   s.Mf = s.M;
   s.Mf += s.M.transpose();
   s.Mf *= 0.5;
-  s.eig.compute(s.Mf);
-  if (s.eig.info() != Eigen::Success) {
-    throw std::runtime_error(
-        "InverseEstimate '" + context.path() +
-        "': eigen-decomposition of Mbar failed at t = " + std::to_string(context.time()) + " s");
-  }
-  s.floored = false;
-  s.l = s.eig.eigenvalues();
-  for (int i = 0; i < n_; ++i) {
-    if (s.l(i) < alpha) {
-      s.l(i) = alpha;
-      s.floored = true;
-    }
-  }
-  const auto& Q = s.eig.eigenvectors();
-  s.Q = Q * s.l.asDiagonal();
-  s.Mf.noalias() = s.Q * Q.transpose();
-  if (symmetry_ == Symmetry::kSymmetrize) {
-    s.Q = Q * s.l.cwiseInverse().asDiagonal();
-    s.H.noalias() = s.Q * Q.transpose();
-  } else {
+  // The floor acts iff S - alpha I is not positive definite (S = Mf, the symmetric part).
+  // Checking that with a Cholesky factorization keeps the usual case allocation-free;
+  // only when the floor acts is S diagonalized (Eigen's eigensolver allocates).
+  s.shifted = s.Mf;
+  s.shifted.diagonal().array() -= alpha;
+  s.llt.compute(s.shifted);
+  s.floored = s.llt.info() != Eigen::Success;
+  if (s.floored) FloorEigenvalues(context, alpha, &s);
+  if (symmetry_ == Symmetry::kKeepSkew) {
     // Mf = S_f + K with K = (Mbar - Mbar^T) / 2; its symmetric part is >= alpha I, so it
     // is nonsingular.
     s.Mf += 0.5 * s.M;
     s.Mf -= 0.5 * s.M.transpose();
-    s.lu.compute(s.Mf);
-    s.Q.setIdentity();
-    s.H = s.lu.solve(s.Q);
   }
+  s.lu.compute(s.Mf);
+  s.Q.setIdentity();
+  s.H = s.lu.solve(s.Q);
   s.V.noalias() = -s.H * s.b;
   s.epoch = context.epoch();
   return s;
+}
+
+void InverseEstimate::FloorEigenvalues(const BlockContext& context, double alpha,
+                                       Scratch* s) const {
+  s->eig.compute(s->Mf);
+  if (s->eig.info() != Eigen::Success) {
+    throw std::runtime_error(
+        "InverseEstimate '" + context.path() +
+        "': eigen-decomposition of Mbar failed at t = " + std::to_string(context.time()) + " s");
+  }
+  s->l = s->eig.eigenvalues().cwiseMax(alpha);
+  const auto& Q = s->eig.eigenvectors();
+  s->Q = Q * s->l.asDiagonal();
+  s->Mf.noalias() = s->Q * Q.transpose();
 }
 
 }  // namespace iac

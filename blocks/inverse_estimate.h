@@ -38,6 +38,8 @@ class InverseEstimate : public LeafBlock {
   class Scratch;
   std::unique_ptr<BlockScratch> AllocateScratch() const override;
   const Scratch& Update(const BlockContext& context) const;
+  /// Mf = Q diag(max(l, alpha)) Q^T of the symmetric part S = Mf (allocates).
+  void FloorEigenvalues(const BlockContext& context, double alpha, Scratch* s) const;
 
   int n_;
   Symmetry symmetry_;

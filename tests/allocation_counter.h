@@ -1,15 +1,16 @@
 #pragma once
 
-// Test helper for the allocation tests: replaces the global operator new of the whole test
-// executable with one that counts its calls and forwards to malloc (nothing else changes,
-// so every other test in the executable is unaffected).
+// Test helper for the allocation tests: counts every heap allocation of the whole test
+// executable, through operator new and through malloc/calloc/realloc (Eigen allocates
+// dynamic-size matrices with malloc directly), forwarding to glibc's allocator, so every
+// other test in the executable is unaffected.
 //
 // Include this header from exactly ONE .cc file per test executable: a replacement
 // operator new/delete must be defined once in the program and must not be inline, so it
 // cannot live in an ordinary header-only helper.
 //
-// It counts operator new only. Eigen allocates dynamic-size matrices with malloc directly
-// (Eigen/src/Core/util/Memory.h), which this counter does not see.
+// malloc and friends are interposed by defining them in the executable (glibc exports its
+// own as __libc_malloc etc.); operator new forwards to malloc, so it is counted once.
 
 #include <atomic>
 #include <cstdlib>
@@ -17,7 +18,7 @@
 
 namespace iac::testing {
 
-/// Calls of the global operator new so far in this process.
+/// Heap allocations (operator new, malloc, calloc, realloc) so far in this process.
 inline std::atomic<long>& allocation_count() {
   static std::atomic<long> count{0};
   return count;
@@ -25,10 +26,28 @@ inline std::atomic<long>& allocation_count() {
 
 }  // namespace iac::testing
 
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t count, std::size_t size);
+void* __libc_realloc(void* p, std::size_t size);
+
+void* malloc(std::size_t size) {
+  ++iac::testing::allocation_count();
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t count, std::size_t size) {
+  ++iac::testing::allocation_count();
+  return __libc_calloc(count, size);
+}
+void* realloc(void* p, std::size_t size) {
+  ++iac::testing::allocation_count();
+  return __libc_realloc(p, size);
+}
+}
+
 // noinline: inlined into the same file's container code, GCC's -Wmismatched-new-delete
 // would pair this free() with the library's operator new.
 [[gnu::noinline]] void* operator new(std::size_t size) {
-  ++iac::testing::allocation_count();
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }

@@ -35,13 +35,15 @@ class ToyPlant : public LeafBlock {
         },
         Feedthrough::None());
     DeclareOutput("qdd", n_, [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-      y = M_ * c.input(0) + b_;
+      y.noalias() = M_ * c.input(0);
+      y += b_;
     });
   }
 
   void CalcTimeDerivatives(const BlockContext& c, Eigen::Ref<Eigen::VectorXd> xdot) const override {
     xdot.head(n_) = c.continuous_state().tail(n_);
-    xdot.tail(n_) = M_ * c.input(0) + b_;
+    xdot.tail(n_).noalias() = M_ * c.input(0);  // noalias: no heap temporary
+    xdot.tail(n_) += b_;
   }
 
   /// [m_1; b_1; ...; m_n; b_n].

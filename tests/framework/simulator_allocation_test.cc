@@ -61,6 +61,9 @@ TEST(SimulatorAllocationTest, TheCounterSeesAllocations) {
   const long before = testing::allocation_count().load();
   auto p = std::make_unique<int>(3);
   EXPECT_EQ(testing::allocation_count().load() - before, 1);
+  Eigen::VectorXd v(100);  // Eigen allocates with malloc, not operator new
+  v.setZero();
+  EXPECT_EQ(testing::allocation_count().load() - before, 2);
 }
 
 }  // namespace
