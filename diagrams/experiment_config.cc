@@ -141,6 +141,8 @@ const std::map<std::string, Key>& Registry() {
       {"abs_tol", Simulator("dopri5 absolute tolerance", &SimulatorConfig::abs_tol)},
       {"rel_tol", Simulator("dopri5 relative tolerance", &SimulatorConfig::rel_tol)},
       {"max_step", Simulator("s, dopri5 largest step", &SimulatorConfig::max_step)},
+      {"min_step",
+       Simulator("s, dopri5 smallest step before the run fails", &SimulatorConfig::min_step)},
   };
   return keys;
 }

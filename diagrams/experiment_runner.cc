@@ -42,7 +42,15 @@ ExperimentRun RunExperiment(const ExperimentConfig& config, const std::string& o
 
   ExperimentRun run;
   run.config = config;
-  run.simulation = simulator.AdvanceTo(config.t_end);
+  try {
+    run.simulation = simulator.AdvanceTo(config.t_end);
+  } catch (const std::runtime_error& e) {
+    // A numerical failure inside the run (the adaptive step below min_step, a factorization
+    // that fails): the run diverged there; what was logged up to it is kept.
+    run.simulation.outcome = SimulationOutcome::kStoppedByMonitor;
+    run.simulation.time = simulator.context().time();
+    run.simulation.message = e.what();
+  }
 
   const LogTable table =
       LogTable::FromLog(experiment.logger().log(simulator.context()), experiment.column_names());

@@ -21,8 +21,9 @@ struct ExperimentRun {
 /// Builds the ExperimentDiagram of `config`, simulates it to t_end and, when `out_dir` is
 /// not empty, writes out_dir/NAME.csv and out_dir/NAME.summary.json. A run diverges, and
 /// stops cleanly with diverged = true and its time, when the tracking error passes
-/// divergence_error, a torque passes divergence_torque, or any value becomes NaN or
-/// infinite; its CSV and summary are still written. `progress`, if given, is called with
+/// divergence_error, a torque passes divergence_torque, any value becomes NaN or infinite,
+/// or the numerics fail (std::runtime_error from a block or the integrator); its CSV and
+/// summary are still written. `progress`, if given, is called with
 /// the simulated time about every 0.5 s.
 ExperimentRun RunExperiment(const ExperimentConfig& config, const std::string& out_dir,
                             const std::function<void(double)>& progress = {});

@@ -141,5 +141,21 @@ TEST(ExperimentRunnerTest, DivergenceStopsCleanlyWithAReport) {
   EXPECT_NEAR(LogTable::ReadCsv(run.csv_path).at(0, "t"), 0.0, 0.0);
 }
 
+TEST(ExperimentRunnerTest, NumericalFailureStopsCleanlyWithAReport) {
+  // The covariance form is stiff right after a reset (time constant ~ 1 / (k0 |c|^2), some
+  // microseconds): the adaptive integrator cannot keep a 10 us minimum step there.
+  ExperimentConfig c = FindExperiment("fig4");
+  c.name = "fig4-stiff-covariance";
+  c.Set("integrator", "dopri5");
+  c.Set("estimator_form", "covariance");
+  c.Set("min_step", "1e-5");
+  c.Set("t_end", "1");
+  const ExperimentRun run = RunExperiment(c, OutDir());
+  EXPECT_TRUE(run.summary.diverged);
+  EXPECT_NE(run.summary.stop_reason.find("below min_step"), std::string::npos)
+      << run.summary.stop_reason;
+  EXPECT_GT(LogTable::ReadCsv(run.csv_path).num_rows(), 0);
+}
+
 }  // namespace
 }  // namespace iac
