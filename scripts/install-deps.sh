@@ -10,6 +10,12 @@ packages=(
   libbenchmark-dev                        # performance targets
   libcli11-dev                            # the iac command line
   gnuplot-nox graphviz                    # figures and DOT rendering
+  liburdfdom-dev                          # robot models from URDF files
+  libyaml-cpp-dev                         # scenario and sweep files
+  libmujoco-dev                           # second plant engine and the cross-check
+  libopenmpi-dev openmpi-bin              # sweeps over MPI ranks
+  clang libclang-rt-14-dev                # libFuzzer targets
+  chromium libjs-three                    # browser animation and its test
 )
 missing=()
 for p in "${packages[@]}"; do
