@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "framework/number_text.h"
+
 namespace iac {
 
 CircularArc::CircularArc(const Eigen::Vector2d& center, double radius, double start_angle,
@@ -20,14 +22,14 @@ CircularArc::CircularArc(const Eigen::Vector2d& center, double radius, double st
   if (!(radius > 0.0) || !std::isfinite(radius)) {
     throw std::invalid_argument(
         "CircularArc: radius must be finite and > 0 m (a zero-length arc), got " +
-        std::to_string(radius));
+        NumberText(radius));
   }
   if (sweep == 0.0) {
     throw std::invalid_argument("CircularArc: sweep must be nonzero (a zero-length arc)");
   }
   if (!(duration > 0.0) || !std::isfinite(duration)) {
     throw std::invalid_argument("CircularArc: duration must be finite and > 0 s, got " +
-                                std::to_string(duration));
+                                NumberText(duration));
   }
 }
 

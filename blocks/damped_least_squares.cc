@@ -8,6 +8,9 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
+#include "framework/number_text.h"
+#include "framework/numerical_failure.h"
+
 namespace iac {
 
 bool SolveDampedLeastSquares(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Vector2d& r,
@@ -16,7 +19,7 @@ bool SolveDampedLeastSquares(const Eigen::Ref<const Eigen::MatrixXd>& A, const E
   if (!(threshold > 0.0) || !(max_damping > 0.0)) {
     throw std::invalid_argument(
         "damped least squares: 'singular_threshold' and 'max_damping' must be > 0, got " +
-        std::to_string(threshold) + " and " + std::to_string(max_damping));
+        NumberText(threshold) + " and " + NumberText(max_damping));
   }
   Eigen::Matrix2d AAt;
   AAt.noalias() = A * A.transpose();
@@ -30,7 +33,7 @@ bool SolveDampedLeastSquares(const Eigen::Ref<const Eigen::MatrixXd>& A, const E
     AAt.diagonal().array() += (1.0 - ratio * ratio) * lambda * lambda;
   }
   if (!(AAt.diagonal().minCoeff() > 0.0)) {
-    throw std::runtime_error("damped least squares: the task matrix is zero");
+    throw NumericalFailure("damped least squares: the task matrix is zero");
   }
   const Eigen::Vector2d w = AAt.ldlt().solve(r);
   y.noalias() = A.transpose() * w;
@@ -38,21 +41,16 @@ bool SolveDampedLeastSquares(const Eigen::Ref<const Eigen::MatrixXd>& A, const E
 }
 
 DampedLeastSquaresParameters::DampedLeastSquaresParameters(const DampedLeastSquares& defaults,
-                                                           const std::string& owner,
-                                                           const Declare& declare) {
-  if (!(defaults.threshold > 0.0) || !(defaults.max_damping > 0.0)) {
-    throw std::invalid_argument(owner + ": singular_threshold and max_damping must be > 0");
-  }
-  threshold_ = declare("singular_threshold", Eigen::VectorXd::Constant(1, defaults.threshold));
-  damping_ = declare("max_damping", Eigen::VectorXd::Constant(1, defaults.max_damping));
-}
+                                                           const Declare& declare)
+    : threshold_(&declare("singular_threshold", defaults.threshold)),
+      damping_(&declare("max_damping", defaults.max_damping)) {}
 
 bool DampedLeastSquaresParameters::Solve(const BlockContext& context,
                                          const Eigen::Ref<const Eigen::MatrixXd>& A,
                                          const Eigen::Vector2d& r, bool relative,
                                          Eigen::Ref<Eigen::VectorXd> y) const {
-  return SolveDampedLeastSquares(A, r, context.parameter(threshold_)(0),
-                                 context.parameter(damping_)(0), relative, y);
+  return SolveDampedLeastSquares(A, r, threshold_->Scalar(context), damping_->Scalar(context),
+                                 relative, y);
 }
 
 }  // namespace iac

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "framework/block_context.h"
+#include "framework/parameter.h"
 
 namespace iac {
 
@@ -35,26 +36,26 @@ bool SolveDampedLeastSquares(const Eigen::Ref<const Eigen::MatrixXd>& A, const E
                              double threshold, double max_damping, bool relative,
                              Eigen::Ref<Eigen::VectorXd> y);
 
-/// The block parameters "singular_threshold" and "max_damping" (1 each) of a law that solves
-/// with DampedLeastSquares settings, so that every such law declares, checks and reads them
+/// The block parameters "singular_threshold" and "max_damping" (1 each, > 0) of a law that
+/// solves with DampedLeastSquares settings, so that every such law declares and reads them
 /// the same way.
 class DampedLeastSquaresParameters {
  public:
-  /// The block's LeafBlock::DeclareParameter (protected there: pass a lambda).
-  using Declare = std::function<int(std::string name, const Eigen::VectorXd& default_value)>;
+  /// The block's LeafBlock::DeclareScalarParameter (protected there: pass a lambda).
+  using Declare = std::function<const Parameter&(std::string name, double default_value)>;
 
   DampedLeastSquaresParameters() = default;
-  /// Declares both with `defaults` as default values. Throws std::invalid_argument
-  /// "<owner>: singular_threshold and max_damping must be > 0" if a default is not positive.
-  DampedLeastSquaresParameters(const DampedLeastSquares& defaults, const std::string& owner,
-                               const Declare& declare);
+  /// Declares both (positive) with `defaults` as default values; a non-positive default
+  /// is rejected by the declaration (std::invalid_argument naming the parameter).
+  DampedLeastSquaresParameters(const DampedLeastSquares& defaults, const Declare& declare);
 
   /// SolveDampedLeastSquares with the values of both parameters in `context`.
   bool Solve(const BlockContext& context, const Eigen::Ref<const Eigen::MatrixXd>& A,
              const Eigen::Vector2d& r, bool relative, Eigen::Ref<Eigen::VectorXd> y) const;
 
  private:
-  int threshold_ = -1, damping_ = -1;
+  const Parameter* threshold_ = nullptr;
+  const Parameter* damping_ = nullptr;
 };
 
 }  // namespace iac

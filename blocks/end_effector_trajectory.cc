@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include "framework/number_text.h"
+
 namespace iac {
 
 class EndEffectorTrajectory::Scratch : public BlockScratch {
@@ -25,7 +27,7 @@ EndEffectorTrajectory::EndEffectorTrajectory(
   if (!(start_time >= 0.0) || !std::isfinite(start_time)) {
     throw std::invalid_argument("EndEffectorTrajectory '" + this->name() +
                                 "': start_time must be finite and >= 0 s, got " +
-                                std::to_string(start_time));
+                                NumberText(start_time));
   }
   for (size_t k = 0; k < segments_.size(); ++k) {
     if (!segments_[k]) {
@@ -52,13 +54,13 @@ EndEffectorTrajectory::EndEffectorTrajectory(
                                   " but segment 0 has " + std::to_string(dimension_));
     }
     if (!(s.duration() > 0.0) || !std::isfinite(s.duration())) {
-      throw std::invalid_argument(which + " has duration " + std::to_string(s.duration()) +
+      throw std::invalid_argument(which + " has duration " + NumberText(s.duration()) +
                                   " s; durations must be finite and > 0 s");
     }
     if (k > 0) {
       const double gap = (s.start_point() - segments_[k - 1]->end_point()).norm();
       if (!(gap <= 1e-9 * scale)) {
-        throw std::invalid_argument(which + " starts " + std::to_string(gap) +
+        throw std::invalid_argument(which + " starts " + NumberText(gap) +
                                     " m away from where segment " + std::to_string(k - 1) +
                                     " ends; the path must be continuous");
       }
@@ -75,7 +77,7 @@ EndEffectorTrajectory::EndEffectorTrajectory(
   DeclareOutput("Xd_d", dimension_, calc(1), Feedthrough::None());
   DeclareOutput("Xdd_d", dimension_, calc(2), Feedthrough::None());
   // Discontinuities of Xd_d / Xdd_d: mark them so no integration step crosses one.
-  DeclareEventTimes(boundaries_, EventHandler());
+  DeclareEventTimes("breakpoint", boundaries_, EventHandler());
 }
 
 std::unique_ptr<BlockScratch> EndEffectorTrajectory::AllocateScratch() const {

@@ -36,17 +36,16 @@ ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
     throw std::invalid_argument("ExtendedOperationalSpaceComputedTorque '" + path() +
                                 "': num_joints must be >= 1, got " + std::to_string(n_));
   }
-  DeclareInput("Xdd_c", 2);
-  DeclareInput("xbar", (is_direct() ? 2 : n_ + 3) * (n_ + 1));
+  Xdd_c_ = &DeclareInput("Xdd_c", 2);
+  xbar_ = &DeclareMatrixInput("xbar", n_ + 1, is_direct() ? 2 : n_ + 3);
   if (!is_direct()) {
-    DeclareInput("q", 3 + n_);
-    DeclareInput("v", 3 + n_);
+    q_ = &DeclareInput("q", 3 + n_);
+    v_ = &DeclareInput("v", 3 + n_);
   }
-  dls_ =
-      DampedLeastSquaresParameters(dls, "ExtendedOperationalSpaceComputedTorque '" + path() + "'",
-                                   [this](std::string parameter, const Eigen::VectorXd& value) {
-                                     return DeclareParameter(std::move(parameter), value);
-                                   });
+  dls_ = DampedLeastSquaresParameters(
+      dls, [this](std::string parameter, double value) -> const Parameter& {
+        return DeclareScalarParameter(std::move(parameter), value, ParameterSign::kPositive);
+      });
   DeclareOutput("u", n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> u) {
     u = Update(context).u;
   });
@@ -102,13 +101,13 @@ const ExtendedOperationalSpaceComputedTorque::Scratch&
 ExtendedOperationalSpaceComputedTorque::Update(const BlockContext& context) const {
   auto& s = context.scratch<Scratch>();
   if (s.epoch == context.epoch()) return s;
-  const Eigen::VectorXd& xbar = context.input(1);
+  const Eigen::VectorXd& xbar = xbar_->Eval(context);
   if (is_direct()) {
     TaskModel(xbar, xbar, xbar, &s);  // q, v unused in the direct form
   } else {
-    TaskModel(xbar, context.input(2), context.input(3), &s);
+    TaskModel(xbar, q_->Eval(context), v_->Eval(context), &s);
   }
-  const Eigen::Vector2d r = context.input(0) - s.d;
+  const Eigen::Vector2d r = Xdd_c_->Eval(context) - s.d;
   s.singular = dls_.Solve(context, s.A, r, /*relative=*/true, s.u);
   s.epoch = context.epoch();
   return s;

@@ -23,12 +23,12 @@ namespace iac {
 ///  - Composed (constructed from nominal geometry): the estimator measures
 ///    z = [qdd_m; xdd_s] (m = n + 3 rows, IntegratedAdaptiveEstimator with
 ///    num_measurements = n + 3); J_s, J_m and the bias come from the nominal model.
-///    Inputs "Xdd_c" (2), "xbar" ((n+3)(n+1): [m_1; b_1; ...; m_n; b_n] of the joints, then
-///    the rows of theta, x, y of the base), "q" (3+n), "v" (3+n).
+///    Inputs "Xdd_c" (2), "xbar" ((n+1) x (n+3): columns [m_i; b_i] of the joints, then of
+///    theta, x, y of the base), "q" (3+n), "v" (3+n).
 ///  - Direct (constructed from the number of joints): the estimator measures the
 ///    end-effector acceleration itself, z = Xdd = A u + d (m = 2 rows; in the sampled form
-///    from increments of the end-effector velocity), so xbar = [a_1; d_1; a_2; d_2] and no
-///    geometry is needed. Inputs "Xdd_c" (2), "xbar" (2(n+1)).
+///    from increments of the end-effector velocity), so xbar = [A | d]^T and no
+///    geometry is needed. Inputs "Xdd_c" (2), "xbar" ((n+1) x 2).
 /// Outputs: "u" (n, N m), "singular" (1: 1 when damping acts), feedthrough from all inputs.
 /// Parameters: "singular_threshold" (1; default 1e-3) and "max_damping" (1; default 1e-2),
 /// both relative to the largest singular value of A (DampedLeastSquares::Relative): A is in
@@ -64,6 +64,10 @@ class ExtendedOperationalSpaceComputedTorque : public LeafBlock {
   std::optional<FreeFloatingModel> model_;
   int n_;
   DampedLeastSquaresParameters dls_;
+  const InputPort* Xdd_c_ = nullptr;
+  const InputPort* xbar_ = nullptr;
+  const InputPort* q_ = nullptr;
+  const InputPort* v_ = nullptr;
 };
 
 }  // namespace iac

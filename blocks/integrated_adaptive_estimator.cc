@@ -9,16 +9,11 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
+#include "framework/number_text.h"
+#include "framework/numerical_failure.h"
 #include "framework/state_update.h"
 
 namespace iac {
-
-namespace {
-
-using MatrixMap = Eigen::Map<Eigen::MatrixXd>;
-using ConstMatrixMap = Eigen::Map<const Eigen::MatrixXd>;
-
-}  // namespace
 
 class IntegratedAdaptiveEstimator::Scratch : public BlockScratch {
  public:
@@ -33,7 +28,32 @@ class IntegratedAdaptiveEstimator::Scratch : public BlockScratch {
 IntegratedAdaptiveEstimator::IntegratedAdaptiveEstimator(std::string name,
                                                          IntegratedAdaptiveEstimatorConfig config)
     : LeafBlock(std::move(name)), config_(std::move(config)) {
-  const std::string me = "IntegratedAdaptiveEstimator '" + this->name() + "': ";
+  ValidateConfig();
+  k0_ = &DeclareScalarParameter("k0", config_.k0, ParameterSign::kPositive);
+  const bool sampled = config_.form == EstimatorForm::kSampled;
+  u_ = &DeclareInput("u", n_u_);
+  z_ = &DeclareInput(sampled ? "v" : "z", m_);
+  forgetting_ =
+      &DeclareScalarParameter("forgetting", config_.forgetting, ParameterSign::kNonNegative);
+  initial_estimate_ = &DeclareParameter("initial_estimate", config_.initial_estimate);
+  DeclareState();
+  DeclareInitializationEvent("initialize", Bind(&IntegratedAdaptiveEstimator::Initialize));
+  if (sampled) {
+    DeclarePeriodicEvent("sample", config_.sample_period, config_.sample_offset,
+                         Bind(&IntegratedAdaptiveEstimator::Sample));
+  } else if (!config_.reset_times.empty()) {
+    DeclareEventTimes("reset", config_.reset_times, Bind(&IntegratedAdaptiveEstimator::Reset));
+  } else if (config_.reset_period > 0.0) {
+    DeclarePeriodicEvent("reset", config_.reset_period, 0.0,
+                         Bind(&IntegratedAdaptiveEstimator::Reset));
+  }
+  DeclareMatrixOutput("xbar", r_, m_, &IntegratedAdaptiveEstimator::CalcXbar, Feedthrough::None());
+  DeclareOutput("innovation", m_, &IntegratedAdaptiveEstimator::CalcInnovation,
+                sampled ? Feedthrough::None() : Feedthrough::All());
+}
+
+void IntegratedAdaptiveEstimator::ValidateConfig() {
+  const std::string me = "IntegratedAdaptiveEstimator '" + name() + "': ";
   n_u_ = config_.num_inputs;
   m_ = config_.num_measurements;
   r_ = n_u_ + 1;
@@ -41,25 +61,22 @@ IntegratedAdaptiveEstimator::IntegratedAdaptiveEstimator(std::string name,
     throw std::invalid_argument(me + "num_inputs and num_measurements must be >= 1, got " +
                                 std::to_string(n_u_) + " and " + std::to_string(m_));
   }
-  if (!(config_.k0 > 0.0) || !std::isfinite(config_.k0)) {
-    throw std::invalid_argument(me + "k0 must be finite and > 0, got " +
-                                std::to_string(config_.k0));
-  }
-  if (!(config_.forgetting >= 0.0) || !std::isfinite(config_.forgetting)) {
-    throw std::invalid_argument(me + "forgetting must be finite and >= 0 1/s, got " +
-                                std::to_string(config_.forgetting));
-  }
   if (!(config_.reset_period >= 0.0) || !std::isfinite(config_.reset_period)) {
     throw std::invalid_argument(me + "reset_period must be finite and >= 0 s (0: none), got " +
-                                std::to_string(config_.reset_period));
+                                NumberText(config_.reset_period));
   }
   for (double t : config_.reset_times) {
-    if (!(t >= 0.0) || !std::isfinite(t)) {
-      throw std::invalid_argument(me + "reset times must be finite and >= 0 s, got " +
-                                  std::to_string(t));
+    if (!(t > 0.0) || !std::isfinite(t)) {
+      throw std::invalid_argument(me + "reset times must be finite and > 0 s, got " +
+                                  NumberText(t));
     }
   }
   std::sort(config_.reset_times.begin(), config_.reset_times.end());
+  if (config_.form == EstimatorForm::kSampled &&
+      (!(config_.sample_period > 0.0) || !std::isfinite(config_.sample_period) ||
+       !(config_.sample_offset >= 0.0))) {
+    throw std::invalid_argument(me + "sample_period must be > 0 s and sample_offset >= 0 s");
+  }
   if (config_.initial_estimate.size() == 0) {
     config_.initial_estimate = IdentityEstimate(m_, n_u_);
   }
@@ -68,80 +85,31 @@ IntegratedAdaptiveEstimator::IntegratedAdaptiveEstimator(std::string name,
         me + "initial_estimate must be finite of size m (n_u + 1) = " + std::to_string(m_ * r_) +
         ", got size " + std::to_string(config_.initial_estimate.size()));
   }
+}
 
-  DeclareInput("u", n_u_);
-  const bool sampled = config_.form == EstimatorForm::kSampled;
-  DeclareInput(sampled ? "v" : "z", m_);
-  k0_param_ = DeclareParameter("k0", Eigen::VectorXd::Constant(1, config_.k0));
-  forgetting_param_ =
-      DeclareParameter("forgetting", Eigen::VectorXd::Constant(1, config_.forgetting));
-
-  // Initial state: P(0) = k0 I, xbar(0).
-  const Eigen::MatrixXd Xbar0 = ConstMatrixMap(config_.initial_estimate.data(), r_, m_);
+void IntegratedAdaptiveEstimator::DeclareState() {
+  // The default state is the initialization of the default parameters, so a default
+  // context is consistent; the initialization event redoes it from the context's.
+  const Eigen::Map<const Eigen::MatrixXd> Xbar0(config_.initial_estimate.data(), r_, m_);
+  const Eigen::MatrixXd P0 = config_.k0 * Eigen::MatrixXd::Identity(r_, r_);
   const Eigen::MatrixXd Omega0 = Eigen::MatrixXd::Identity(r_, r_) / config_.k0;
-  Eigen::VectorXd x0;
-  if (config_.form == EstimatorForm::kCovariance) {
-    x0.resize(r_ * r_ + r_ * m_);
-    MatrixMap(x0.data(), r_, r_) = config_.k0 * Eigen::MatrixXd::Identity(r_, r_);
-    MatrixMap(x0.data() + r_ * r_, r_, m_) = Xbar0;
-  } else {
-    x0.resize(r_ * r_ + r_ * m_);
-    MatrixMap(x0.data(), r_, r_) = Omega0;
-    MatrixMap(x0.data() + r_ * r_, r_, m_) = Omega0 * Xbar0;
-  }
-  off_xi_ = r_ * r_;
-  off_v_prev_ = off_xi_ + r_ * m_;
-  off_t_prev_ = off_v_prev_ + m_;
-  off_started_ = off_t_prev_ + 1;
-  off_innovation_ = off_started_ + 1;
-  if (sampled) {
-    if (!(config_.sample_period > 0.0) || !std::isfinite(config_.sample_period) ||
-        !(config_.sample_offset >= 0.0)) {
-      throw std::invalid_argument(me + "sample_period must be > 0 s and sample_offset >= 0 s");
-    }
-    Eigen::VectorXd d = Eigen::VectorXd::Zero(off_innovation_ + m_);
-    d.head(x0.size()) = x0;
-    DeclareDiscreteState(d);
-    DeclarePeriodicEvent(config_.sample_period, config_.sample_offset,
-                         [this](const BlockContext& pre, StateUpdate& next) { Sample(pre, next); });
-  } else {
-    DeclareContinuousState(x0);
-    std::vector<double> resets = config_.reset_times;
-    if (resets.empty() && config_.reset_period > 0.0) {
-      DeclarePeriodicEvent(
-          config_.reset_period, 0.0,
-          [this](const BlockContext& pre, StateUpdate& next) { Reset(pre, next); });
-    } else {
-      resets.push_back(0.0);
-      DeclareEventTimes(resets,
-                        [this](const BlockContext& pre, StateUpdate& next) { Reset(pre, next); });
-    }
-  }
-
-  DeclareOutput(
-      "xbar", m_ * r_,
-      [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> xbar) {
-        const Eigen::MatrixXd& Xbar = Estimate(context);
-        xbar = Eigen::Map<const Eigen::VectorXd>(Xbar.data(), m_ * r_);
-      },
-      Feedthrough::None());
-  if (sampled) {
-    DeclareOutput(
-        "innovation", m_,
-        [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> g) {
-          g = context.discrete_state().segment(off_innovation_, m_);
-        },
-        Feedthrough::None());
-  } else {
-    DeclareOutput("innovation", m_,
-                  [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> g) {
-                    const Eigen::MatrixXd& Xbar = Estimate(context);
-                    auto& s = context.scratch<Scratch>();
-                    s.c.head(n_u_) = context.input(0);
-                    s.c(n_u_) = 1.0;
-                    g = context.input(1);
-                    g.noalias() -= Xbar.transpose() * s.c;
-                  });
+  const Eigen::MatrixXd Xi0 = Omega0 * Xbar0;
+  switch (config_.form) {
+    case EstimatorForm::kInformation:
+      first_ = &DeclareContinuousMatrixState("Omega", Omega0);
+      second_ = &DeclareContinuousMatrixState("Xi", Xi0);
+      break;
+    case EstimatorForm::kCovariance:
+      first_ = &DeclareContinuousMatrixState("P", P0);
+      second_ = &DeclareContinuousMatrixState("Xbar", Xbar0);
+      break;
+    case EstimatorForm::kSampled:
+      first_ = &DeclareDiscreteMatrixState("Omega", Omega0);
+      second_ = &DeclareDiscreteMatrixState("Xi", Xi0);
+      v_prev_ = &DeclareDiscreteState("v_prev", Eigen::VectorXd::Zero(m_));
+      t_prev_ = &DeclareDiscreteState("t_prev", Eigen::VectorXd::Zero(1));
+      innovation_ = &DeclareDiscreteState("innovation", Eigen::VectorXd::Zero(m_));
+      break;
   }
 }
 
@@ -157,60 +125,53 @@ std::unique_ptr<BlockScratch> IntegratedAdaptiveEstimator::AllocateScratch() con
   return std::make_unique<Scratch>(r_, m_);
 }
 
-double IntegratedAdaptiveEstimator::k0(const BlockContext& context) const {
-  const double k0 = context.parameter(k0_param_)(0);
-  if (!(k0 > 0.0)) {
-    throw std::invalid_argument("IntegratedAdaptiveEstimator '" + context.path() +
-                                "': parameter 'k0' must be > 0, got " + std::to_string(k0));
-  }
-  return k0;
-}
-
-double IntegratedAdaptiveEstimator::forgetting(const BlockContext& context) const {
-  const double lambda = context.parameter(forgetting_param_)(0);
-  if (!(lambda >= 0.0)) {
-    throw std::invalid_argument("IntegratedAdaptiveEstimator '" + context.path() +
-                                "': parameter 'forgetting' must be >= 0 1/s, got " +
-                                std::to_string(lambda));
-  }
-  return lambda;
-}
-
 const Eigen::MatrixXd& IntegratedAdaptiveEstimator::Estimate(const BlockContext& context) const {
   auto& s = context.scratch<Scratch>();
   if (s.epoch == context.epoch()) return s.Xbar;
-  const bool sampled = config_.form == EstimatorForm::kSampled;
-  const double* state =
-      sampled ? context.discrete_state().data() : context.continuous_state().data();
   if (config_.form == EstimatorForm::kCovariance) {
-    s.Xbar = ConstMatrixMap(state + off_xi_, r_, m_);
+    s.Xbar = second_->GetMatrix(context);
   } else {
-    s.llt.compute(ConstMatrixMap(state, r_, r_));
+    s.llt.compute(first_->GetMatrix(context));
     if (s.llt.info() != Eigen::Success) {
-      throw std::runtime_error(
-          "IntegratedAdaptiveEstimator '" + context.path() +
-          "': the information matrix Omega = P^-1 is not positive definite at t = " +
-          std::to_string(context.time()) + " s");
+      throw NumericalFailure("the information matrix Omega = P^-1 is not positive definite");
     }
-    s.Xbar = ConstMatrixMap(state + off_xi_, r_, m_);
+    s.Xbar = second_->GetMatrix(context);
     s.llt.solveInPlace(s.Xbar);
   }
   s.epoch = context.epoch();
   return s.Xbar;
 }
 
+void IntegratedAdaptiveEstimator::CalcXbar(const BlockContext& context,
+                                           Eigen::Map<Eigen::MatrixXd> xbar) const {
+  xbar = Estimate(context);
+}
+
+void IntegratedAdaptiveEstimator::CalcInnovation(const BlockContext& context,
+                                                 Eigen::Ref<Eigen::VectorXd> g) const {
+  if (config_.form == EstimatorForm::kSampled) {
+    g = innovation_->Get(context);
+    return;
+  }
+  const Eigen::MatrixXd& Xbar = Estimate(context);
+  auto& s = context.scratch<Scratch>();
+  s.c.head(n_u_) = u_->Eval(context);
+  s.c(n_u_) = 1.0;
+  g = z_->Eval(context);
+  g.noalias() -= Xbar.transpose() * s.c;
+}
+
 void IntegratedAdaptiveEstimator::CalcTimeDerivatives(const BlockContext& context,
                                                       Eigen::Ref<Eigen::VectorXd> xdot) const {
   auto& s = context.scratch<Scratch>();
-  const Eigen::VectorXd& z = context.input(1);
-  s.c.head(n_u_) = context.input(0);
+  const Eigen::VectorXd& z = z_->Eval(context);
+  s.c.head(n_u_) = u_->Eval(context);
   s.c(n_u_) = 1.0;
-  const double lambda = forgetting(context);
-  const double* state = context.continuous_state().data();
-  ConstMatrixMap first(state, r_, r_);             // Omega or P
-  ConstMatrixMap second(state + off_xi_, r_, m_);  // Xi or Xbar
-  MatrixMap d_first(xdot.data(), r_, r_);
-  MatrixMap d_second(xdot.data() + off_xi_, r_, m_);
+  const double lambda = forgetting_->Scalar(context);
+  const auto first = first_->GetMatrix(context);    // Omega or P
+  const auto second = second_->GetMatrix(context);  // Xi or Xbar
+  auto d_first = first_->DerivativeMatrix(xdot);
+  auto d_second = second_->DerivativeMatrix(xdot);
   if (config_.form == EstimatorForm::kInformation) {
     // Omega' = -lambda Omega + c c^T,  xi_i' = -lambda xi_i + c z_i.
     d_first.noalias() = s.c * s.c.transpose();
@@ -230,19 +191,43 @@ void IntegratedAdaptiveEstimator::CalcTimeDerivatives(const BlockContext& contex
   }
 }
 
-void IntegratedAdaptiveEstimator::Reset(const BlockContext& pre, StateUpdate& next) const {
-  const double k = k0(pre);
-  const Eigen::MatrixXd& Xbar = Estimate(pre);
-  MatrixMap first(next.continuous().data(), r_, r_);
-  MatrixMap second(next.continuous().data() + off_xi_, r_, m_);
+void IntegratedAdaptiveEstimator::RestartCovariance(double k0, const Eigen::MatrixXd& Xbar,
+                                                    StateUpdate& next) const {
+  auto first = first_->MutableMatrix(next);
+  auto second = second_->MutableMatrix(next);
+  first.setIdentity();
   if (config_.form == EstimatorForm::kCovariance) {
-    first.setIdentity();
-    first *= k;  // P(t_r+) = P(0), eq. (18); xbar is kept
+    first *= k0;  // P = P(0), eq. (18)
+    second = Xbar;
   } else {
-    first.setIdentity();
-    first /= k;         // Omega(t_r+) = P(0)^-1
-    second = Xbar / k;  // xi_i = Omega xbar_i: xbar is kept
+    first /= k0;         // Omega = P(0)^-1
+    second = Xbar / k0;  // Xi = Omega Xbar: xbar is kept
   }
+}
+
+void IntegratedAdaptiveEstimator::Initialize(const BlockContext& pre, StateUpdate& next) const {
+  // P(0) = k0 I and xbar(0), eq. (17); the information form holds Xi(0) = Omega(0) xbar(0).
+  const Eigen::Map<const Eigen::MatrixXd> Xbar0(initial_estimate_->Eval(pre).data(), r_, m_);
+  const double k0 = k0_->Scalar(pre);
+  auto first = first_->MutableMatrix(next);
+  auto second = second_->MutableMatrix(next);
+  first.setIdentity();
+  if (config_.form == EstimatorForm::kCovariance) {
+    first *= k0;
+    second = Xbar0;
+  } else {
+    first /= k0;
+    second.noalias() = first * Xbar0;
+  }
+  if (config_.form == EstimatorForm::kSampled) {
+    v_prev_->Mutable(next) = z_->Eval(pre);
+    t_prev_->Mutable(next)[0] = pre.time();
+    innovation_->Mutable(next).setZero();
+  }
+}
+
+void IntegratedAdaptiveEstimator::Reset(const BlockContext& pre, StateUpdate& next) const {
+  RestartCovariance(k0_->Scalar(pre), Estimate(pre), next);  // P(t_r+) = P(0), eq. (18)
 }
 
 bool IntegratedAdaptiveEstimator::ResetDueIn(double t_prev, double t) const {
@@ -258,91 +243,55 @@ bool IntegratedAdaptiveEstimator::ResetDueIn(double t_prev, double t) const {
          std::floor((t_prev + tol) / config_.reset_period);
 }
 
-void IntegratedAdaptiveEstimator::Sample(const BlockContext& pre, StateUpdate& next) const {
+void IntegratedAdaptiveEstimator::Accumulate(const BlockContext& pre, double T,
+                                             StateUpdate& next) const {
   auto& s = pre.scratch<Scratch>();
-  const double t = pre.time();
-  const auto d_pre = pre.discrete_state();
-  const Eigen::VectorXd& v = pre.input(1);
-  double* d = next.discrete().data();
-  MatrixMap Omega(d, r_, r_);
-  MatrixMap Xi(d + off_xi_, r_, m_);
-  const bool started = d_pre(off_started_) != 0.0;
-  const double t_prev = d_pre(off_t_prev_);
-  bool reset = !started;  // the first sample (re)initializes P from "k0"
-  if (started) {
-    const double T = t - t_prev;
-    if (T > 0.0) {
-      const Eigen::MatrixXd& Xbar = Estimate(pre);  // a priori estimate
-      s.c.head(n_u_) = pre.input(0);
-      s.c(n_u_) = 1.0;
-      auto dv = d_pre.segment(off_v_prev_, m_);
-      s.dz = v - dv;  // velocity increments = integral of z over the sample
-      Eigen::Map<Eigen::VectorXd> innovation(d + off_innovation_, m_);
-      innovation = s.dz / T;
-      innovation.noalias() -= Xbar.transpose() * s.c;
-      const double decay = std::exp(-forgetting(pre) * T);
-      if (decay != 1.0) {
-        Omega *= decay;
-        Xi *= decay;
-      }
-      Omega.noalias() += T * s.c * s.c.transpose();
-      Xi.noalias() += s.c * s.dz.transpose();
-    }
-    reset = ResetDueIn(t_prev, t);
+  const Eigen::MatrixXd& Xbar = Estimate(pre);  // a priori estimate
+  s.c.head(n_u_) = u_->Eval(pre);
+  s.c(n_u_) = 1.0;
+  s.dz = z_->Eval(pre) - v_prev_->Get(pre);  // velocity increments = integral of z
+  auto innovation = innovation_->Mutable(next);
+  innovation = s.dz / T;
+  innovation.noalias() -= Xbar.transpose() * s.c;
+  auto Omega = first_->MutableMatrix(next);
+  auto Xi = second_->MutableMatrix(next);
+  const double decay = std::exp(-forgetting_->Scalar(pre) * T);
+  if (decay != 1.0) {
+    Omega *= decay;
+    Xi *= decay;
   }
-  if (reset) {
-    const double k = k0(pre);
-    s.llt.compute(Omega);
-    s.Xbar = Xi;
-    s.llt.solveInPlace(s.Xbar);
-    Omega.setIdentity();
-    Omega /= k;
-    Xi = s.Xbar / k;
-    s.epoch = 0;  // s.Xbar now holds a post-event value: invalidate the cache
-  }
-  Eigen::Map<Eigen::VectorXd>(d + off_v_prev_, m_) = v;
-  d[off_t_prev_] = t;
-  d[off_started_] = 1.0;
+  Omega.noalias() += T * s.c * s.c.transpose();
+  Xi.noalias() += s.c * s.dz.transpose();
 }
 
-void IntegratedAdaptiveEstimator::SetEstimate(Context* context, const Eigen::VectorXd& xbar) const {
-  if (xbar.size() != m_ * r_ || !xbar.allFinite()) {
-    throw std::invalid_argument(
-        "IntegratedAdaptiveEstimator '" + path() + "'::SetEstimate: xbar must be finite of size " +
-        std::to_string(m_ * r_) + ", got size " + std::to_string(xbar.size()));
+void IntegratedAdaptiveEstimator::Sample(const BlockContext& pre, StateUpdate& next) const {
+  const double t = pre.time();
+  const double t_prev = t_prev_->Get(pre)[0];
+  if (t > t_prev) {
+    Accumulate(pre, t - t_prev, next);
+    if (ResetDueIn(t_prev, t)) {
+      auto& s = pre.scratch<Scratch>();
+      s.llt.compute(first_->MutableMatrix(next));
+      if (s.llt.info() != Eigen::Success) {
+        throw NumericalFailure("the information matrix Omega = P^-1 is not positive definite");
+      }
+      s.Xbar = second_->MutableMatrix(next);
+      s.llt.solveInPlace(s.Xbar);
+      RestartCovariance(k0_->Scalar(pre), s.Xbar, next);
+      s.epoch = 0;  // s.Xbar now holds a post-event value: invalidate the cache
+    }
   }
-  const double k = context->parameter(*this, "k0")(0);
-  if (!(k > 0.0)) {
-    throw std::invalid_argument("IntegratedAdaptiveEstimator '" + path() +
-                                "': parameter 'k0' must be > 0");
-  }
-  const ConstMatrixMap Xbar(xbar.data(), r_, m_);
-  const bool sampled = config_.form == EstimatorForm::kSampled;
-  auto state =
-      sampled ? context->mutable_discrete_state(*this) : context->mutable_continuous_state(*this);
-  MatrixMap first(state.data(), r_, r_);
-  MatrixMap second(state.data() + off_xi_, r_, m_);
-  if (config_.form == EstimatorForm::kCovariance) {
-    first = k * Eigen::MatrixXd::Identity(r_, r_);
-    second = Xbar;
-  } else {
-    first = Eigen::MatrixXd::Identity(r_, r_) / k;
-    second = Xbar / k;
-  }
-  if (sampled) state.tail(state.size() - off_v_prev_).setZero();
+  v_prev_->Mutable(next) = z_->Eval(pre);
+  t_prev_->Mutable(next)[0] = t;
 }
 
 Eigen::MatrixXd IntegratedAdaptiveEstimator::CalcInformation(const Context& context) const {
-  const bool sampled = config_.form == EstimatorForm::kSampled;
-  const auto state = sampled ? context.discrete_state(*this) : context.continuous_state(*this);
-  const Eigen::MatrixXd first = ConstMatrixMap(state.data(), r_, r_);
+  const Eigen::MatrixXd first = first_->GetMatrix(context.block_context(*this));
   return config_.form == EstimatorForm::kCovariance ? Eigen::MatrixXd(first.inverse()) : first;
 }
 
 Eigen::MatrixXd IntegratedAdaptiveEstimator::CalcCovariance(const Context& context) const {
-  const bool sampled = config_.form == EstimatorForm::kSampled;
-  const auto state = sampled ? context.discrete_state(*this) : context.continuous_state(*this);
-  const Eigen::MatrixXd first = ConstMatrixMap(state.data(), r_, r_);
+  const Eigen::MatrixXd first = first_->GetMatrix(context.block_context(*this));
   return config_.form == EstimatorForm::kCovariance ? first : Eigen::MatrixXd(first.inverse());
 }
 

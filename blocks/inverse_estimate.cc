@@ -8,6 +8,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include "framework/numerical_failure.h"
+
 namespace iac {
 
 class InverseEstimate::Scratch : public BlockScratch {
@@ -39,23 +41,19 @@ InverseEstimate::InverseEstimate(std::string name, int num_joints, double alpha,
     throw std::invalid_argument("InverseEstimate '" + path() + "': num_joints must be >= 1, got " +
                                 std::to_string(n_));
   }
-  if (!(alpha > 0.0) || !std::isfinite(alpha)) {
-    throw std::invalid_argument("InverseEstimate '" + path() +
-                                "': alpha must be finite and > 0, got " + std::to_string(alpha));
-  }
-  DeclareInput("xbar", n_ * (n_ + 1));
-  alpha_ = DeclareParameter("alpha", Eigen::VectorXd::Constant(1, alpha));
-  // Row-major n x n matrices on ports.
-  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  DeclareOutput("H", n_ * n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out) {
-    Eigen::Map<RowMajor>(out.data(), n_, n_) = Update(context).H;
-  });
+  xbar_ = &DeclareMatrixInput("xbar", n_ + 1, n_);
+  alpha_ = &DeclareScalarParameter("alpha", alpha, ParameterSign::kPositive);
+  DeclareMatrixOutput("H", n_, n_,
+                      [this](const BlockContext& context, Eigen::Map<Eigen::MatrixXd> out) {
+                        out = Update(context).H;
+                      });
   DeclareOutput("V", n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out) {
     out = Update(context).V;
   });
-  DeclareOutput("M", n_ * n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out) {
-    Eigen::Map<RowMajor>(out.data(), n_, n_) = Update(context).Mf;
-  });
+  DeclareMatrixOutput("M", n_, n_,
+                      [this](const BlockContext& context, Eigen::Map<Eigen::MatrixXd> out) {
+                        out = Update(context).Mf;
+                      });
   DeclareOutput("b", n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out) {
     out = Update(context).b;
   });
@@ -71,17 +69,10 @@ std::unique_ptr<BlockScratch> InverseEstimate::AllocateScratch() const {
 const InverseEstimate::Scratch& InverseEstimate::Update(const BlockContext& context) const {
   auto& s = context.scratch<Scratch>();
   if (s.epoch == context.epoch()) return s;
-  const double alpha = context.parameter(alpha_)(0);
-  if (!(alpha > 0.0)) {
-    throw std::invalid_argument("InverseEstimate '" + context.path() +
-                                "': parameter 'alpha' must be > 0, got " + std::to_string(alpha));
-  }
-  const Eigen::VectorXd& xbar = context.input(0);
-  const int r = n_ + 1;
-  for (int i = 0; i < n_; ++i) {
-    s.M.row(i) = xbar.segment(i * r, n_).transpose();
-    s.b(i) = xbar(i * r + n_);
-  }
+  const double alpha = alpha_->Scalar(context);
+  const auto xbar = xbar_->EvalMatrix(context);  // column i = [m_i; b_i]
+  s.M = xbar.topRows(n_).transpose();
+  s.b = xbar.row(n_).transpose();
   // The symmetric part S of Mbar, into Mf.
   s.Mf = s.M;
   s.Mf += s.M.transpose();
@@ -93,7 +84,7 @@ const InverseEstimate::Scratch& InverseEstimate::Update(const BlockContext& cont
   s.shifted.diagonal().array() -= alpha;
   s.llt.compute(s.shifted);
   s.floored = s.llt.info() != Eigen::Success;
-  if (s.floored) FloorEigenvalues(context, alpha, &s);
+  if (s.floored) FloorEigenvalues(alpha, &s);
   if (symmetry_ == Symmetry::kKeepSkew) {
     // Mf = S_f + K with K = (Mbar - Mbar^T) / 2; its symmetric part is >= alpha I, so it
     // is nonsingular.
@@ -108,13 +99,10 @@ const InverseEstimate::Scratch& InverseEstimate::Update(const BlockContext& cont
   return s;
 }
 
-void InverseEstimate::FloorEigenvalues(const BlockContext& context, double alpha,
-                                       Scratch* s) const {
+void InverseEstimate::FloorEigenvalues(double alpha, Scratch* s) const {
   s->eig.compute(s->Mf);
   if (s->eig.info() != Eigen::Success) {
-    throw std::runtime_error(
-        "InverseEstimate '" + context.path() +
-        "': eigen-decomposition of Mbar failed at t = " + std::to_string(context.time()) + " s");
+    throw NumericalFailure("the eigen-decomposition of the symmetric part of Mbar failed");
   }
   s->l = s->eig.eigenvalues().cwiseMax(alpha);
   const auto& Q = s->eig.eigenvectors();

@@ -21,11 +21,10 @@ namespace iac {
 /// the floor is inactive, kKeepSkew gives exactly Hbar = Mbar^-1 and kSymmetrize gives
 /// S^-1; with PE both tend to the symmetric H.
 ///
-/// Input:  "xbar" (n (n+1)).
-/// Outputs: "H" (n*n, row-major), "V" (n), "M" (n*n, the symmetrized, floored Mbar),
+/// Input:  "xbar" ((n+1) x n: column i = [m_i; b_i], i.e. [Mbar | bbar]^T).
+/// Outputs: "H" (n x n), "V" (n), "M" (n x n: Mf, symmetric in kSymmetrize),
 ///          "b" (n, = bbar), "floored" (1: 1 when some eigenvalue was raised to alpha, else 0).
-/// Outputs "M" is Mf (symmetric in kSymmetrize).
-/// Parameter: "alpha" (1, in the units of M, e.g. 1/(kg m^2)); default 1e-6.
+/// Parameter: "alpha" (1, > 0, in the units of M, e.g. 1/(kg m^2)); default 1e-6.
 class InverseEstimate : public LeafBlock {
  public:
   enum class Symmetry { kKeepSkew, kSymmetrize };
@@ -39,11 +38,12 @@ class InverseEstimate : public LeafBlock {
   std::unique_ptr<BlockScratch> AllocateScratch() const override;
   const Scratch& Update(const BlockContext& context) const;
   /// Mf = Q diag(max(l, alpha)) Q^T of the symmetric part S = Mf (allocates).
-  void FloorEigenvalues(const BlockContext& context, double alpha, Scratch* s) const;
+  void FloorEigenvalues(double alpha, Scratch* s) const;
 
   int n_;
   Symmetry symmetry_;
-  int alpha_;
+  const InputPort* xbar_;
+  const Parameter* alpha_;
 };
 
 }  // namespace iac

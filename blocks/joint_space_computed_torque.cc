@@ -29,26 +29,28 @@ JointSpaceComputedTorque::JointSpaceComputedTorque(std::string name, const Eigen
     throw std::invalid_argument("JointSpaceComputedTorque '" + path() +
                                 "': k_p and k_v must be finite");
   }
-  DeclareInput("q", n_);
-  DeclareInput("v", n_);
-  DeclareInput("q_d", n_);
-  DeclareInput("v_d", n_);
-  DeclareInput("qdd_d", n_);
-  DeclareInput("H", n_ * n_);
-  DeclareInput("V", n_);
-  k_p_ = DeclareParameter("k_p", k_p);
-  k_v_ = DeclareParameter("k_v", k_v);
-  DeclareOutput("u", n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> u) {
-    auto& s = context.scratch<Scratch>();
-    const Eigen::VectorXd& kp = context.parameter(k_p_);
-    const Eigen::VectorXd& kv = context.parameter(k_v_);
-    s.qdd_c = context.input(4) - kv.cwiseProduct(context.input(1) - context.input(3)) -
-              kp.cwiseProduct(context.input(0) - context.input(2));
-    using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-    const Eigen::Map<const RowMajor> H(context.input(5).data(), n_, n_);
-    u = context.input(6);
-    u.noalias() += H * s.qdd_c;
-  });
+  q_ = &DeclareInput("q", n_);
+  v_ = &DeclareInput("v", n_);
+  q_d_ = &DeclareInput("q_d", n_);
+  v_d_ = &DeclareInput("v_d", n_);
+  qdd_d_ = &DeclareInput("qdd_d", n_);
+  H_ = &DeclareMatrixInput("H", n_, n_);
+  V_ = &DeclareInput("V", n_);
+  k_p_ = &DeclareParameter("k_p", k_p);
+  k_v_ = &DeclareParameter("k_v", k_v);
+  DeclareOutput("u", n_, &JointSpaceComputedTorque::CalcU);
+}
+
+void JointSpaceComputedTorque::CalcU(const BlockContext& context,
+                                     Eigen::Ref<Eigen::VectorXd> u) const {
+  auto& s = context.scratch<Scratch>();
+  const Eigen::VectorXd& kp = k_p_->Eval(context);
+  const Eigen::VectorXd& kv = k_v_->Eval(context);
+  // Eq. (4): u = Hbar (qdd_d - k_v e_dot - k_p e) + Vbar.
+  s.qdd_c = qdd_d_->Eval(context) - kv.cwiseProduct(v_->Eval(context) - v_d_->Eval(context)) -
+            kp.cwiseProduct(q_->Eval(context) - q_d_->Eval(context));
+  u = V_->Eval(context);
+  u.noalias() += H_->EvalMatrix(context) * s.qdd_c;
 }
 
 std::unique_ptr<BlockScratch> JointSpaceComputedTorque::AllocateScratch() const {

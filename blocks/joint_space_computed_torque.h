@@ -14,7 +14,7 @@ namespace iac {
 /// intended k_p, k_v pair).
 ///
 /// Inputs: "q", "v" measured joint angles (rad) and rates (rad/s); "q_d", "v_d", "qdd_d"
-/// the desired motion; "H" (n*n, row-major) and "V" (n) the estimates Hbar, Vbar (from
+/// the desired motion; "H" (n x n) and "V" (n) the estimates Hbar, Vbar (from
 /// InverseEstimate or NominalModel). Output: "u" (n) joint torques, N m.
 /// Parameters: "k_p" (1/s^2) and "k_v" (1/s), size n; default 4 for every joint.
 class JointSpaceComputedTorque : public LeafBlock {
@@ -29,8 +29,11 @@ class JointSpaceComputedTorque : public LeafBlock {
   class Scratch;
   std::unique_ptr<BlockScratch> AllocateScratch() const override;
 
+  void CalcU(const BlockContext& context, Eigen::Ref<Eigen::VectorXd> u) const;
+
   int n_;
-  int k_p_, k_v_;
+  const InputPort *q_, *v_, *q_d_, *v_d_, *qdd_d_, *H_, *V_;
+  const Parameter *k_p_, *k_v_;
 };
 
 }  // namespace iac

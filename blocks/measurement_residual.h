@@ -11,7 +11,7 @@ namespace iac {
 /// which is -C x_e, the paper's driving function g of eqs. (24, 29). For a fixed
 /// (non-adaptive) model it shows how wrong that model's prediction of z is (Fig. 5).
 ///
-/// Inputs: "u" (n), "z" (m), "xbar" (m (n+1), [x_1; ...; x_m], x_i = [m_i; b_i]).
+/// Inputs: "u" (n), "z" (m), "xbar" ((n+1) x m: column i is x_i = [m_i; b_i]).
 /// Output: "residual" (m), direct feedthrough from all inputs.
 class MeasurementResidual : public LeafBlock {
  public:

@@ -26,23 +26,24 @@ class NominalModel::Scratch : public BlockScratch {
 
 NominalModel::NominalModel(std::string name, const RobotParameters& parameters)
     : LeafBlock(std::move(name)), model_(parameters), n_(model_.num_joints()) {
-  DeclareInput("q", 3 + n_);
-  DeclareInput("v", 3 + n_);
-  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  DeclareOutput("H", n_ * n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out) {
-    Eigen::Map<RowMajor>(out.data(), n_, n_) = Update(context).dynamics.H_m;
-  });
+  q_ = &DeclareInput("q", 3 + n_);
+  v_ = &DeclareInput("v", 3 + n_);
+  DeclareMatrixOutput("H", n_, n_,
+                      [this](const BlockContext& context, Eigen::Map<Eigen::MatrixXd> out) {
+                        out = Update(context).dynamics.H_m;
+                      });
   DeclareOutput("V", n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out) {
     out = Update(context).dynamics.V_m;
   });
-  DeclareOutput("x", n_ * (n_ + 1),
-                [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out) {
-                  out = Update(context).x;
-                });
-  DeclareOutput("x_extended", (n_ + 3) * (n_ + 1),
-                [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out) {
-                  out = Update(context).x_extended;
-                });
+  DeclareMatrixOutput(
+      "x", n_ + 1, n_, [this](const BlockContext& context, Eigen::Map<Eigen::MatrixXd> out) {
+        out = Eigen::Map<const Eigen::MatrixXd>(Update(context).x.data(), n_ + 1, n_);
+      });
+  DeclareMatrixOutput("x_extended", n_ + 1, n_ + 3,
+                      [this](const BlockContext& context, Eigen::Map<Eigen::MatrixXd> out) {
+                        out = Eigen::Map<const Eigen::MatrixXd>(Update(context).x_extended.data(),
+                                                                n_ + 1, n_ + 3);
+                      });
 }
 
 std::unique_ptr<BlockScratch> NominalModel::AllocateScratch() const {
@@ -52,8 +53,10 @@ std::unique_ptr<BlockScratch> NominalModel::AllocateScratch() const {
 const NominalModel::Scratch& NominalModel::Update(const BlockContext& context) const {
   auto& s = context.scratch<Scratch>();
   if (s.epoch == context.epoch()) return s;
-  model_.CalcReducedDynamics(context.input(0), context.input(1), &s.dynamics);
-  model_.CalcGeneralizedParameters(context.input(0), context.input(1), &s.x);
+  const Eigen::VectorXd& q = q_->Eval(context);
+  const Eigen::VectorXd& v = v_->Eval(context);
+  model_.CalcReducedDynamics(q, v, &s.dynamics);
+  model_.CalcGeneralizedParameters(q, v, &s.x);
   // The base rows: [M_s | b_s] = -H_ss^-1 (H_sm [M | b] + [0 | V_s]).
   const int r = n_ + 1;
   const Eigen::Map<const Eigen::MatrixXd> X(s.x.data(), r, n_);  // column i = row i of [M | b]

@@ -18,10 +18,10 @@ namespace iac {
 /// estimate xbar(0) (eq. 17).
 ///
 /// Inputs: "q" (3+n) and "v" (3+n), [theta, x, y, q_m] and rates.
-/// Outputs: "H" (n*n, row-major, kg m^2), "V" (n, N m), "x" (n(n+1): [M | b] of eqs. 8-9,
-/// row-wise), "x_extended" ((n+3)(n+1): as JointAndBaseEstimate, [M | b] then
-/// [M_s | b_s], the model ExtendedOperationalSpaceComputedTorque needs), all feeding through
-/// from q and v.
+/// Outputs: "H" (n x n, kg m^2), "V" (n, N m), "x" ((n+1) x n: [M | b]^T of eqs. 8-9, the
+/// estimator's xbar layout), "x_extended" ((n+1) x (n+3): as JointAndBaseEstimate,
+/// [M | b; M_s | b_s]^T, the model ExtendedOperationalSpaceComputedTorque needs), all
+/// feeding through from q and v.
 class NominalModel : public LeafBlock {
  public:
   NominalModel(std::string name, const RobotParameters& parameters);
@@ -49,6 +49,8 @@ class NominalModel : public LeafBlock {
 
   FreeFloatingModel model_;
   int n_;
+  const InputPort* q_;
+  const InputPort* v_;
 };
 
 }  // namespace iac

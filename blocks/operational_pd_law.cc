@@ -21,24 +21,22 @@ OperationalPdLaw::OperationalPdLaw(std::string name, const Eigen::VectorXd& k_p,
   if (!k_p.allFinite() || !k_v.allFinite()) {
     throw std::invalid_argument("OperationalPdLaw '" + path() + "': k_p and k_v must be finite");
   }
-  DeclareInput("X", dimension_);
-  DeclareInput("Xd", dimension_);
-  DeclareInput("X_d", dimension_);
-  DeclareInput("Xd_d", dimension_);
-  DeclareInput("Xdd_d", dimension_);
-  k_p_ = DeclareParameter("k_p", k_p);
-  k_v_ = DeclareParameter("k_v", k_v);
-  DeclareOutput("Xdd_c", dimension_,
-                [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> Xdd_c) {
-                  const Eigen::VectorXd& X = context.input(0);
-                  const Eigen::VectorXd& Xd = context.input(1);
-                  const Eigen::VectorXd& X_d = context.input(2);
-                  const Eigen::VectorXd& Xd_d = context.input(3);
-                  const Eigen::VectorXd& Xdd_d = context.input(4);
-                  const Eigen::VectorXd& kp = context.parameter(k_p_);
-                  const Eigen::VectorXd& kv = context.parameter(k_v_);
-                  Xdd_c = Xdd_d - kv.cwiseProduct(Xd - Xd_d) - kp.cwiseProduct(X - X_d);
-                });
+  X_ = &DeclareInput("X", dimension_);
+  Xd_ = &DeclareInput("Xd", dimension_);
+  X_d_ = &DeclareInput("X_d", dimension_);
+  Xd_d_ = &DeclareInput("Xd_d", dimension_);
+  Xdd_d_ = &DeclareInput("Xdd_d", dimension_);
+  k_p_ = &DeclareParameter("k_p", k_p);
+  k_v_ = &DeclareParameter("k_v", k_v);
+  DeclareOutput("Xdd_c", dimension_, &OperationalPdLaw::CalcXdd_c);
+}
+
+void OperationalPdLaw::CalcXdd_c(const BlockContext& context,
+                                 Eigen::Ref<Eigen::VectorXd> Xdd_c) const {
+  // Eq. (50): Xdd_c = Xdd_d - k_v (Xd - Xd_d) - k_p (X - X_d).
+  Xdd_c = Xdd_d_->Eval(context) -
+          k_v_->Eval(context).cwiseProduct(Xd_->Eval(context) - Xd_d_->Eval(context)) -
+          k_p_->Eval(context).cwiseProduct(X_->Eval(context) - X_d_->Eval(context));
 }
 
 }  // namespace iac

@@ -26,8 +26,11 @@ class OperationalPdLaw : public LeafBlock {
   int dimension() const { return dimension_; }
 
  private:
+  void CalcXdd_c(const BlockContext& context, Eigen::Ref<Eigen::VectorXd> Xdd_c) const;
+
   int dimension_;
-  int k_p_, k_v_;
+  const InputPort *X_, *Xd_, *X_d_, *Xd_d_, *Xdd_d_;
+  const Parameter *k_p_, *k_v_;
 };
 
 }  // namespace iac

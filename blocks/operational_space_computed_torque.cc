@@ -19,16 +19,16 @@ OperationalSpaceComputedTorque::OperationalSpaceComputedTorque(std::string name,
                                                                const RobotParameters& nominal,
                                                                DampedLeastSquares dls)
     : LeafBlock(std::move(name)), model_(nominal), n_(model_.num_joints()) {
-  DeclareInput("Xdd_c", 2);
-  DeclareInput("H", n_ * n_);
-  DeclareInput("V", n_);
-  DeclareInput("q", 3 + n_);
-  DeclareInput("v", 3 + n_);
-  DeclareInput("xdd_s", 3);
-  dls_ = DampedLeastSquaresParameters(dls, "OperationalSpaceComputedTorque '" + path() + "'",
-                                      [this](std::string parameter, const Eigen::VectorXd& value) {
-                                        return DeclareParameter(std::move(parameter), value);
-                                      });
+  Xdd_c_ = &DeclareInput("Xdd_c", 2);
+  H_ = &DeclareMatrixInput("H", n_, n_);
+  V_ = &DeclareInput("V", n_);
+  q_ = &DeclareInput("q", 3 + n_);
+  v_ = &DeclareInput("v", 3 + n_);
+  xdd_s_ = &DeclareInput("xdd_s", 3);
+  dls_ = DampedLeastSquaresParameters(
+      dls, [this](std::string parameter, double value) -> const Parameter& {
+        return DeclareScalarParameter(std::move(parameter), value, ParameterSign::kPositive);
+      });
   DeclareOutput("u", n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> u) {
     u = Update(context).u;
   });
@@ -46,18 +46,14 @@ const OperationalSpaceComputedTorque::Scratch& OperationalSpaceComputedTorque::U
     const BlockContext& context) const {
   auto& s = context.scratch<Scratch>();
   if (s.epoch == context.epoch()) return s;
-  const Eigen::VectorXd& Xdd_c = context.input(0);
-  const Eigen::VectorXd& V = context.input(2);
-  model_.CalcEndEffector(context.input(3), context.input(4), &s.kin);
+  model_.CalcEndEffector(q_->Eval(context), v_->Eval(context), &s.kin);
   // Eq. (49): the end-effector acceleration the joints must supply.
-  Eigen::Vector2d r = Xdd_c - s.kin.bias;
-  r.noalias() -= s.kin.J_s * context.input(5);
+  Eigen::Vector2d r = Xdd_c_->Eval(context) - s.kin.bias;
+  r.noalias() -= s.kin.J_s * xdd_s_->Eval(context);
   s.singular = dls_.Solve(context, s.kin.J_m, r, /*relative=*/false, s.qdd);
   // Eq. (51).
-  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  const Eigen::Map<const RowMajor> H(context.input(1).data(), n_, n_);
-  s.u = V;
-  s.u.noalias() += H * s.qdd;
+  s.u = V_->Eval(context);
+  s.u.noalias() += H_->EvalMatrix(context) * s.qdd;
   s.epoch = context.epoch();
   return s;
 }

@@ -25,7 +25,7 @@ namespace iac {
 /// nears 1 when the payload is heavy next to the spacecraft: eq. (51) as printed can then
 /// diverge however fast it samples (see ExtendedOperationalSpaceComputedTorque).
 ///
-/// Inputs: "Xdd_c" (2, m/s^2), "H" (n*n, row-major, Hbar), "V" (n, Vbar), "q" (3+n) and
+/// Inputs: "Xdd_c" (2, m/s^2), "H" (n x n, Hbar), "V" (n, Vbar), "q" (3+n) and
 /// "v" (3+n) measured [theta, x, y, q_m] and rates, "xdd_s" (3) measured base acceleration.
 /// Outputs: "u" (n, N m), "singular" (1: 1 when damping acts). Both feed through all inputs.
 /// Parameters: "singular_threshold" (1, m/rad; default 0.05), "max_damping" (1, m/rad;
@@ -46,6 +46,12 @@ class OperationalSpaceComputedTorque : public LeafBlock {
   FreeFloatingModel model_;
   int n_;
   DampedLeastSquaresParameters dls_;
+  const InputPort* Xdd_c_;
+  const InputPort* H_;
+  const InputPort* V_;
+  const InputPort* q_;
+  const InputPort* v_;
+  const InputPort* xdd_s_;
 };
 
 }  // namespace iac

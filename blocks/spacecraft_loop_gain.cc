@@ -22,12 +22,14 @@ SpacecraftLoopGain::SpacecraftLoopGain(std::string name, const RobotParameters& 
     : LeafBlock(std::move(name)), loaded_(truth), release_time_(release_time) {
   const int n = truth.num_joints();
   if (release_time_ && truth.payload_mass > 0.0) released_.emplace(WithoutPayload(truth));
-  DeclareInput("q", 3 + n);
-  DeclareInput("v", 3 + n);
-  DeclareOutput("rho", 1, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> rho) {
-    const bool after = released_ && context.time() >= *release_time_;
-    rho[0] = SpectralRadius(after ? *released_ : loaded_, context.input(0), context.input(1));
-  });
+  const InputPort& q = DeclareInput("q", 3 + n);
+  const InputPort& v = DeclareInput("v", 3 + n);
+  DeclareOutput(
+      "rho", 1,
+      [this, q = &q, v = &v](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> rho) {
+        const bool after = released_ && context.time() >= *release_time_;
+        rho[0] = SpectralRadius(after ? *released_ : loaded_, q->Eval(context), v->Eval(context));
+      });
 }
 
 SpacecraftLoopGain::~SpacecraftLoopGain() = default;

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "framework/number_text.h"
+
 namespace iac {
 
 TrapezoidalLine::TrapezoidalLine(const Eigen::VectorXd& from, const Eigen::VectorXd& to,
@@ -20,12 +22,12 @@ TrapezoidalLine::TrapezoidalLine(const Eigen::VectorXd& from, const Eigen::Vecto
   }
   if (!(duration > 0.0) || !std::isfinite(duration)) {
     throw std::invalid_argument("TrapezoidalLine: duration must be finite and > 0 s, got " +
-                                std::to_string(duration));
+                                NumberText(duration));
   }
   if (!(accel_fraction >= 0.0 && decel_fraction >= 0.0 && accel_fraction + decel_fraction <= 1.0)) {
     throw std::invalid_argument(
         "TrapezoidalLine: accel_fraction and decel_fraction must be >= 0 with a sum <= 1, got " +
-        std::to_string(accel_fraction) + " and " + std::to_string(decel_fraction));
+        NumberText(accel_fraction) + " and " + NumberText(decel_fraction));
   }
   length_ = (to - from).norm();
   direction_ =

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "diagrams/experiment_diagram.h"
+#include "framework/number_text.h"
 #include "framework/simulator.h"
 
 namespace iac {
@@ -28,10 +29,10 @@ ExperimentRun RunExperiment(const ExperimentConfig& config, const std::string& o
     const double peak = context.Eval(torque).cwiseAbs().maxCoeff();
     if (error > config.divergence_error) {
       verdict.stop = true;
-      verdict.reason = "tracking error " + std::to_string(error) + " m passed divergence_error";
+      verdict.reason = "tracking error " + NumberText(error) + " m passed divergence_error";
     } else if (peak > config.divergence_torque) {
       verdict.stop = true;
-      verdict.reason = "joint torque " + std::to_string(peak) + " N m passed divergence_torque";
+      verdict.reason = "joint torque " + NumberText(peak) + " N m passed divergence_torque";
     }
     if (progress && context.time() >= next_progress) {
       progress(context.time());
@@ -42,15 +43,9 @@ ExperimentRun RunExperiment(const ExperimentConfig& config, const std::string& o
 
   ExperimentRun run;
   run.config = config;
-  try {
-    run.simulation = simulator.AdvanceTo(config.t_end);
-  } catch (const std::runtime_error& e) {
-    // A numerical failure inside the run (the adaptive step below min_step, a factorization
-    // that fails): the run diverged there; what was logged up to it is kept.
-    run.simulation.outcome = SimulationOutcome::kStoppedByMonitor;
-    run.simulation.time = simulator.context().time();
-    run.simulation.message = e.what();
-  }
+  // Every numerical failure (non-finite values, the adaptive step below min_step, a
+  // factorization that fails) ends the run with its outcome; what was logged is kept.
+  run.simulation = simulator.AdvanceTo(config.t_end);
 
   const LogTable table =
       LogTable::FromLog(experiment.logger().log(simulator.context()), experiment.column_names());

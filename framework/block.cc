@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "framework/block_context.h"
 #include "framework/context.h"
 #include "framework/diagram.h"
 
@@ -33,6 +34,10 @@ std::string Block::path() const {
 }
 
 std::string Port::path() const { return block_->path() + "." + name_; }
+
+Eigen::Map<const Eigen::MatrixXd> InputPort::EvalMatrix(const BlockContext& context) const {
+  return Eigen::Map<const Eigen::MatrixXd>(Eval(context).data(), rows(), cols());
+}
 
 const InputPort& Block::input(int index) const {
   if (index < 0 || index >= num_inputs()) {
@@ -66,29 +71,34 @@ const OutputPort& Block::output(std::string_view name) const {
                               "'; its outputs are: " + PortNames(outputs_));
 }
 
-const InputPort& Block::AddInput(std::string name, int size) {
-  if (size < 0)
-    throw std::invalid_argument("block '" + path() + "': input '" + name + "' has negative size");
+const InputPort& Block::AddInput(std::string name, int rows, int cols) {
+  if (rows < 0 || cols < 1) {
+    throw std::invalid_argument("block '" + path() + "': input '" + name + "' has shape " +
+                                std::to_string(rows) + " x " + std::to_string(cols));
+  }
   for (const auto& p : inputs_) {
     if (p->name() == name) {
       throw std::invalid_argument("block '" + path() + "' already has an input port '" + name +
                                   "'");
     }
   }
-  inputs_.push_back(std::make_unique<InputPort>(this, num_inputs(), std::move(name), size));
+  inputs_.push_back(std::make_unique<InputPort>(this, num_inputs(), std::move(name), rows, cols));
   return *inputs_.back();
 }
 
-const OutputPort& Block::AddOutput(std::string name, int size) {
-  if (size < 0)
-    throw std::invalid_argument("block '" + path() + "': output '" + name + "' has negative size");
+const OutputPort& Block::AddOutput(std::string name, int rows, int cols) {
+  if (rows < 0 || cols < 1) {
+    throw std::invalid_argument("block '" + path() + "': output '" + name + "' has shape " +
+                                std::to_string(rows) + " x " + std::to_string(cols));
+  }
   for (const auto& p : outputs_) {
     if (p->name() == name) {
       throw std::invalid_argument("block '" + path() + "' already has an output port '" + name +
                                   "'");
     }
   }
-  outputs_.push_back(std::make_unique<OutputPort>(this, num_outputs(), std::move(name), size));
+  outputs_.push_back(
+      std::make_unique<OutputPort>(this, num_outputs(), std::move(name), rows, cols));
   return *outputs_.back();
 }
 

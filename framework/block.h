@@ -12,10 +12,10 @@ namespace iac {
 class Context;
 class Diagram;
 
-/// The structure shared by every block of a diagram: a name and named, fixed-size vector
-/// ports. A Block holds no values (time, state, parameters and port values live in a
-/// Context), so one block can be simulated in many contexts. Leaf blocks derive from
-/// LeafBlock; a Diagram is itself a Block, so diagrams nest.
+/// The structure shared by every block of a diagram: a name and named ports of fixed size
+/// (vectors, or matrices of fixed shape). A Block holds no values (time, state, parameters and port
+/// values live in a Context), so one block can be simulated in many contexts. Leaf blocks derive
+/// from LeafBlock; a Diagram is itself a Block, so diagrams nest.
 class Block {
  public:
   virtual ~Block();
@@ -47,8 +47,9 @@ class Block {
  protected:
   /// `name` must be non-empty and contain neither '/' nor '.' (they separate paths).
   explicit Block(std::string name);
-  const InputPort& AddInput(std::string name, int size);
-  const OutputPort& AddOutput(std::string name, int size);
+  /// Ports of rows x cols elements (cols = 1 for a vector).
+  const InputPort& AddInput(std::string name, int rows, int cols);
+  const OutputPort& AddOutput(std::string name, int rows, int cols);
 
  private:
   friend class DiagramBuilder;

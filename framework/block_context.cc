@@ -3,34 +3,36 @@
 #include <stdexcept>
 
 #include "framework/context.h"
+#include "framework/leaf_block.h"
 
 namespace iac {
 
 double BlockContext::time() const { return context_->time_; }
 
-const Eigen::VectorXd& BlockContext::input(int index) const {
-  return context_->EvalInput(leaf_, index);
-}
-
-Eigen::VectorBlock<const Eigen::VectorXd> BlockContext::continuous_state() const {
-  const auto& l = context_->leaves_[leaf_];
-  return context_->continuous_.segment(l.x_offset, l.x_size);
-}
-
-Eigen::VectorBlock<const Eigen::VectorXd> BlockContext::discrete_state() const {
-  const auto& l = context_->leaves_[leaf_];
-  return context_->discrete_.segment(l.d_offset, l.d_size);
-}
-
-const Eigen::VectorXd& BlockContext::parameter(int index) const {
-  return context_->leaves_[leaf_].parameters.at(index);
-}
-
 std::uint64_t BlockContext::epoch() const { return context_->epoch_; }
 
-const LeafBlock& BlockContext::block() const { return *context_->leaves_[leaf_].block; }
-
 const std::string& BlockContext::path() const { return context_->leaves_[leaf_].path; }
+
+void BlockContext::ThrowForeign(const std::string& what) const {
+  throw std::logic_error(what + " read from the context of block '" + path() + "'");
+}
+
+const Eigen::VectorXd& BlockContext::ParameterValue(const Parameter& parameter) const {
+  const auto& values = context_->leaves_[leaf_].parameters;
+  if (parameter.index() >= static_cast<int>(values.size()) ||
+      &block_->parameter(parameter.index()) != &parameter) {
+    ThrowForeign("parameter '" + parameter.name() + "'");
+  }
+  return values[parameter.index()];
+}
+
+const double* BlockContext::continuous_data() const {
+  return context_->continuous_.data() + context_->leaves_[leaf_].x_offset;
+}
+
+const double* BlockContext::discrete_data() const {
+  return context_->discrete_.data() + context_->leaves_[leaf_].d_offset;
+}
 
 BlockScratch* BlockContext::raw_scratch() const {
   BlockScratch* s = context_->leaves_[leaf_].scratch.get();

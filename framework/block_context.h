@@ -7,23 +7,21 @@
 
 namespace iac {
 
+class Block;
 class Context;
+class InputPort;
 class LeafBlock;
 class BlockScratch;
+class Parameter;
+class StateGroup;
 
-/// What a leaf block sees of a Context: its time, inputs (evaluated on demand from the
-/// outputs that feed them), state, parameters and scratch. Obtained from
-/// Context::block_context; it stays valid as long as the Context.
+/// What a leaf block sees of a Context: its time, inputs (through InputPort::Eval),
+/// state (through its StateGroup handles), parameters (through Parameter::Eval) and
+/// scratch. Obtained from Context::block_context; it stays valid as long as the Context.
 class BlockContext {
  public:
   /// Simulation time, s.
   double time() const;
-  /// Value of input port `index`, computing upstream outputs if they are stale.
-  const Eigen::VectorXd& input(int index) const;
-  Eigen::VectorBlock<const Eigen::VectorXd> continuous_state() const;
-  Eigen::VectorBlock<const Eigen::VectorXd> discrete_state() const;
-  /// Numeric parameter `index` (LeafBlock::DeclareParameter's return value).
-  const Eigen::VectorXd& parameter(int index) const;
   /// The block's scratch (see LeafBlock::AllocateScratch), downcast to its type.
   template <class T>
   T& scratch() const {
@@ -32,16 +30,28 @@ class BlockContext {
   /// Changes whenever time, any state, parameter or fixed input of the context changes:
   /// a block may cache a result computed at one epoch (e.g. a realized Simbody state).
   std::uint64_t epoch() const;
-  const LeafBlock& block() const;
+  const LeafBlock& block() const { return *block_; }
   /// The block's path from the root, as used in error messages.
   const std::string& path() const;
 
  private:
   friend class Context;
-  BlockContext(const Context* context, int leaf) : context_(context), leaf_(leaf) {}
+  friend class InputPort;
+  friend class Parameter;
+  friend class StateGroup;
+  BlockContext(const Context* context, int leaf, const LeafBlock* block, const Block* owner)
+      : context_(context), leaf_(leaf), block_(block), owner_(owner) {}
+  const Eigen::VectorXd& EvalInput(const InputPort& port) const;
+  const Eigen::VectorXd& ParameterValue(const Parameter& parameter) const;
+  const double* continuous_data() const;
+  const double* discrete_data() const;
   BlockScratch* raw_scratch() const;
+  [[noreturn]] void ThrowForeign(const std::string& what) const;
+
   const Context* context_;
   int leaf_;
+  const LeafBlock* block_;
+  const Block* owner_;  // block_ as a Block, for the checks of the inline hot paths
 };
 
 }  // namespace iac

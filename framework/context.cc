@@ -4,16 +4,12 @@
 
 #include "framework/diagram.h"
 #include "framework/leaf_block.h"
-#include "framework/non_finite_error.h"
+#include "framework/number_text.h"
+#include "framework/numerical_failure.h"
+#include "framework/simulation_failure.h"
 #include "framework/state_update.h"
 
 namespace iac {
-
-namespace {
-
-std::string TimeText(double t) { return " at t = " + std::to_string(t) + " s"; }
-
-}  // namespace
 
 Context::Context(const Block& root) : root_(root) {
   EnumerateLeaves(root);
@@ -77,11 +73,11 @@ void Context::EnumerateLeaves(const Block& block) {
   leaf.d_size = leaf_block->num_discrete_states();
   leaf.first_output = static_cast<int>(outputs_.size());
   for (int p = 0; p < leaf_block->num_parameters(); ++p) {
-    leaf.parameters.push_back(leaf_block->default_parameter(p));
+    leaf.parameters.push_back(leaf_block->parameter(p).default_value());
   }
   leaf.scratch = leaf_block->AllocateScratch();
   const int index = static_cast<int>(leaves_.size());
-  leaf.view.reset(new BlockContext(this, index));
+  leaf.view.reset(new BlockContext(this, index, leaf_block, leaf_block));
   for (int o = 0; o < block.num_outputs(); ++o) {
     outputs_.push_back({index, o, Eigen::VectorXd::Zero(block.output(o).size()), 0});
   }
@@ -184,22 +180,14 @@ Eigen::VectorBlock<Eigen::VectorXd> Context::mutable_discrete_state(const Block&
 
 const Eigen::VectorXd& Context::parameter(const Block& leaf, std::string_view name) const {
   const Leaf& l = leaves_[leaf_index(leaf)];
-  return l.parameters[l.block->parameter_index(name)];
+  return l.parameters[l.block->parameter(name).index()];
 }
 
 void Context::SetParameter(const Block& leaf, std::string_view name, const Eigen::VectorXd& value) {
   Leaf& l = leaves_[leaf_index(leaf)];
-  Eigen::VectorXd& p = l.parameters[l.block->parameter_index(name)];
-  if (p.size() != value.size()) {
-    throw std::invalid_argument("parameter '" + std::string(name) + "' of block '" + l.path +
-                                "' has size " + std::to_string(p.size()) +
-                                " but the value has size " + std::to_string(value.size()));
-  }
-  if (!value.allFinite()) {
-    throw std::invalid_argument("parameter '" + std::string(name) + "' of block '" + l.path +
-                                "' must be finite");
-  }
-  p = value;
+  const Parameter& parameter = l.block->parameter(name);
+  parameter.Check(value);
+  l.parameters[parameter.index()] = value;
   ++epoch_;
 }
 
@@ -228,6 +216,10 @@ const Eigen::VectorXd& Context::Eval(const OutputPort& port) const {
   return EvalOutput(ResolveOutput(port));
 }
 
+Eigen::Map<const Eigen::MatrixXd> Context::EvalMatrix(const OutputPort& port) const {
+  return Eigen::Map<const Eigen::MatrixXd>(Eval(port).data(), port.rows(), port.cols());
+}
+
 void Context::EvalAllOutputs() const {
   for (int o : evaluation_order_) EvalOutput(o);
 }
@@ -236,18 +228,33 @@ const BlockContext& Context::block_context(const Block& leaf) const {
   return *leaves_[leaf_index(leaf)].view;
 }
 
+void Context::ThrowFailure(SimulationOutcome outcome, const std::string& where,
+                           const std::string& what) const {
+  throw SimulationFailure(outcome, where, time_, what + " at t = " + NumberText(time_) + " s");
+}
+
+void Context::ThrowOutputFailure(int output, const char* failure) const {
+  const OutputSlot& slot = outputs_[output];
+  const Leaf& leaf = leaves_[slot.leaf];
+  const std::string where = leaf.path + "." + leaf.block->output(slot.port).name();
+  if (failure != nullptr) {
+    ThrowFailure(SimulationOutcome::kNumericalFailure, where,
+                 "output '" + where + "' failed: " + failure);
+  }
+  ThrowFailure(SimulationOutcome::kNonFinite, where, "output '" + where + "' is not finite");
+}
+
 const Eigen::VectorXd& Context::EvalOutput(int output) const {
   OutputSlot& slot = outputs_[output];
-  if (slot.epoch != epoch_) {
-    const Leaf& leaf = leaves_[slot.leaf];
+  if (slot.epoch == epoch_) return slot.value;
+  const Leaf& leaf = leaves_[slot.leaf];
+  try {
     leaf.block->CalcOutput(slot.port, *leaf.view, slot.value);
-    if (!slot.value.allFinite()) {
-      throw NonFiniteError("output '" + leaf.path + "." + leaf.block->output(slot.port).name() +
-                               "' is not finite" + TimeText(time_),
-                           time_);
-    }
-    slot.epoch = epoch_;
+  } catch (const NumericalFailure& e) {
+    ThrowOutputFailure(output, e.what());
   }
+  if (!slot.value.allFinite()) ThrowOutputFailure(output, nullptr);
+  slot.epoch = epoch_;
   return slot.value;
 }
 
@@ -256,13 +263,6 @@ void Context::ThrowUnsetRootInput(int leaf, int input) const {
   throw std::logic_error("input '" + root_.input(s.root_input).path() + "' (feeding '" +
                          leaves_[leaf].path + "." + leaves_[leaf].block->input(input).name() +
                          "') has no value; call Context::FixInput first");
-}
-
-const Eigen::VectorXd& Context::EvalInput(int leaf, int input) const {
-  const InputSource& s = leaves_[leaf].inputs[input];
-  if (s.output >= 0) return EvalOutput(s.output);
-  if (s.root_input >= 0 && !root_input_set_[s.root_input]) ThrowUnsetRootInput(leaf, input);
-  return *s.fixed;
 }
 
 void Context::SetTimeAndContinuousState(double time, const double* x) {
@@ -275,10 +275,15 @@ void Context::CalcTimeDerivatives(Eigen::Ref<Eigen::VectorXd> xdot) const {
   for (const Leaf& leaf : leaves_) {
     if (leaf.x_size == 0) continue;
     auto segment = xdot.segment(leaf.x_offset, leaf.x_size);
-    leaf.block->CalcTimeDerivatives(*leaf.view, segment);
+    try {
+      leaf.block->CalcTimeDerivatives(*leaf.view, segment);
+    } catch (const NumericalFailure& e) {
+      ThrowFailure(SimulationOutcome::kNumericalFailure, leaf.path,
+                   "the time derivatives of block '" + leaf.path + "' failed: " + e.what());
+    }
     if (!segment.allFinite()) {
-      throw NonFiniteError(
-          "time derivatives of block '" + leaf.path + "' are not finite" + TimeText(time_), time_);
+      ThrowFailure(SimulationOutcome::kNonFinite, leaf.path,
+                   "the time derivatives of block '" + leaf.path + "' are not finite");
     }
   }
 }
@@ -289,13 +294,21 @@ bool Context::ApplyEvents(const std::vector<const EventRef*>& due) {
   for (const EventRef* e : due) {
     if (!e->event->handler) continue;
     const Leaf& leaf = leaves_[e->leaf];
-    StateUpdate next(next_continuous_.data() + leaf.x_offset, leaf.x_size,
-                     next_discrete_.data() + leaf.d_offset, leaf.d_size);
-    e->event->handler(*leaf.view, next);
-    if (!next.continuous().allFinite() || !next.discrete().allFinite()) {
-      throw NonFiniteError(
-          "an event of block '" + leaf.path + "' produced a non-finite state" + TimeText(time_),
-          time_);
+    StateUpdate next(leaf.block, next_continuous_.data() + leaf.x_offset,
+                     next_discrete_.data() + leaf.d_offset);
+    const auto where = [&] { return leaf.path + ": event '" + e->event->name + "'"; };
+    try {
+      e->event->handler(*leaf.view, next);
+    } catch (const NumericalFailure& failure) {
+      ThrowFailure(
+          SimulationOutcome::kNumericalFailure, where(),
+          "event '" + e->event->name + "' of block '" + leaf.path + "' failed: " + failure.what());
+    }
+    if (!next_continuous_.segment(leaf.x_offset, leaf.x_size).allFinite() ||
+        !next_discrete_.segment(leaf.d_offset, leaf.d_size).allFinite()) {
+      ThrowFailure(SimulationOutcome::kNonFinite, where(),
+                   "event '" + e->event->name + "' of block '" + leaf.path +
+                       "' produced a non-finite state");
     }
   }
   const bool changed = next_continuous_ != continuous_ || next_discrete_ != discrete_;
@@ -310,9 +323,8 @@ bool Context::ApplyEvents(const std::vector<const EventRef*>& due) {
 void Context::CheckContinuousStateFinite() const {
   for (const Leaf& leaf : leaves_) {
     if (!continuous_.segment(leaf.x_offset, leaf.x_size).allFinite()) {
-      throw NonFiniteError(
-          "the continuous state of block '" + leaf.path + "' is not finite" + TimeText(time_),
-          time_);
+      ThrowFailure(SimulationOutcome::kNonFinite, leaf.path,
+                   "the continuous state of block '" + leaf.path + "' is not finite");
     }
   }
 }

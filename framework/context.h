@@ -13,6 +13,7 @@
 #include "framework/block_context.h"
 #include "framework/block_scratch.h"
 #include "framework/event.h"
+#include "framework/simulation_result.h"
 
 namespace iac {
 
@@ -26,8 +27,9 @@ class Diagram;
 ///
 /// Output values are computed on demand and cached; any change of time, state, parameters
 /// or fixed inputs made through this class invalidates every cache (an epoch counter).
-/// Every computed value is checked: a NaN or infinity throws NonFiniteError naming the
-/// port. Evaluating outputs never allocates.
+/// Every computed value is checked: a NaN or infinity, or a NumericalFailure thrown by a
+/// block, throws SimulationFailure naming the port (or block, or event) and the time, which
+/// the Simulator turns into its outcome. Evaluating outputs never allocates.
 class Context {
  public:
   explicit Context(const Block& root);
@@ -53,7 +55,9 @@ class Context {
   Eigen::VectorBlock<Eigen::VectorXd> mutable_discrete_state(const Block& leaf);
 
   const Eigen::VectorXd& parameter(const Block& leaf, std::string_view name) const;
-  /// Sets a leaf's numeric parameter; the size must match the declared default's.
+  /// Sets a leaf's numeric parameter; throws std::invalid_argument naming the block, the
+  /// parameter and the rule if the value has the wrong size, is not finite or breaks its
+  /// sign rule (Parameter::Check).
   void SetParameter(const Block& leaf, std::string_view name, const Eigen::VectorXd& value);
 
   /// Fixes input `index` of the root block to `value` (size checked).
@@ -62,6 +66,8 @@ class Context {
 
   /// Value of any output port of any block in the tree (computed if stale).
   const Eigen::VectorXd& Eval(const OutputPort& port) const;
+  /// The value of a matrix output as its rows x cols column-major matrix.
+  Eigen::Map<const Eigen::MatrixXd> EvalMatrix(const OutputPort& port) const;
   /// Computes every output, sources before consumers (the diagrams' evaluation order).
   void EvalAllOutputs() const;
 
@@ -90,7 +96,7 @@ class Context {
   /// context; the post-event state is committed after the last one. Checks finiteness.
   /// Returns whether the state changed.
   bool ApplyEvents(const std::vector<const EventRef*>& due);
-  /// Throws NonFiniteError naming the first leaf whose continuous state is not finite.
+  /// Throws SimulationFailure naming the first leaf whose continuous state is not finite.
   void CheckContinuousStateFinite() const;
 
  private:
@@ -125,6 +131,11 @@ class Context {
   const Eigen::VectorXd& EvalOutput(int output) const;
   const Eigen::VectorXd& EvalInput(int leaf, int input) const;
   [[noreturn]] void ThrowUnsetRootInput(int leaf, int input) const;
+  [[noreturn]] void ThrowFailure(SimulationOutcome outcome, const std::string& where,
+                                 const std::string& what) const;
+  /// A NumericalFailure (`failure`) or, for nullptr, a non-finite value of an output.
+  [[noreturn, gnu::cold, gnu::noinline]] void ThrowOutputFailure(int output,
+                                                                 const char* failure) const;
 
   const Block& root_;
   double time_ = 0.0;
@@ -142,5 +153,22 @@ class Context {
   std::vector<EventRef> events_;
   mutable Eigen::VectorXd derivative_scratch_;
 };
+
+// Inline: every input read of every block goes through these three.
+inline const Eigen::VectorXd& Context::EvalInput(int leaf, int input) const {
+  const InputSource& s = leaves_[leaf].inputs[input];
+  if (s.output >= 0) return EvalOutput(s.output);
+  if (s.root_input >= 0 && !root_input_set_[s.root_input]) ThrowUnsetRootInput(leaf, input);
+  return *s.fixed;
+}
+
+inline const Eigen::VectorXd& BlockContext::EvalInput(const InputPort& port) const {
+  if (&port.block() != owner_) ThrowForeign("input '" + port.path() + "'");
+  return context_->EvalInput(leaf_, port.index());
+}
+
+inline const Eigen::VectorXd& InputPort::Eval(const BlockContext& context) const {
+  return context.EvalInput(*this);
+}
 
 }  // namespace iac

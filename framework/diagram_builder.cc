@@ -59,6 +59,11 @@ class LoopDetector : public boost::default_dfs_visitor {
   std::vector<Vertex>& parent_;
 };
 
+/// "rows x cols" of a port, for messages.
+std::string Shape(const Port& p) {
+  return std::to_string(p.rows()) + " x " + std::to_string(p.cols());
+}
+
 /// Marks every vertex reached by a breadth-first search.
 class ReachVisitor : public boost::default_bfs_visitor {
  public:
@@ -122,6 +127,10 @@ void DiagramBuilder::Connect(const OutputPort& from, const InputPort& to) {
                                 std::to_string(from.size()) + " but input '" + to.path() +
                                 "' has size " + std::to_string(to.size()));
   }
+  if (to.cols() != 1 && from.rows() != to.rows()) {
+    throw std::invalid_argument("Connect: shape mismatch: output '" + from.path() + "' is " +
+                                Shape(from) + " but input '" + to.path() + "' is " + Shape(to));
+  }
   CheckInputFree(to);
   diagram_->sources_[&to] = &from;
   diagram_->connections_.push_back({&from, &to});
@@ -133,7 +142,7 @@ int DiagramBuilder::ExportInput(const InputPort& to, const std::string& name) {
   auto it = std::find(exported_input_names_.begin(), exported_input_names_.end(), name);
   int index;
   if (it == exported_input_names_.end()) {
-    index = diagram_->AddInput(name, to.size()).index();
+    index = diagram_->AddInput(name, to.rows(), to.cols()).index();
     exported_input_names_.push_back(name);
     diagram_->exported_input_targets_.emplace_back();
   } else {
@@ -159,7 +168,7 @@ int DiagramBuilder::ExportOutput(const OutputPort& from, const std::string& name
   }
   exported_output_names_.push_back(name);
   diagram_->exported_outputs_.push_back(&from);
-  return diagram_->AddOutput(name, from.size()).index();
+  return diagram_->AddOutput(name, from.rows(), from.cols()).index();
 }
 
 void DiagramBuilder::FixInput(const InputPort& to, const Eigen::VectorXd& value) {

@@ -16,8 +16,9 @@ namespace iac {
 /// Assembles a Diagram: add blocks, connect output -> input, export ports, fix inputs to
 /// constants, then Build() once. Errors name the ports with their block paths:
 ///  - Add: a block name that is empty or already taken;
-///  - Connect: ports of blocks not in this builder, size mismatch (both sizes given), an
-///    input connected twice;
+///  - Connect: ports of blocks not in this builder, size mismatch (both sizes given), a
+///    matrix input fed by a port of another shape (a vector input accepts a matrix of its
+///    size, in the matrix's column-major storage), an input connected twice;
 ///  - Build: an input neither connected, exported nor fixed; an algebraic loop, printed as
 ///    the whole cycle port by port ("algebraic loop: a.y -> b.u -> b.y -> a.u -> a.y").
 /// The evaluation order is a topological sort (Boost.Graph) over port-level edges:

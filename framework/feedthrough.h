@@ -5,6 +5,8 @@
 
 namespace iac {
 
+class InputPort;
+
 /// Which inputs an output depends on *at the same instant* (direct feedthrough). Outputs
 /// that depend only on state (integrators, sample-and-holds, a plant's pose) declare
 /// None(), which is what breaks algebraic loops. The default is All().
@@ -14,8 +16,8 @@ class Feedthrough {
   static Feedthrough All() { return Feedthrough(true, {}); }
   /// Depends on no input: the output is a function of time, state and parameters only.
   static Feedthrough None() { return Feedthrough(false, {}); }
-  /// Depends on the listed input port indices only.
-  static Feedthrough From(std::initializer_list<int> inputs) { return Feedthrough(false, inputs); }
+  /// Depends on the listed input ports (handles from DeclareInput) only.
+  static Feedthrough From(std::initializer_list<const InputPort*> inputs);
 
   bool depends_on(int input) const;
 

@@ -4,20 +4,41 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "framework/number_text.h"
+
 namespace iac {
+
+namespace {
+
+template <class Items, class Name>
+std::string NameList(const Items& items, Name name) {
+  std::string names;
+  for (const auto& item : items) names += (names.empty() ? "" : ", ") + name(*item);
+  return names.empty() ? "none" : names;
+}
+
+}  // namespace
 
 bool LeafBlock::HasDirectFeedthrough(int input, int output) const {
   return feedthrough_.at(output).depends_on(input);
 }
 
-int LeafBlock::parameter_index(std::string_view name) const {
-  for (int i = 0; i < num_parameters(); ++i) {
-    if (parameter_names_[i] == name) return i;
+const StateGroup& LeafBlock::state_group(std::string_view name) const {
+  for (const auto& g : groups_) {
+    if (g->name() == name) return *g;
   }
-  std::string names;
-  for (const auto& n : parameter_names_) names += (names.empty() ? "" : ", ") + n;
+  throw std::invalid_argument(
+      "block '" + path() + "' has no state group '" + std::string(name) +
+      "'; its groups are: " + NameList(groups_, [](const StateGroup& g) { return g.name(); }));
+}
+
+const Parameter& LeafBlock::parameter(std::string_view name) const {
+  for (const auto& p : parameters_) {
+    if (p->name() == name) return *p;
+  }
   throw std::invalid_argument("block '" + path() + "' has no parameter '" + std::string(name) +
-                              "'; its parameters are: " + (names.empty() ? "none" : names));
+                              "'; its parameters are: " +
+                              NameList(parameters_, [](const Parameter& p) { return p.name(); }));
 }
 
 void LeafBlock::CalcTimeDerivatives(const BlockContext&, Eigen::Ref<Eigen::VectorXd>) const {
@@ -27,79 +48,148 @@ void LeafBlock::CalcTimeDerivatives(const BlockContext&, Eigen::Ref<Eigen::Vecto
 
 const OutputPort& LeafBlock::DeclareOutput(std::string name, int size, OutputCalc calc,
                                            Feedthrough feedthrough) {
-  if (!calc)
+  if (!calc) {
     throw std::invalid_argument("block '" + path() + "': output '" + name +
                                 "' has no calc function");
-  const OutputPort& port = AddOutput(std::move(name), size);
+  }
+  const OutputPort& port = AddOutput(std::move(name), size, 1);
   output_calcs_.push_back(std::move(calc));
   feedthrough_.push_back(std::move(feedthrough));
   return port;
 }
 
-void LeafBlock::DeclareContinuousState(const Eigen::VectorXd& initial) {
-  if (continuous_declared_)
-    throw std::logic_error("block '" + path() + "' declares continuous state twice");
-  continuous_declared_ = true;
-  initial_continuous_ = initial;
-}
-
-void LeafBlock::DeclareDiscreteState(const Eigen::VectorXd& initial) {
-  if (discrete_declared_)
-    throw std::logic_error("block '" + path() + "' declares discrete state twice");
-  discrete_declared_ = true;
-  initial_discrete_ = initial;
-}
-
-int LeafBlock::DeclareParameter(std::string name, const Eigen::VectorXd& default_value) {
-  if (std::find(parameter_names_.begin(), parameter_names_.end(), name) != parameter_names_.end()) {
-    throw std::invalid_argument("block '" + path() + "' declares parameter '" + name + "' twice");
+const OutputPort& LeafBlock::DeclareMatrixOutput(std::string name, int rows, int cols,
+                                                 MatrixOutputCalc calc, Feedthrough feedthrough) {
+  if (!calc) {
+    throw std::invalid_argument("block '" + path() + "': output '" + name +
+                                "' has no calc function");
   }
-  parameter_names_.push_back(std::move(name));
-  parameter_defaults_.push_back(default_value);
-  return num_parameters() - 1;
+  const OutputPort& port = AddOutput(std::move(name), rows, cols);
+  output_calcs_.push_back(
+      [calc = std::move(calc), rows, cols](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
+        calc(c, Eigen::Map<Eigen::MatrixXd>(y.data(), rows, cols));
+      });
+  feedthrough_.push_back(std::move(feedthrough));
+  return port;
 }
 
-void LeafBlock::DeclarePeriodicEvent(double period, double offset, EventHandler handler) {
+void LeafBlock::AddGroup(std::unique_ptr<StateGroup> group, const Eigen::VectorXd& initial) {
+  for (const auto& g : groups_) {
+    if (g->name() == group->name()) {
+      throw std::invalid_argument("block '" + path() + "' declares state group '" + g->name() +
+                                  "' twice");
+    }
+  }
+  Eigen::VectorXd& all =
+      group->kind() == StateGroup::Kind::kContinuous ? initial_continuous_ : initial_discrete_;
+  Eigen::VectorXd grown(all.size() + initial.size());
+  grown << all, initial;
+  all = std::move(grown);
+  groups_.push_back(std::move(group));
+}
+
+const StateGroup& LeafBlock::DeclareContinuousState(std::string name,
+                                                    const Eigen::VectorXd& initial) {
+  return DeclareContinuousMatrixState(std::move(name), initial);
+}
+
+const StateGroup& LeafBlock::DeclareContinuousMatrixState(std::string name,
+                                                          const Eigen::MatrixXd& initial) {
+  auto group = std::make_unique<StateGroup>(
+      this, StateGroup::Kind::kContinuous, std::move(name), num_continuous_states(),
+      static_cast<int>(initial.rows()), static_cast<int>(initial.cols()));
+  const StateGroup& handle = *group;
+  AddGroup(std::move(group), Eigen::Map<const Eigen::VectorXd>(initial.data(), initial.size()));
+  return handle;
+}
+
+const StateGroup& LeafBlock::DeclareDiscreteState(std::string name,
+                                                  const Eigen::VectorXd& initial) {
+  return DeclareDiscreteMatrixState(std::move(name), initial);
+}
+
+const StateGroup& LeafBlock::DeclareDiscreteMatrixState(std::string name,
+                                                        const Eigen::MatrixXd& initial) {
+  auto group = std::make_unique<StateGroup>(this, StateGroup::Kind::kDiscrete, std::move(name),
+                                            num_discrete_states(), static_cast<int>(initial.rows()),
+                                            static_cast<int>(initial.cols()));
+  const StateGroup& handle = *group;
+  AddGroup(std::move(group), Eigen::Map<const Eigen::VectorXd>(initial.data(), initial.size()));
+  return handle;
+}
+
+const Parameter& LeafBlock::DeclareParameter(std::string name, const Eigen::VectorXd& default_value,
+                                             ParameterSign sign) {
+  for (const auto& p : parameters_) {
+    if (p->name() == name) {
+      throw std::invalid_argument("block '" + path() + "' declares parameter '" + name + "' twice");
+    }
+  }
+  auto parameter =
+      std::make_unique<Parameter>(this, num_parameters(), std::move(name), default_value, sign);
+  parameter->Check(default_value);
+  parameters_.push_back(std::move(parameter));
+  return *parameters_.back();
+}
+
+void LeafBlock::AddEvent(Event event) {
+  if (event.name.empty()) throw std::invalid_argument("block '" + path() + "': unnamed event");
+  events_.push_back(std::move(event));
+}
+
+void LeafBlock::DeclareInitializationEvent(std::string name, EventHandler handler) {
+  Event e;
+  e.name = std::move(name);
+  e.trigger = EventTrigger::kInitialization;
+  e.handler = std::move(handler);
+  AddEvent(std::move(e));
+}
+
+void LeafBlock::DeclarePeriodicEvent(std::string name, double period, double offset,
+                                     EventHandler handler) {
   if (!(period > 0.0) || !std::isfinite(period)) {
-    throw std::invalid_argument("block '" + path() +
-                                "': periodic event period must be > 0 s, got " +
-                                std::to_string(period));
+    throw std::invalid_argument("block '" + path() + "': event '" + name +
+                                "': the period must be finite and > 0 s, got " +
+                                NumberText(period));
   }
   if (!(offset >= 0.0) || !std::isfinite(offset)) {
-    throw std::invalid_argument("block '" + path() +
-                                "': periodic event offset must be >= 0 s, got " +
-                                std::to_string(offset));
+    throw std::invalid_argument("block '" + path() + "': event '" + name +
+                                "': the offset must be finite and >= 0 s, got " +
+                                NumberText(offset));
   }
   Event e;
+  e.name = std::move(name);
   e.trigger = EventTrigger::kPeriodic;
   e.period = period;
   e.offset = offset;
   e.handler = std::move(handler);
-  events_.push_back(std::move(e));
+  AddEvent(std::move(e));
 }
 
-void LeafBlock::DeclareEventTimes(std::vector<double> times, EventHandler handler) {
+void LeafBlock::DeclareEventTimes(std::string name, std::vector<double> times,
+                                  EventHandler handler) {
   for (double t : times) {
     if (!(t >= 0.0) || !std::isfinite(t)) {
-      throw std::invalid_argument("block '" + path() +
-                                  "': event times must be finite and >= 0 s, got " +
-                                  std::to_string(t));
+      throw std::invalid_argument("block '" + path() + "': event '" + name +
+                                  "': times must be finite and >= 0 s, got " + NumberText(t));
     }
   }
   std::sort(times.begin(), times.end());
   times.erase(std::unique(times.begin(), times.end()), times.end());
   Event e;
+  e.name = std::move(name);
   e.trigger = EventTrigger::kTimes;
   e.times = std::move(times);
   e.handler = std::move(handler);
-  events_.push_back(std::move(e));
+  AddEvent(std::move(e));
 }
 
-void LeafBlock::DeclarePerStepEvent(EventHandler handler) {
+void LeafBlock::DeclarePerStepEvent(std::string name, EventHandler handler) {
   Event e;
+  e.name = std::move(name);
   e.trigger = EventTrigger::kPerStep;
   e.handler = std::move(handler);
-  events_.push_back(std::move(e));
+  AddEvent(std::move(e));
 }
 
 }  // namespace iac

@@ -10,14 +10,14 @@ SignalLogger::SignalLogger(std::string name, std::vector<std::string> column_nam
     : LeafBlock(std::move(name)),
       column_names_(std::move(column_names)),
       reserve_samples_(reserve_samples) {
-  DeclareInput("u", static_cast<int>(column_names_.size()));
-  auto record = [](const BlockContext& context, StateUpdate&) {
-    context.scratch<SignalLog>().Append(context.time(), context.input(0));
+  const InputPort& u = DeclareInput("u", static_cast<int>(column_names_.size()));
+  auto record = [u = &u](const BlockContext& context, StateUpdate&) {
+    context.scratch<SignalLog>().Append(context.time(), u->Eval(context));
   };
   if (period > 0.0) {
-    DeclarePeriodicEvent(period, 0.0, record);
+    DeclarePeriodicEvent("record", period, 0.0, record);
   } else {
-    DeclarePerStepEvent(record);
+    DeclarePerStepEvent("record", record);
   }
 }
 

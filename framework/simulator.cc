@@ -8,7 +8,8 @@
 #include <boost/numeric/odeint.hpp>
 
 #include "framework/leaf_block.h"
-#include "framework/non_finite_error.h"
+#include "framework/number_text.h"
+#include "framework/simulation_failure.h"
 
 namespace iac {
 
@@ -82,10 +83,11 @@ class Simulator::Stepper {
       ++stats_.steps_rejected;
       dt_ = h;
       if (dt_ < config_.min_step) {
-        throw std::runtime_error("Simulator: the adaptive step fell to " + std::to_string(dt_) +
-                                 " s at t = " + std::to_string(t) +
-                                 " s, below min_step = " + std::to_string(config_.min_step) +
-                                 " s; loosen abs_tol/rel_tol or lower min_step");
+        throw SimulationFailure(SimulationOutcome::kStepTooSmall, "integrator", t,
+                                "the adaptive step fell to " + NumberText(dt_) +
+                                    " s at t = " + NumberText(t) +
+                                    " s, below min_step = " + NumberText(config_.min_step) +
+                                    " s; loosen abs_tol/rel_tol or lower min_step");
       }
     }
   }
@@ -123,6 +125,10 @@ Simulator::~Simulator() = default;
 void Simulator::Initialize() {
   const double t0 = context_->time();
   for (const Context::EventRef& e : context_->events()) {
+    if (e.event->trigger == EventTrigger::kInitialization) {
+      initialization_.push_back(&e);
+      continue;
+    }
     if (e.event->trigger == EventTrigger::kPerStep) {
       per_step_.push_back(&e);
       continue;
@@ -191,33 +197,52 @@ void Simulator::FirePerStepEvents() {
   if (changed) stepper_->Restart();
 }
 
-SimulationResult Simulator::AdvanceTo(double t_end) {
-  if (!initialized_) Initialize();
-  stepper_->Restart();  // the caller may have changed the context since the last call
+SimulationResult Simulator::Loop(double t_end) {
   SimulationResult result;
-  if (!(t_end >= context_->time())) {
-    throw std::invalid_argument("Simulator::AdvanceTo: t_end = " + std::to_string(t_end) +
-                                " s is before the current time " +
-                                std::to_string(context_->time()) + " s");
-  }
-  try {
-    for (;;) {
-      FireTimedEvents();
-      FirePerStepEvents();
-      if (monitor_) {
-        MonitorVerdict verdict = monitor_(*context_);
-        if (verdict.stop) {
-          result.outcome = SimulationOutcome::kStoppedByMonitor;
-          result.message = verdict.reason;
-          break;
-        }
+  for (;;) {
+    FireTimedEvents();
+    FirePerStepEvents();
+    if (monitor_) {
+      MonitorVerdict verdict = monitor_(*context_);
+      if (verdict.stop) {
+        result.outcome = SimulationOutcome::kStoppedByMonitor;
+        result.where = "monitor";
+        result.message = verdict.reason;
+        return result;
       }
-      if (context_->time() >= t_end) break;
-      stepper_->Step(std::min(NextEventTime(), t_end));
     }
-  } catch (const NonFiniteError& e) {
-    result.outcome = SimulationOutcome::kNonFinite;
-    result.message = e.what();
+    if (interrupt_ != nullptr && interrupt_->load(std::memory_order_relaxed)) {
+      result.outcome = SimulationOutcome::kInterrupted;
+      result.where = "interrupt";
+      result.message = "interrupted at t = " + NumberText(context_->time()) + " s";
+      return result;
+    }
+    if (context_->time() >= t_end) return result;
+    stepper_->Step(std::min(NextEventTime(), t_end));
+  }
+}
+
+SimulationResult Simulator::AdvanceTo(double t_end) {
+  if (!(t_end >= context_->time())) {
+    throw std::invalid_argument("Simulator::AdvanceTo: t_end = " + NumberText(t_end) +
+                                " s is before the current time " + NumberText(context_->time()) +
+                                " s");
+  }
+  SimulationResult result;
+  try {
+    if (!initialized_) {
+      Initialize();
+      if (!initialization_.empty()) {
+        context_->ApplyEvents(initialization_);
+        statistics_.events_handled += static_cast<std::int64_t>(initialization_.size());
+      }
+    }
+    stepper_->Restart();  // the caller or the initialization may have changed the state
+    result = Loop(t_end);
+  } catch (const SimulationFailure& failure) {
+    result.outcome = failure.outcome();
+    result.where = failure.where();
+    result.message = failure.what();
   }
   result.time = context_->time();
   return result;

@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "framework/block_scratch.h"
+#include "framework/number_text.h"
+#include "framework/numerical_failure.h"
 #include "framework/state_update.h"
 #include "plant/free_floating_model.h"
 #include "plant/reduced_dynamics.h"
@@ -56,50 +58,45 @@ class FreeFloatingPlant::Scratch : public BlockScratch {
   Eigen::VectorXd q, v, x;
 };
 
-namespace {
-
-bool Released(const BlockContext& context) { return context.discrete_state()[0] > 0.5; }
-
-}  // namespace
-
 FreeFloatingPlant::FreeFloatingPlant(std::string name, const RobotParameters& truth,
                                      std::optional<double> release_time)
     : LeafBlock(std::move(name)) {
   if (release_time && !(std::isfinite(*release_time) && *release_time >= 0.0)) {
-    std::ostringstream message;
-    message << "FreeFloatingPlant '" << path() << "': release_time must be finite and >= 0 s, got "
-            << *release_time;
-    throw std::invalid_argument(message.str());
+    throw std::invalid_argument("FreeFloatingPlant '" + path() +
+                                "': release_time must be finite and >= 0 s, got " +
+                                NumberText(*release_time));
   }
   impl_ = std::make_unique<Impl>(truth, release_time);
   const int n = impl_->n;
   const int nq = impl_->nq;
 
-  DeclareInput("u", n);
+  u_ = &DeclareInput("u", n);
   {
     const SimTK::State& s = impl_->robot.default_state();
-    Eigen::VectorXd x0(nq + impl_->nu);
-    for (int i = 0; i < nq; ++i) x0[i] = s.getQ()[i];
-    for (int i = 0; i < impl_->nu; ++i) x0[nq + i] = s.getU()[i];
-    DeclareContinuousState(x0);
+    Eigen::VectorXd q0(nq), u0(impl_->nu);
+    for (int i = 0; i < nq; ++i) q0[i] = s.getQ()[i];
+    for (int i = 0; i < impl_->nu; ++i) u0[i] = s.getU()[i];
+    q_ = &DeclareContinuousState("q", q0);
+    v_ = &DeclareContinuousState("u", u0);
   }
-  DeclareDiscreteState(Eigen::VectorXd::Zero(1));
+  released_ = &DeclareDiscreteValue<bool>("released", false);
   if (release_time) {
-    DeclareEventTimes({*release_time},
-                      [](const BlockContext&, StateUpdate& next) { next.discrete()[0] = 1.0; });
+    DeclareEventTimes("release", {*release_time}, [this](const BlockContext&, StateUpdate& next) {
+      released_->Set(next, true);
+    });
   }
 
   const auto none = Feedthrough::None();
   DeclareOutput(
       "q_m", n,
-      [n](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-        y = c.continuous_state().segment(3, n);
+      [this, n](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
+        y = q_->Get(c).segment(3, n);
       },
       none);
   DeclareOutput(
       "qd_m", n,
-      [n, nq](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-        y = c.continuous_state().segment(nq + 3, n);
+      [this, n](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
+        y = v_->Get(c).segment(3, n);
       },
       none);
   DeclareOutput("qdd_m", n, [this, n](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
@@ -108,15 +105,11 @@ FreeFloatingPlant::FreeFloatingPlant(std::string name, const RobotParameters& tr
   });
   DeclareOutput(
       "x_s", 3,
-      [](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-        y = c.continuous_state().head(3);
-      },
+      [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) { y = q_->Get(c).head(3); },
       none);
   DeclareOutput(
       "xd_s", 3,
-      [nq](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-        y = c.continuous_state().segment(nq, 3);
-      },
+      [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) { y = v_->Get(c).head(3); },
       none);
   DeclareOutput("xdd_s", 3, [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
     const SimTK::Vector& udot = RealizeAcceleration(c).getUDot();
@@ -176,13 +169,10 @@ FreeFloatingPlant::FreeFloatingPlant(std::string name, const RobotParameters& tr
         y << p[0], p[1];
       },
       none);
-  DeclareOutput(
-      "H_m", n * n,
-      [this, n](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-        const ReducedDynamics& d = TrueReducedDynamics(c);
-        for (int i = 0; i < n; ++i) {
-          for (int j = 0; j < n; ++j) y[i * n + j] = d.H_m(i, j);
-        }
+  DeclareMatrixOutput(
+      "H_m", n, n,
+      [this](const BlockContext& c, Eigen::Map<Eigen::MatrixXd> H) {
+        H = TrueReducedDynamics(c).H_m;
       },
       none);
   DeclareOutput(
@@ -195,7 +185,7 @@ FreeFloatingPlant::FreeFloatingPlant(std::string name, const RobotParameters& tr
       "x_true", n * (n + 1),
       [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
         Scratch& s = c.scratch<Scratch>();
-        ReadRobotState(c.continuous_state(), &s.q, &s.v);
+        ReadRobotState(c, &s.q, &s.v);
         TrueModel(c).CalcGeneralizedParameters(s.q, s.v, &s.x);
         y = s.x;
       },
@@ -233,8 +223,23 @@ void FreeFloatingPlant::ReadRobotState(const Eigen::Ref<const Eigen::VectorXd>& 
   *v = continuous_state.segment(impl_->nq, m);
 }
 
+void FreeFloatingPlant::ReadRobotState(const BlockContext& context, Eigen::VectorXd* q,
+                                       Eigen::VectorXd* v) const {
+  const int m = 3 + impl_->n;
+  *q = q_->Get(context).head(m);
+  *v = v_->Get(context).head(m);
+}
+
 std::unique_ptr<BlockScratch> FreeFloatingPlant::AllocateScratch() const {
   return std::make_unique<Scratch>(*impl_);
+}
+
+void FreeFloatingPlant::Realize(SimTK::State& state, SimTK::Stage stage) const {
+  try {
+    impl_->robot.system().realize(state, stage);
+  } catch (const std::exception& e) {
+    throw NumericalFailure(std::string("Simbody could not realize the state: ") + e.what());
+  }
 }
 
 const SimTK::State& FreeFloatingPlant::RealizeVelocity(const BlockContext& context) const {
@@ -242,7 +247,7 @@ const SimTK::State& FreeFloatingPlant::RealizeVelocity(const BlockContext& conte
   if (s.velocity_epoch == context.epoch()) return s.state;
   const SimbodyRobot& robot = impl_->robot;
   if (robot.releasable()) {
-    const bool lock = !Released(context);
+    const bool lock = !released_->Get(context);
     if (lock != s.locked) {
       if (lock) {
         robot.payload().lockAt(s.state, SimTK::Vec3(0.0), SimTK::Motion::Position);
@@ -252,12 +257,13 @@ const SimTK::State& FreeFloatingPlant::RealizeVelocity(const BlockContext& conte
       s.locked = lock;
     }
   }
-  const auto x = context.continuous_state();
+  const auto q_value = q_->Get(context);
+  const auto u_value = v_->Get(context);
   SimTK::Vector& q = s.state.updQ();
-  for (int i = 0; i < impl_->nq; ++i) q[i] = x[i];
+  for (int i = 0; i < impl_->nq; ++i) q[i] = q_value[i];
   SimTK::Vector& u = s.state.updU();
-  for (int i = 0; i < impl_->nu; ++i) u[i] = x[impl_->nq + i];
-  robot.system().realize(s.state, SimTK::Stage::Velocity);
+  for (int i = 0; i < impl_->nu; ++i) u[i] = u_value[i];
+  Realize(s.state, SimTK::Stage::Velocity);
   s.velocity_epoch = context.epoch();
   return s.state;
 }
@@ -266,22 +272,22 @@ const SimTK::State& FreeFloatingPlant::RealizeAcceleration(const BlockContext& c
   Scratch& s = context.scratch<Scratch>();
   if (s.acceleration_epoch == context.epoch()) return s.state;
   RealizeVelocity(context);
-  const Eigen::VectorXd& torque = context.input(0);
+  const Eigen::VectorXd& torque = u_->Eval(context);
   for (int i = 0; i < impl_->n; ++i) s.torques[3 + i] = torque[i];
   impl_->robot.torques().setAllMobilityForces(s.state, s.torques);
-  impl_->robot.system().realize(s.state, SimTK::Stage::Acceleration);
+  Realize(s.state, SimTK::Stage::Acceleration);
   s.acceleration_epoch = context.epoch();
   return s.state;
 }
 
 const FreeFloatingModel& FreeFloatingPlant::TrueModel(const BlockContext& context) const {
   Scratch& s = context.scratch<Scratch>();
-  return (has_payload() && !Released(context)) ? s.with_payload : s.without_payload;
+  return (has_payload() && !released_->Get(context)) ? s.with_payload : s.without_payload;
 }
 
 const ReducedDynamics& FreeFloatingPlant::TrueReducedDynamics(const BlockContext& context) const {
   Scratch& s = context.scratch<Scratch>();
-  ReadRobotState(context.continuous_state(), &s.q, &s.v);
+  ReadRobotState(context, &s.q, &s.v);
   TrueModel(context).CalcReducedDynamics(s.q, s.v, &s.reduced);
   return s.reduced;
 }
@@ -291,8 +297,10 @@ void FreeFloatingPlant::CalcTimeDerivatives(const BlockContext& context,
   const SimTK::State& state = RealizeAcceleration(context);
   const SimTK::Vector& qdot = state.getQDot();
   const SimTK::Vector& udot = state.getUDot();
-  for (int i = 0; i < impl_->nq; ++i) xdot[i] = qdot[i];
-  for (int i = 0; i < impl_->nu; ++i) xdot[impl_->nq + i] = udot[i];
+  auto q_dot = q_->Derivative(xdot);
+  auto u_dot = v_->Derivative(xdot);
+  for (int i = 0; i < impl_->nq; ++i) q_dot[i] = qdot[i];
+  for (int i = 0; i < impl_->nu; ++i) u_dot[i] = udot[i];
 }
 
 }  // namespace iac

@@ -13,7 +13,8 @@
 
 namespace SimTK {
 class State;
-}
+class Stage;
+}  // namespace SimTK
 
 namespace iac {
 
@@ -27,8 +28,9 @@ namespace iac {
 ///   q = [theta, x, y, q_m(1..n), (payload: theta_p, x_p, y_p)], u likewise,
 /// where the payload's coordinates are relative to the tip frame of link n (zero while it
 /// is held). Derivatives come from Simbody's forward dynamics (O(n) articulated body).
-/// Discrete state: [released] (0 or 1), set to 1 by a timed event at `release_time`; while
-/// it is 0 the payload mobilizer is locked (rigid grasp), at 1 it is free. The release
+/// Continuous state groups "q" and "u" (Simbody's). Discrete state: the flag "released",
+/// set by the event "release" at `release_time`; while it is false the payload mobilizer
+/// is locked (rigid grasp), then free. The release
 /// keeps every q and u, so the payload leaves with the tip's velocity and the total
 /// momentum is unchanged.
 ///
@@ -42,7 +44,7 @@ namespace iac {
 ///  - "qdd_m" (n, rad/s^2) and "xdd_s" (3): accelerations, direct feedthrough from "u"
 ///    (qdd_m is the estimator's measurement z of eq. 12).
 ///  - Diagnostics, state only: the true reduced model of eq. (46) of the robot with its
-///    payload (before the release) or without it (after): "H_m" (n*n, row-major), "V_m"
+///    payload (before the release) or without it (after): "H_m" (n x n matrix), "V_m"
 ///    (n), and the true x of eq. (13), "x_true" (n*(n+1), FreeFloatingModel's layout).
 ///
 /// One Simbody State per Context lives in the block's scratch; it is re-realized only when
@@ -71,6 +73,8 @@ class FreeFloatingPlant : public LeafBlock {
   /// The robot's q and v (size 3 + n each) from this block's continuous state.
   void ReadRobotState(const Eigen::Ref<const Eigen::VectorXd>& continuous_state, Eigen::VectorXd* q,
                       Eigen::VectorXd* v) const;
+  /// The robot's q and v (size 3 + n each) in `context`.
+  void ReadRobotState(const BlockContext& context, Eigen::VectorXd* q, Eigen::VectorXd* v) const;
 
   void CalcTimeDerivatives(const BlockContext& context,
                            Eigen::Ref<Eigen::VectorXd> xdot) const override;
@@ -82,11 +86,17 @@ class FreeFloatingPlant : public LeafBlock {
   // The scratch State with q, u (and the payload lock) from `context`, realized to Velocity
   // (state-only outputs) or Acceleration (torques from "u"), once per context epoch.
   const SimTK::State& RealizeVelocity(const BlockContext& context) const;
+  // system().realize(state, stage); a Simbody exception becomes a NumericalFailure.
+  void Realize(SimTK::State& state, SimTK::Stage stage) const;
   const SimTK::State& RealizeAcceleration(const BlockContext& context) const;
   // The true reduced model: with the payload while it is held, without it after release.
   const FreeFloatingModel& TrueModel(const BlockContext& context) const;
   const ReducedDynamics& TrueReducedDynamics(const BlockContext& context) const;
   std::unique_ptr<Impl> impl_;
+  const InputPort* u_ = nullptr;
+  const StateGroup* q_ = nullptr;
+  const StateGroup* v_ = nullptr;
+  const DiscreteValue<bool>* released_ = nullptr;
 };
 
 }  // namespace iac

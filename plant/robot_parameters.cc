@@ -5,13 +5,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "framework/number_text.h"
+
 namespace iac {
 namespace {
 
 [[noreturn]] void Fail(const std::string& field, const std::string& expected, double got) {
-  std::ostringstream message;
-  message << "RobotParameters: " << field << " must be " << expected << ", got " << got;
-  throw std::invalid_argument(message.str());
+  throw std::invalid_argument("RobotParameters: " + field + " must be " + expected + ", got " +
+                              NumberText(got));
 }
 
 void CheckPositive(const std::string& field, double value) {

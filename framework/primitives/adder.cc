@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "framework/number_text.h"
+
 namespace iac {
 
 Adder::Adder(std::string name, int size, std::vector<double> signs)
@@ -11,13 +13,13 @@ Adder::Adder(std::string name, int size, std::vector<double> signs)
   for (size_t k = 0; k < signs_.size(); ++k) {
     if (signs_[k] != 1.0 && signs_[k] != -1.0) {
       throw std::invalid_argument("Adder '" + this->name() + "': sign " + std::to_string(k) +
-                                  " must be +1 or -1, got " + std::to_string(signs_[k]));
+                                  " must be +1 or -1, got " + NumberText(signs_[k]));
     }
-    DeclareInput("u" + std::to_string(k), size);
+    inputs_.push_back(&DeclareInput("u" + std::to_string(k), size));
   }
   DeclareOutput("y", size, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> y) {
     y.setZero();
-    for (size_t k = 0; k < signs_.size(); ++k) y += signs_[k] * context.input(static_cast<int>(k));
+    for (size_t k = 0; k < signs_.size(); ++k) y += signs_[k] * inputs_[k]->Eval(context);
   });
 }
 

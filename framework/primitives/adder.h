@@ -17,6 +17,7 @@ class Adder : public LeafBlock {
 
  private:
   std::vector<double> signs_;
+  std::vector<const InputPort*> inputs_;
 };
 
 }  // namespace iac

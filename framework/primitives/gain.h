@@ -17,7 +17,10 @@ class Gain : public LeafBlock {
   const Eigen::MatrixXd& K() const { return K_; }
 
  private:
+  void CalcY(const BlockContext& context, Eigen::Ref<Eigen::VectorXd> y) const;
+
   Eigen::MatrixXd K_;
+  const InputPort* u_;
 };
 
 }  // namespace iac

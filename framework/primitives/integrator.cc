@@ -5,19 +5,17 @@ namespace iac {
 Integrator::Integrator(std::string name, const Eigen::VectorXd& initial_value)
     : LeafBlock(std::move(name)) {
   const int n = static_cast<int>(initial_value.size());
-  DeclareInput("u", n);
-  DeclareContinuousState(initial_value);
+  u_ = &DeclareInput("u", n);
+  x_ = &DeclareContinuousState("x", initial_value);
   DeclareOutput(
       "y", n,
-      [](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> y) {
-        y = context.continuous_state();
-      },
+      [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> y) { y = x_->Get(context); },
       Feedthrough::None());
 }
 
 void Integrator::CalcTimeDerivatives(const BlockContext& context,
                                      Eigen::Ref<Eigen::VectorXd> xdot) const {
-  xdot = context.input(0);
+  x_->Derivative(xdot) = u_->Eval(context);
 }
 
 }  // namespace iac

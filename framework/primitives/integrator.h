@@ -14,6 +14,10 @@ class Integrator : public LeafBlock {
   Integrator(std::string name, const Eigen::VectorXd& initial_value);
   void CalcTimeDerivatives(const BlockContext& context,
                            Eigen::Ref<Eigen::VectorXd> xdot) const override;
+
+ private:
+  const InputPort* u_;
+  const StateGroup* x_;
 };
 
 }  // namespace iac

@@ -11,6 +11,9 @@ namespace iac {
 class Mux : public LeafBlock {
  public:
   Mux(std::string name, std::vector<int> input_sizes);
+
+ private:
+  std::vector<const InputPort*> inputs_;
 };
 
 }  // namespace iac

@@ -3,9 +3,9 @@
 namespace iac {
 
 PassThrough::PassThrough(std::string name, int size) : LeafBlock(std::move(name)) {
-  DeclareInput("u", size);
-  DeclareOutput("y", size, [](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> y) {
-    y = context.input(0);
+  u_ = &DeclareInput("u", size);
+  DeclareOutput("y", size, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> y) {
+    y = u_->Eval(context);
   });
 }
 

@@ -10,6 +10,9 @@ namespace iac {
 class PassThrough : public LeafBlock {
  public:
   PassThrough(std::string name, int size);
+
+ private:
+  const InputPort* u_;
 };
 
 }  // namespace iac

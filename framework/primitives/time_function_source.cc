@@ -17,7 +17,7 @@ TimeFunctionSource::TimeFunctionSource(std::string name, int size, Function f,
         f(context.time(), y);
       },
       Feedthrough::None());
-  if (!breakpoints.empty()) DeclareEventTimes(std::move(breakpoints), nullptr);
+  if (!breakpoints.empty()) DeclareEventTimes("breakpoint", std::move(breakpoints), nullptr);
 }
 
 }  // namespace iac

@@ -8,17 +8,18 @@ ZeroOrderHold::ZeroOrderHold(std::string name, double period, const Eigen::Vecto
                              double offset)
     : LeafBlock(std::move(name)), period_(period) {
   const int n = static_cast<int>(initial_value.size());
-  DeclareInput("u", n);
-  DeclareDiscreteState(initial_value);
+  const InputPort& u = DeclareInput("u", n);
+  const StateGroup& held = DeclareDiscreteState("held", initial_value);
   DeclareOutput(
       "y", n,
-      [](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> y) {
-        y = context.discrete_state();
+      [held = &held](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> y) {
+        y = held->Get(context);
       },
       Feedthrough::None());
-  DeclarePeriodicEvent(period, offset, [](const BlockContext& context, StateUpdate& next) {
-    next.discrete() = context.input(0);
-  });
+  DeclarePeriodicEvent("sample", period, offset,
+                       [u = &u, held = &held](const BlockContext& context, StateUpdate& next) {
+                         held->Mutable(next) = u->Eval(context);
+                       });
 }
 
 }  // namespace iac

@@ -4,8 +4,11 @@
 #include <string>
 #include <vector>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
+
+#include "framework/leaf_block.h"
 
 namespace iac {
 namespace {
@@ -40,30 +43,41 @@ TEST(DampedLeastSquares, ExactInverseAwayFromSingularityDampedNearIt) {
   EXPECT_THROW(SolveDampedLeastSquares(A, r, 0.0, 0.1, false, y), std::invalid_argument);
 }
 
-TEST(DampedLeastSquaresParameters, DeclaresBothNamesWithTheDefaultsAndRejectsNonPositive) {
-  std::vector<std::string> names;
-  std::vector<double> defaults;
-  const DampedLeastSquaresParameters::Declare declare = [&](std::string name,
-                                                            const Eigen::VectorXd& value) {
-    names.push_back(std::move(name));
-    defaults.push_back(value(0));
-    return static_cast<int>(names.size()) - 1;
-  };
-  DampedLeastSquaresParameters(DampedLeastSquares::Absolute(), "law", declare);
-  EXPECT_EQ(names, (std::vector<std::string>{"singular_threshold", "max_damping"}));
-  EXPECT_EQ(defaults, (std::vector<double>{0.05, 0.1}));
-  for (const DampedLeastSquares bad :
-       {DampedLeastSquares{0.0, 0.1}, DampedLeastSquares{0.05, -1.0}}) {
-    try {
-      DampedLeastSquaresParameters(bad, "OperationalSpaceComputedTorque 'os'", declare);
-      ADD_FAILURE() << "accepted " << bad.threshold << ", " << bad.max_damping;
-    } catch (const std::invalid_argument& e) {
-      EXPECT_STREQ(e.what(),
-                   "OperationalSpaceComputedTorque 'os': singular_threshold and max_damping "
-                   "must be > 0");
-    }
+/// A block whose only content is the two damped-least-squares parameters.
+class DampedLaw : public LeafBlock {
+ public:
+  DampedLaw(std::string name, const DampedLeastSquares& defaults) : LeafBlock(std::move(name)) {
+    dls_ = DampedLeastSquaresParameters(
+        defaults, [this](std::string parameter, double value) -> const Parameter& {
+          return DeclareScalarParameter(std::move(parameter), value, ParameterSign::kPositive);
+        });
   }
-  EXPECT_EQ(names.size(), 2u);  // nothing declared when rejected
+  DampedLeastSquaresParameters dls_;
+};
+
+TEST(DampedLeastSquaresParameters, DeclaresBothNamesWithTheDefaultsAndRejectsNonPositive) {
+  DampedLaw law("law", DampedLeastSquares::Absolute());
+  ASSERT_EQ(law.num_parameters(), 2);
+  EXPECT_EQ(law.parameter(0).name(), "singular_threshold");
+  EXPECT_EQ(law.parameter(0).default_value()[0], 0.05);
+  EXPECT_EQ(law.parameter(1).name(), "max_damping");
+  EXPECT_EQ(law.parameter(1).default_value()[0], 0.1);
+  EXPECT_THAT(
+      [] {
+        DampedLaw("os", DampedLeastSquares{0.0, 0.1});
+      },
+      ::testing::ThrowsMessage<std::invalid_argument>(
+          ::testing::StrEq("parameter 'singular_threshold' of block 'os' must be > 0, got 0")));
+  EXPECT_THAT(
+      [] {
+        DampedLaw("os", DampedLeastSquares{0.05, -1.0});
+      },
+      ::testing::ThrowsMessage<std::invalid_argument>(
+          ::testing::StrEq("parameter 'max_damping' of block 'os' must be > 0, got -1")));
+  // A context rejects a bad value before any solve sees it.
+  auto context = law.CreateDefaultContext();
+  EXPECT_THROW(context->SetParameter(law, "max_damping", Eigen::VectorXd::Zero(1)),
+               std::invalid_argument);
 }
 
 }  // namespace

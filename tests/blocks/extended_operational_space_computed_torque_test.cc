@@ -78,10 +78,8 @@ TEST(ExtendedOperationalSpaceComputedTorque, IsTheFixedPointOfTheHeldLaw) {
   auto held_context = held.CreateDefaultContext();
   ReducedDynamics d = ReducedDynamics::Sized(2);
   held.model().CalcReducedDynamics(TestQ(), TestV(), &d);
-  Eigen::VectorXd H(4);
-  Eigen::Map<Eigen::Matrix<double, 2, 2, Eigen::RowMajor>>(H.data()) = d.H_m;
   held_context->FixInput(held.input("Xdd_c"), Xdd_c);
-  held_context->FixInput(held.input("H"), H);
+  held_context->FixInput(held.input("H"), Eigen::VectorXd(d.H_m.reshaped()));
   held_context->FixInput(held.input("V"), d.V_m);
   held_context->FixInput(held.input("q"), TestQ());
   held_context->FixInput(held.input("v"), TestV());

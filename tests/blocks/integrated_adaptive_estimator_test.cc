@@ -370,7 +370,7 @@ TEST(IntegratedAdaptiveEstimator, SampledFormEqualsContinuousFormWithHeldTorques
 }
 
 TEST(IntegratedAdaptiveEstimator, ContextParametersTakeEffect) {
-  // "k0" from the context sets P(0) (the reset at t = 0) and every later reset.
+  // "k0" from the context sets P(0) (the initialization event) and every later reset.
   IntegratedAdaptiveEstimatorConfig config;
   OpenLoop loop = MakeOpenLoop(config);
   auto context = loop.diagram->CreateDefaultContext();
@@ -384,36 +384,46 @@ TEST(IntegratedAdaptiveEstimator, ContextParametersTakeEffect) {
   EXPECT_LT((loop.estimator->CalcCovariance(sim.context()) - 5.0 * Eigen::MatrixXd::Identity(3, 3))
                 .norm(),
             1e-12);
-  sim.mutable_context().SetParameter(*loop.estimator, "k0", Eigen::VectorXd::Constant(1, -1.0));
-  EXPECT_THAT([&] { sim.AdvanceTo(0.2); }, ::testing::ThrowsMessage<std::invalid_argument>(
-                                               ::testing::HasSubstr("parameter 'k0'")));
+  // A bad value never reaches the simulation: the context rejects it.
+  EXPECT_THAT(
+      [&] {
+        sim.mutable_context().SetParameter(*loop.estimator, "k0",
+                                           Eigen::VectorXd::Constant(1, -1.0));
+      },
+      ::testing::ThrowsMessage<std::invalid_argument>(
+          ::testing::StrEq("parameter 'k0' of block 'estimator' must be > 0, got -1")));
 }
 
-TEST(IntegratedAdaptiveEstimator, SetEstimateAndGeneralMeasurementSize) {
+TEST(IntegratedAdaptiveEstimator, InitialEstimateParameterAndGeneralMeasurementSize) {
   // m = 5 rows (e.g. joint plus spacecraft accelerations), n_u = 2.
   IntegratedAdaptiveEstimatorConfig config;
   config.num_measurements = 5;
   IntegratedAdaptiveEstimator est("estimator", config);
   EXPECT_EQ(est.input("z").size(), 5);
-  EXPECT_EQ(est.output("xbar").size(), 15);
+  EXPECT_EQ(est.output("xbar").rows(), 3);
+  EXPECT_EQ(est.output("xbar").cols(), 5);
   auto context = est.CreateDefaultContext();
   const Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(15, -1.0, 2.0);
-  est.SetEstimate(context.get(), x);
-  EXPECT_LT((context->Eval(est.output("xbar")) - x).norm(), 1e-14);
+  context->SetParameter(est, "initial_estimate", x);
   context->FixInput(est.input("u"), Eigen::Vector2d(0.5, 2.0));
   context->FixInput(est.input("z"), Eigen::VectorXd::Ones(5));
+  // The initialization event (at the simulation's start) takes the context's estimate.
+  Simulator simulator(est, std::move(context));
+  ASSERT_TRUE(simulator.AdvanceTo(0.0).reached_end());
+  const Context& c = simulator.context();
+  EXPECT_LT((c.Eval(est.output("xbar")) - x).norm(), 1e-14);
   const Eigen::MatrixXd X = AsColumns(x, 3, 5);
   const Eigen::VectorXd expected =
       Eigen::VectorXd::Ones(5) - X.transpose() * Eigen::Vector3d(0.5, 2.0, 1.0);
-  EXPECT_LT((context->Eval(est.output("innovation")) - expected).norm(), 1e-14);
+  EXPECT_LT((c.Eval(est.output("innovation")) - expected).norm(), 1e-14);
 }
 
 TEST(IntegratedAdaptiveEstimator, RejectsInvalidConfigurationNamingTheBlock) {
   IntegratedAdaptiveEstimatorConfig bad;
   bad.k0 = 0.0;
-  EXPECT_THAT(
-      [&] { IntegratedAdaptiveEstimator("est", bad); },
-      ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("'est': k0 must be")));
+  EXPECT_THAT([&] { IntegratedAdaptiveEstimator("est", bad); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::StrEq("parameter 'k0' of block 'est' must be > 0, got 0")));
   IntegratedAdaptiveEstimatorConfig wrong_size;
   wrong_size.initial_estimate = Eigen::VectorXd::Zero(5);
   EXPECT_THAT(

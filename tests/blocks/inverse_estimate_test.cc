@@ -4,12 +4,8 @@
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
 
-#include "tests/blocks/port_layout.h"
-
 namespace iac {
 namespace {
-
-using testing::Unflatten;
 
 Eigen::VectorXd Pack(const Eigen::MatrixXd& M, const Eigen::VectorXd& b) {
   const int n = static_cast<int>(b.size());
@@ -30,13 +26,13 @@ TEST(InverseEstimate, InactiveForAWellConditionedEstimate) {
     InverseEstimate inverse("inverse", 3, 1e-3, symmetry);
     auto context = inverse.CreateDefaultContext();
     context->FixInput(inverse.input("xbar"), Pack(M, b));
-    const Eigen::MatrixXd H = Unflatten(context->Eval(inverse.output("H")), 3);
+    const Eigen::MatrixXd H = Eigen::MatrixXd(context->EvalMatrix(inverse.output("H")));
     EXPECT_LT((H * M - Eigen::Matrix3d::Identity()).norm(), 1e-12);
     EXPECT_LT((H - H.transpose()).norm(), 1e-12);
     // V = -H b (eq. 9), so H qdd + V = u reproduces qdd = M u + b.
     EXPECT_LT((context->Eval(inverse.output("V")) + M.inverse() * b).norm(), 1e-12);
     EXPECT_EQ(context->Eval(inverse.output("floored"))(0), 0.0);
-    EXPECT_LT((Unflatten(context->Eval(inverse.output("M")), 3) - M).norm(), 1e-12);
+    EXPECT_LT((Eigen::MatrixXd(context->EvalMatrix(inverse.output("M"))) - M).norm(), 1e-12);
     EXPECT_EQ(context->Eval(inverse.output("b")), Eigen::VectorXd(b));
   }
 }
@@ -53,7 +49,7 @@ TEST(InverseEstimate, FloorKeepsMAboveAlpha) {
     auto context = inverse.CreateDefaultContext();
     context->FixInput(inverse.input("xbar"), Pack(S + K, b));
     EXPECT_EQ(context->Eval(inverse.output("floored"))(0), 1.0);
-    const Eigen::MatrixXd Mf = Unflatten(context->Eval(inverse.output("M")), 2);
+    const Eigen::MatrixXd Mf = Eigen::MatrixXd(context->EvalMatrix(inverse.output("M")));
     const Eigen::Matrix2d Sf = 0.5 * (Mf + Mf.transpose());
     const Eigen::Vector2d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(Sf).eigenvalues();
     EXPECT_NEAR(l(0), alpha, 1e-12);  // raised to the floor
@@ -64,7 +60,7 @@ TEST(InverseEstimate, FloorKeepsMAboveAlpha) {
         (skew - (symmetry == InverseEstimate::Symmetry::kKeepSkew ? K : Eigen::Matrix2d::Zero()))
             .norm(),
         1e-12);
-    const Eigen::MatrixXd H = Unflatten(context->Eval(inverse.output("H")), 2);
+    const Eigen::MatrixXd H = Eigen::MatrixXd(context->EvalMatrix(inverse.output("H")));
     EXPECT_LT((H * Mf - Eigen::Matrix2d::Identity()).norm(), 1e-10);
     EXPECT_LT((context->Eval(inverse.output("V")) + H * b).norm(), 1e-10);
     // x^T Mf x >= alpha |x|^2 for every x.
@@ -83,13 +79,13 @@ TEST(InverseEstimate, AlphaIsAContextParameter) {
   EXPECT_EQ(context->Eval(inverse.output("floored"))(0), 0.0);
   context->SetParameter(inverse, "alpha", Eigen::VectorXd::Constant(1, 2.0));
   EXPECT_EQ(context->Eval(inverse.output("floored"))(0), 1.0);
-  EXPECT_LT(
-      (Unflatten(context->Eval(inverse.output("H")), 2) - 0.5 * Eigen::Matrix2d::Identity()).norm(),
-      1e-12);
-  context->SetParameter(inverse, "alpha", Eigen::VectorXd::Constant(1, 0.0));
-  EXPECT_THAT(
-      [&] { context->Eval(inverse.output("H")); },
-      ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr("parameter 'alpha'")));
+  EXPECT_LT((Eigen::MatrixXd(context->EvalMatrix(inverse.output("H"))) -
+             0.5 * Eigen::Matrix2d::Identity())
+                .norm(),
+            1e-12);
+  EXPECT_THAT([&] { context->SetParameter(inverse, "alpha", Eigen::VectorXd::Constant(1, 0.0)); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::StrEq("parameter 'alpha' of block 'inverse' must be > 0, got 0")));
   EXPECT_THROW(InverseEstimate("bad", 2, -1.0), std::invalid_argument);
 }
 

@@ -6,13 +6,11 @@
 
 #include "plant/free_floating_model.h"
 #include "plant/reduced_dynamics.h"
-#include "tests/blocks/port_layout.h"
 #include "tests/blocks/robot_test_state.h"
 
 namespace iac {
 namespace {
 
-using testing::Flatten;
 using testing::PaperRobot;
 using testing::PlantOracle;
 using testing::TestQ;
@@ -30,7 +28,7 @@ TEST(JointSpaceComputedTorque, ComputesEq4) {
   context->FixInput(law.input("q_d"), q_d);
   context->FixInput(law.input("v_d"), v_d);
   context->FixInput(law.input("qdd_d"), qdd_d);
-  context->FixInput(law.input("H"), Flatten(H));
+  context->FixInput(law.input("H"), Eigen::VectorXd(H.reshaped()));
   context->FixInput(law.input("V"), V);
   const Eigen::Vector2d qdd_c = qdd_d - Eigen::Vector2d(2.0, 6.0).cwiseProduct(v - v_d) -
                                 Eigen::Vector2d(4.0, 9.0).cwiseProduct(q - q_d);
@@ -54,7 +52,7 @@ TEST(JointSpaceComputedTorque, ExactModelGivesTheCommandedJointAccelerationOnThe
     context->FixInput(law.input("q_d"), q_d);
     context->FixInput(law.input("v_d"), v_d);
     context->FixInput(law.input("qdd_d"), qdd_d);
-    context->FixInput(law.input("H"), Flatten(d.H_m));
+    context->FixInput(law.input("H"), Eigen::VectorXd(d.H_m.reshaped()));
     context->FixInput(law.input("V"), d.V_m);
     const Eigen::Vector2d qdd_c = qdd_d - 4.0 * (v - v_d) - 4.0 * (q - q_d);
     PlantOracle oracle(truth, TestQ(), TestV());

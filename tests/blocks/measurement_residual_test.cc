@@ -26,10 +26,10 @@ TEST(MeasurementResidualTest, VanishesForTheTrueParameters) {
   Mb << 0.1, 0.2, 0.3, -0.4, 0.5, 0.6, 0.7, -0.8, 0.9;
   const Eigen::Vector2d u(3.0, 4.0);
   const Eigen::Vector3d z = Mb.leftCols(2) * u + Mb.col(2);
-  Eigen::Matrix<double, 3, 3, Eigen::RowMajor> rows = Mb;
-  context->FixInput(0, u);
-  context->FixInput(1, z);
-  context->FixInput(2, Eigen::Map<Eigen::VectorXd>(rows.data(), 9));
+  const Eigen::MatrixXd xbar = Mb.transpose();  // column i = x_i
+  context->FixInput(residual.input("u"), u);
+  context->FixInput(residual.input("z"), z);
+  context->FixInput(residual.input("xbar"), Eigen::VectorXd(xbar.reshaped()));
   EXPECT_LT(context->Eval(residual.output("residual")).norm(), 1e-15);
 }
 

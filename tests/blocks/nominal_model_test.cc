@@ -5,7 +5,6 @@
 
 #include "plant/end_effector_kinematics.h"
 #include "plant/reduced_dynamics.h"
-#include "tests/blocks/port_layout.h"
 #include "tests/blocks/robot_test_state.h"
 
 namespace iac {
@@ -15,7 +14,6 @@ using testing::PaperRobot;
 using testing::PlantOracle;
 using testing::TestQ;
 using testing::TestV;
-using testing::Unflatten;
 
 // Rows of [X | y] from the xbar layout (m rows of size n + 1).
 void Unpack(const Eigen::VectorXd& x, int m, int n, Eigen::MatrixXd* X, Eigen::VectorXd* y) {
@@ -33,7 +31,7 @@ TEST(NominalModel, OutputsTheReducedModelOfEq46) {
   FreeFloatingModel reference(p);
   ReducedDynamics d = ReducedDynamics::Sized(2);
   reference.CalcReducedDynamics(TestQ(), TestV(), &d);
-  const Eigen::MatrixXd H = Unflatten(context->Eval(model.output("H")), 2);
+  const Eigen::MatrixXd H = Eigen::MatrixXd(context->EvalMatrix(model.output("H")));
   EXPECT_LT((H - d.H_m).norm(), 1e-12 * d.H_m.norm());
   EXPECT_LT((context->Eval(model.output("V")) - d.V_m).norm(), 1e-12 * (1 + d.V_m.norm()));
   EXPECT_LT((context->Eval(model.output("x")) - model.JointEstimate(TestQ(), TestV())).norm(),

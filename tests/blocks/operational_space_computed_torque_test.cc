@@ -7,13 +7,11 @@
 
 #include "plant/end_effector_kinematics.h"
 #include "plant/reduced_dynamics.h"
-#include "tests/blocks/port_layout.h"
 #include "tests/blocks/robot_test_state.h"
 
 namespace iac {
 namespace {
 
-using testing::Flatten;
 using testing::PaperRobot;
 using testing::PlantOracle;
 using testing::TestQ;
@@ -29,7 +27,7 @@ struct Rig {
         context(law.CreateDefaultContext()) {
     law.model().CalcReducedDynamics(q, v, &dyn);
     law.model().CalcEndEffector(q, v, &kin);
-    context->FixInput(law.input("H"), Flatten(dyn.H_m));
+    context->FixInput(law.input("H"), Eigen::VectorXd(dyn.H_m.reshaped()));
     context->FixInput(law.input("V"), dyn.V_m);
     context->FixInput(law.input("q"), q);
     context->FixInput(law.input("v"), v);

@@ -18,32 +18,26 @@ class ToyPlant : public LeafBlock {
   ToyPlant(std::string name, const Eigen::MatrixXd& M, const Eigen::VectorXd& b,
            const Eigen::VectorXd& q0, const Eigen::VectorXd& v0)
       : LeafBlock(std::move(name)), M_(M), b_(b), n_(static_cast<int>(b.size())) {
-    DeclareInput("u", n_);
-    Eigen::VectorXd x0(2 * n_);
-    x0 << q0, v0;
-    DeclareContinuousState(x0);
+    u_ = &DeclareInput("u", n_);
+    q_ = &DeclareContinuousState("q", q0);
+    v_ = &DeclareContinuousState("v", v0);
     DeclareOutput(
-        "q", n_,
-        [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-          y = c.continuous_state().head(n_);
-        },
+        "q", n_, [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) { y = q_->Get(c); },
         Feedthrough::None());
     DeclareOutput(
-        "v", n_,
-        [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-          y = c.continuous_state().tail(n_);
-        },
+        "v", n_, [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) { y = v_->Get(c); },
         Feedthrough::None());
     DeclareOutput("qdd", n_, [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-      y.noalias() = M_ * c.input(0);
+      y.noalias() = M_ * u_->Eval(c);
       y += b_;
     });
   }
 
   void CalcTimeDerivatives(const BlockContext& c, Eigen::Ref<Eigen::VectorXd> xdot) const override {
-    xdot.head(n_) = c.continuous_state().tail(n_);
-    xdot.tail(n_).noalias() = M_ * c.input(0);  // noalias: no heap temporary
-    xdot.tail(n_) += b_;
+    q_->Derivative(xdot) = v_->Get(c);
+    auto v_dot = v_->Derivative(xdot);
+    v_dot.noalias() = M_ * u_->Eval(c);  // noalias: no heap temporary
+    v_dot += b_;
   }
 
   /// [m_1; b_1; ...; m_n; b_n].
@@ -62,6 +56,9 @@ class ToyPlant : public LeafBlock {
   Eigen::MatrixXd M_;
   Eigen::VectorXd b_;
   int n_;
+  const InputPort* u_;
+  const StateGroup* q_;
+  const StateGroup* v_;
 };
 
 }  // namespace iac::testing

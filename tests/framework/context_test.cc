@@ -15,10 +15,10 @@ namespace {
 class CountingPassThrough : public LeafBlock {
  public:
   explicit CountingPassThrough(std::string name) : LeafBlock(std::move(name)) {
-    DeclareInput("u", 1);
-    DeclareOutput("y", 1, [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
+    const InputPort& u = DeclareInput("u", 1);
+    DeclareOutput("y", 1, [this, &u](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
       ++calls;
-      y = c.input(0);
+      y = u.Eval(c);
     });
   }
   mutable int calls = 0;

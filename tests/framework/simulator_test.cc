@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "framework/diagram_builder.h"
+#include "framework/numerical_failure.h"
 #include "framework/primitives/constant.h"
 #include "framework/primitives/integrator.h"
 #include "framework/primitives/time_function_source.h"
@@ -61,12 +62,12 @@ TEST(SimulatorTest, AdaptiveStepBelowMinimumIsAClearError) {
   config.min_step = 1e-3;
   config.initial_step = 1e-2;
   Simulator sim(osc, nullptr, config);
-  try {
-    sim.AdvanceTo(1.0);
-    FAIL() << "expected the minimum step to be violated";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("below min_step"), std::string::npos) << e.what();
-  }
+  const SimulationResult result = sim.AdvanceTo(1.0);
+  EXPECT_EQ(result.outcome, SimulationOutcome::kStepTooSmall);
+  EXPECT_EQ(result.where, "integrator");
+  EXPECT_NE(result.message.find("the adaptive step fell to "), std::string::npos) << result.message;
+  EXPECT_NE(result.message.find("below min_step = 0.001 s"), std::string::npos) << result.message;
+  EXPECT_NE(result.message.find("at t = 0 s"), std::string::npos) << result.message;
 }
 
 TEST(SimulatorTest, PeriodicEventsStayExactAfterAMillionPeriods) {
@@ -146,7 +147,8 @@ TEST(SimulatorTest, NonFiniteOutputStopsWithAReportNamingThePort) {
   const SimulationResult result = sim.AdvanceTo(1.0);
   EXPECT_EQ(result.outcome, SimulationOutcome::kNonFinite);
   EXPECT_NEAR(result.time, 0.5, 1e-3);
-  EXPECT_NE(result.message.find("output 'source.y' is not finite"), std::string::npos)
+  EXPECT_EQ(result.where, "source.y");
+  EXPECT_EQ(result.message.rfind("output 'source.y' is not finite at t = 0.5", 0), 0u)
       << result.message;
 }
 
@@ -175,6 +177,137 @@ TEST(SimulatorTest, BadConfigurationAndBackwardTimeAreRejected) {
   Simulator sim(osc);
   sim.AdvanceTo(1.0);
   EXPECT_THROW(sim.AdvanceTo(0.5), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace iac
+
+namespace iac {
+namespace {
+
+using testing::HarmonicOscillator;
+
+/// Records in "log" = (initialized count, value seen by the first timed event at t0) and
+/// sets "x" from its parameter "start" at initialization.
+class Initialized : public LeafBlock {
+ public:
+  explicit Initialized(std::string name) : LeafBlock(std::move(name)) {
+    start_ = &DeclareScalarParameter("start", 1.0);
+    x_ = &DeclareDiscreteState("x", Eigen::VectorXd::Zero(1));
+    initializations_ = &DeclareDiscreteValue<int>("initializations", 0);
+    seen_ = &DeclareDiscreteState("seen", Eigen::VectorXd::Constant(1, -1.0));
+    DeclareInitializationEvent("init", Bind(&Initialized::Init));
+    DeclareEventTimes("look", {0.0}, [this](const BlockContext& pre, StateUpdate& next) {
+      seen_->Mutable(next) = x_->Get(pre);
+    });
+  }
+  const StateGroup* x_;
+  const DiscreteValue<int>* initializations_;
+  const StateGroup* seen_;
+
+ private:
+  void Init(const BlockContext& pre, StateUpdate& next) const {
+    x_->Mutable(next)[0] = start_->Scalar(pre);
+    initializations_->Set(next, initializations_->Get(pre) + 1);
+  }
+  const Parameter* start_;
+};
+
+TEST(SimulatorInitializationTest, RunsOnceBeforeTheFirstEventsWithTheContextsParameters) {
+  Initialized block("b");
+  auto context = block.CreateDefaultContext();
+  context->SetParameter(block, "start", Eigen::VectorXd::Constant(1, 7.0));
+  Simulator simulator(block, std::move(context));
+  const BlockContext& c = simulator.context().block_context(block);
+  EXPECT_EQ(block.initializations_->Get(c), 0);  // not before the simulation starts
+  ASSERT_TRUE(simulator.AdvanceTo(0.5).reached_end());
+  EXPECT_EQ(block.x_->Get(c)[0], 7.0);
+  EXPECT_EQ(block.seen_->Get(c)[0], 7.0);  // the t = 0 event saw the initialized state
+  ASSERT_TRUE(simulator.AdvanceTo(1.0).reached_end());
+  EXPECT_EQ(block.initializations_->Get(c), 1);
+}
+
+/// Fails numerically in the place chosen: its output "y", its derivative, or an event.
+class Failing : public LeafBlock {
+ public:
+  enum class Where { kOutput, kDerivative, kEvent };
+  Failing(std::string name, Where where) : LeafBlock(std::move(name)), where_(where) {
+    x_ = &DeclareContinuousState("x", Eigen::VectorXd::Zero(1));
+    DeclareOutput(
+        "y", 1,
+        [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
+          if (where_ == Where::kOutput && c.time() >= 0.25) {
+            throw NumericalFailure("the matrix is not positive definite");
+          }
+          y = x_->Get(c);
+        },
+        Feedthrough::None());
+    DeclareEventTimes("reset", {0.5}, [this](const BlockContext&, StateUpdate&) {
+      if (where_ == Where::kEvent) throw NumericalFailure("the factorization failed");
+    });
+  }
+  void CalcTimeDerivatives(const BlockContext& c, Eigen::Ref<Eigen::VectorXd> xdot) const override {
+    if (where_ == Where::kDerivative && c.time() >= 0.125) throw NumericalFailure("Simbody: bad");
+    x_->Derivative(xdot)[0] = 1.0;
+  }
+
+ private:
+  Where where_;
+  const StateGroup* x_;
+};
+
+SimulationResult RunFailing(Failing::Where where) {
+  DiagramBuilder builder("root");
+  auto& failing = builder.Add<Failing>("f", where);
+  builder.ExportOutput(failing.output("y"), "y");
+  auto diagram = builder.Build();
+  Simulator simulator(*diagram);
+  simulator.set_monitor([&](const Context& context) {
+    context.Eval(diagram->output("y"));
+    return MonitorVerdict{};
+  });
+  return simulator.AdvanceTo(1.0);
+}
+
+TEST(SimulatorFailureTest, EveryNumericalFailureEndsAsAnOutcomeNamingWhereAndWhen) {
+  const SimulationResult output = RunFailing(Failing::Where::kOutput);
+  EXPECT_EQ(output.outcome, SimulationOutcome::kNumericalFailure);
+  EXPECT_EQ(output.where, "f.y");
+  EXPECT_EQ(output.message.rfind(
+                "output 'f.y' failed: the matrix is not positive definite at t = 0.25", 0),
+            0u)
+      << output.message;
+  EXPECT_NEAR(output.time, 0.25, 1e-12);
+
+  const SimulationResult derivative = RunFailing(Failing::Where::kDerivative);
+  EXPECT_EQ(derivative.outcome, SimulationOutcome::kNumericalFailure);
+  EXPECT_EQ(derivative.where, "f");
+  EXPECT_NE(
+      derivative.message.find("the time derivatives of block 'f' failed: Simbody: bad at t = "),
+      std::string::npos)
+      << derivative.message;
+
+  const SimulationResult event = RunFailing(Failing::Where::kEvent);
+  EXPECT_EQ(event.outcome, SimulationOutcome::kNumericalFailure);
+  EXPECT_EQ(event.where, "f: event 'reset'");
+  EXPECT_EQ(event.message,
+            "event 'reset' of block 'f' failed: the factorization failed at t = 0.5 s");
+  EXPECT_EQ(event.time, 0.5);
+}
+
+TEST(SimulatorFailureTest, TheInterruptFlagStopsTheRunAtTheNextStep) {
+  HarmonicOscillator osc("osc", 1.0, 1.0, 0.0);
+  Simulator simulator(osc);
+  std::atomic<bool> stop{false};
+  simulator.set_interrupt_flag(&stop);
+  simulator.set_monitor([&](const Context& c) {
+    if (c.time() >= 0.5) stop = true;
+    return MonitorVerdict{};
+  });
+  const SimulationResult result = simulator.AdvanceTo(10.0);
+  EXPECT_EQ(result.outcome, SimulationOutcome::kInterrupted);
+  EXPECT_NEAR(result.time, 0.5, 1e-9);
+  EXPECT_STREQ(OutcomeName(result.outcome), "interrupted");
 }
 
 }  // namespace

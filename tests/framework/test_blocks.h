@@ -14,19 +14,24 @@ class HarmonicOscillator : public LeafBlock {
  public:
   HarmonicOscillator(std::string name, double omega, double x0, double v0)
       : LeafBlock(std::move(name)), omega_(omega) {
-    DeclareContinuousState(Eigen::Vector2d(x0, v0));
+    position_ = &DeclareContinuousState("position", Eigen::VectorXd::Constant(1, x0));
+    velocity_ = &DeclareContinuousState("velocity", Eigen::VectorXd::Constant(1, v0));
     DeclareOutput(
         "x", 2,
-        [](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) { y = c.continuous_state(); },
+        [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
+          y << position_->Get(c)[0], velocity_->Get(c)[0];
+        },
         Feedthrough::None());
   }
   void CalcTimeDerivatives(const BlockContext& c, Eigen::Ref<Eigen::VectorXd> xdot) const override {
-    xdot[0] = c.continuous_state()[1];
-    xdot[1] = -omega_ * omega_ * c.continuous_state()[0];
+    position_->Derivative(xdot) = velocity_->Get(c);
+    velocity_->Derivative(xdot) = -omega_ * omega_ * position_->Get(c);
   }
 
  private:
   double omega_;
+  const StateGroup* position_;
+  const StateGroup* velocity_;
 };
 
 /// A discrete counter: "count" incremented at each of its events (periodic or listed);
@@ -35,27 +40,30 @@ class EventCounter : public LeafBlock {
  public:
   EventCounter(std::string name, double period, double offset) : LeafBlock(std::move(name)) {
     Init();
-    DeclarePeriodicEvent(period, offset, Handler());
+    DeclarePeriodicEvent("count", period, offset, Bind(&EventCounter::Count));
   }
   EventCounter(std::string name, std::vector<double> times) : LeafBlock(std::move(name)) {
     Init();
-    DeclareEventTimes(std::move(times), Handler());
+    DeclareEventTimes("count", std::move(times), Bind(&EventCounter::Count));
   }
 
  private:
   void Init() {
-    DeclareDiscreteState(Eigen::Vector2d(0.0, -1.0));  // count, last time
+    count_ = &DeclareDiscreteValue<int>("count", 0);
+    last_ = &DeclareDiscreteState("last_time", Eigen::VectorXd::Constant(1, -1.0));
     DeclareOutput(
         "count", 2,
-        [](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) { y = c.discrete_state(); },
+        [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
+          y << count_->Get(c), last_->Get(c)[0];
+        },
         Feedthrough::None());
   }
-  static EventHandler Handler() {
-    return [](const BlockContext& c, StateUpdate& next) {
-      next.discrete()[0] = c.discrete_state()[0] + 1.0;
-      next.discrete()[1] = c.time();
-    };
+  void Count(const BlockContext& c, StateUpdate& next) const {
+    count_->Set(next, count_->Get(c) + 1);
+    last_->Mutable(next)[0] = c.time();
   }
+  const DiscreteValue<int>* count_;
+  const StateGroup* last_;
 };
 
 }  // namespace iac::testing

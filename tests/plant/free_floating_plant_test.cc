@@ -30,17 +30,22 @@ double RelativeError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 class WorkMeter : public LeafBlock {
  public:
   WorkMeter(std::string name, int n) : LeafBlock(std::move(name)) {
-    DeclareInput("u", n);
-    DeclareInput("qd", n);
-    DeclareContinuousState(Eigen::VectorXd::Zero(1));
+    u_ = &DeclareInput("u", n);
+    qd_ = &DeclareInput("qd", n);
+    work_ = &DeclareContinuousState("work", Eigen::VectorXd::Zero(1));
     DeclareOutput(
         "work", 1,
-        [](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) { y = c.continuous_state(); },
+        [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) { y = work_->Get(c); },
         Feedthrough::None());
   }
   void CalcTimeDerivatives(const BlockContext& c, Eigen::Ref<Eigen::VectorXd> xdot) const override {
-    xdot[0] = c.input(0).dot(c.input(1));
+    work_->Derivative(xdot)[0] = u_->Eval(c).dot(qd_->Eval(c));
   }
+
+ private:
+  const InputPort* u_;
+  const InputPort* qd_;
+  const StateGroup* work_;
 };
 
 // Arbitrary, smooth, non-zero-mean joint torques, N m.
@@ -158,9 +163,8 @@ TEST_P(PlantAccelerations, MatchClosedFormReducedDynamics) {
     const Eigen::Vector3d xdd_s =
         -H.topLeftCorner(3, 3).ldlt().solve(H.topRightCorner(3, 2) * qdd + V.head(3));
     EXPECT_LT(RelativeError(context->Eval(plant.output("xdd_s")), xdd_s), 1e-9) << trial;
-    // Diagnostics: the true H_m (row-major), V_m and x of eq. (13).
-    const Eigen::VectorXd h = context->Eval(plant.output("H_m"));
-    EXPECT_LT(RelativeError(Eigen::Map<const Eigen::Matrix2d>(h.data()).transpose(), H_m), 1e-9);
+    // Diagnostics: the true H_m, V_m and x of eq. (13).
+    EXPECT_LT(RelativeError(context->EvalMatrix(plant.output("H_m")), H_m), 1e-9);
     EXPECT_LT(RelativeError(context->Eval(plant.output("V_m")), V_m), 1e-9);
     Eigen::MatrixXd M;
     Eigen::VectorXd b;
@@ -308,9 +312,7 @@ TEST(FreeFloatingPlant, AfterReleaseThePayloadFliesStraightAndTheRobotIsUnloaded
       EXPECT_LT(RelativeError(qdd, H_m.ldlt().solve(u - V_m)), 1e-9) << c.time();
       ReducedDynamics d = ReducedDynamics::Sized(2);
       unloaded.CalcReducedDynamics(q, v, &d);
-      const Eigen::VectorXd h = c.Eval(plant.output("H_m"));
-      EXPECT_LT(RelativeError(Eigen::Map<const Eigen::Matrix2d>(h.data()).transpose(), d.H_m),
-                1e-12);
+      EXPECT_LT(RelativeError(c.EvalMatrix(plant.output("H_m")), d.H_m), 1e-12);
       EXPECT_LT(RelativeError(c.Eval(plant.output("V_m")), d.V_m), 1e-12);
     }
   });
