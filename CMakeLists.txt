@@ -16,6 +16,7 @@ include(CMakePackageConfigHelpers)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED)                 # graph and odeint are header-only here
 find_package(Simbody CONFIG REQUIRED)
+find_package(urdfdom REQUIRED)                   # Debian liburdfdom-dev 3.0 (parses with tinyxml 1)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(CLI11 CONFIG QUIET)
