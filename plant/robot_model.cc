@@ -213,7 +213,9 @@ void RobotModel::SetMassProperties(int body, const MassProperties& mass_properti
 }
 
 void RobotModel::Validate() const {
-  CheckPose("base_pose", "X_W", base_pose_);
+  if (const std::string problem = PoseProblem(base_pose_); !problem.empty()) {
+    throw RobotModelError("RobotModel: base_pose " + problem);
+  }
   if (bodies_.size() != joints_.size() + 1) {
     Fail("bodies", "must be one more than the joints (" + std::to_string(joints_.size()) +
                        "), got " + std::to_string(bodies_.size()));

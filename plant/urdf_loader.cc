@@ -1,5 +1,6 @@
 #include "plant/urdf_loader.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -46,12 +47,19 @@ urdf::ModelInterfaceSharedPtr Parse(const std::string& xml, const UrdfDocument& 
   const std::lock_guard<std::mutex> lock(Mutex());
   UrdfdomLog log;
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
-  if (!model) {
+  // urdfdom keeps a link whose visual or inertial it could not parse (logging an error and
+  // leaving the fields it missed at 0): any logged error rejects the file.
+  if (!model || !log.errors.empty()) {
     std::string errors;
     for (const std::string& e : log.errors) errors += (errors.empty() ? "" : "; ") + e;
     throw RobotModelError(document.WhereMentioned(errors) + "urdfdom could not read it: " + errors);
   }
-  for (const std::string& w : log.warnings) warnings.push_back("urdfdom: " + w);
+  for (const std::string& w :
+       log.warnings) {  // urdfdom repeats some (link.visual and visual_array)
+    if (std::find(warnings.begin(), warnings.end(), "urdfdom: " + w) == warnings.end()) {
+      warnings.push_back("urdfdom: " + w);
+    }
+  }
   return model;
 }
 
