@@ -39,8 +39,11 @@ RobotModel LoadUrdfFile(const std::string& path, const UrdfOptions& options = {}
 /// be massless (mass 0, inertia 0). The inertia is turned into the link frame by the
 /// inertial origin's rpy: I = R I_urdf R^T, R = Rz(yaw) Ry(pitch) Rx(roll). Joint axes must
 /// be non-zero (they are normalized); limits are kept (continuous joints unbounded).
-/// Collision geometry, joint dynamics (damping, friction), calibration, safety controllers,
-/// transmissions and <gazebo> extensions are ignored; mimic joints are rejected.
+/// Frames: every link but "world", by its name, in the body it was merged into. Visual
+/// colours come from the visual's material (urdfdom reads them as float); none: grey.
+/// The "world" link's own inertial and visuals, collision geometry, joint dynamics (damping,
+/// friction), calibration, safety controllers, transmissions and <gazebo> extensions are ignored;
+/// mimic joints are rejected.
 RobotModel LoadUrdfString(const std::string& xml, const std::string& source_name,
                           const UrdfOptions& options = {});
 

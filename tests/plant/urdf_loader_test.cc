@@ -44,6 +44,31 @@ Eigen::Isometry3d RotationZ(double angle) {
   return X;
 }
 
+// A link with an inertial of `mass` (kg) and diagonal inertia `moments` (kg m^2), one line.
+std::string Link(const std::string& name, const std::string& mass = "1",
+                 const std::string& moments = "1 1 1") {
+  std::istringstream in(moments);
+  std::string ixx, iyy, izz;
+  in >> ixx >> iyy >> izz;
+  return "<link name=\"" + name + "\"><inertial><mass value=\"" + mass + "\"/><inertia ixx=\"" +
+         ixx + "\" ixy=\"0\" ixz=\"0\" iyy=\"" + iyy + "\" iyz=\"0\" izz=\"" + izz +
+         "\"/></inertial></link>";
+}
+
+// A joint on one line; `inside` (origin, axis, limit) follows its parent and child.
+std::string Joint(const std::string& name, const std::string& type, const std::string& parent,
+                  const std::string& child, const std::string& inside = "") {
+  return "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent +
+         "\"/><child link=\"" + child + "\"/>" + inside + "</joint>";
+}
+
+// <robot name="r">, then each element on a line of its own: element k is on line k + 2.
+std::string Robot(const std::vector<std::string>& elements) {
+  std::string xml = "<robot name=\"r\">\n";
+  for (const std::string& element : elements) xml += element + "\n";
+  return xml + "</robot>";
+}
+
 // ---- The shipped robots ------------------------------------------------------------------
 
 struct Shipped {
@@ -290,20 +315,19 @@ TEST(UrdfLoader, InertialRpyTurnsTheInertiaIntoTheLinkFrame) {
 }
 
 // base -j1-> link1 -j2-> link2, and a side branch link1 -side_joint-> side -tip_joint-> tip.
-const char kBranched[] = R"(<robot name="branched">
-  <link name="base"><inertial><mass value="10"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
-  <link name="link1"><inertial><mass value="2"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
-  <link name="link2"><inertial><mass value="2"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
-  <link name="side"><inertial><mass value="3"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
-  <link name="tip"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
-  <joint name="j1" type="continuous"><parent link="base"/><child link="link1"/><axis xyz="0 0 1"/></joint>
-  <joint name="j2" type="prismatic"><parent link="link1"/><child link="link2"/><origin xyz="1 0 0"/><axis xyz="1 0 0"/><limit lower="0" upper="1" effort="5" velocity="0.1"/></joint>
-  <joint name="side_joint" type="continuous"><parent link="link1"/><child link="side"/><origin xyz="0 2 0"/><axis xyz="0 0 1"/></joint>
-  <joint name="tip_joint" type="continuous"><parent link="side"/><child link="tip"/><origin xyz="0 1 0"/><axis xyz="0 0 1"/></joint>
-</robot>)";
+std::string Branched() {
+  const std::string z = R"(<axis xyz="0 0 1"/>)";
+  return Robot({Link("base", "10"), Link("link1", "2"), Link("link2", "2"), Link("side", "3"),
+                Link("tip", "1"), Joint("j1", "continuous", "base", "link1", z),
+                Joint("j2", "prismatic", "link1", "link2",
+                      R"(<origin xyz="1 0 0"/><axis xyz="1 0 0"/>)"
+                      R"(<limit lower="0" upper="1" effort="5" velocity="0.1"/>)"),
+                Joint("side_joint", "continuous", "link1", "side", R"(<origin xyz="0 2 0"/>)" + z),
+                Joint("tip_joint", "continuous", "side", "tip", R"(<origin xyz="0 1 0"/>)" + z)});
+}
 
 TEST(UrdfLoader, SideBranchesAreHeldAtZeroAndMergedWithAWarning) {
-  const RobotModel model = LoadUrdfString(kBranched, "branched.urdf", UrdfOptions{"link2"});
+  const RobotModel model = LoadUrdfString(Branched(), "branched.urdf", UrdfOptions{"link2"});
   EXPECT_EQ(model.num_joints(), 2);
   EXPECT_EQ(model.joint_names(), (std::vector<std::string>{"j1", "j2"}));
   EXPECT_EQ(model.joints()[1].type, JointType::kPrismatic);
@@ -320,14 +344,13 @@ TEST(UrdfLoader, SideBranchesAreHeldAtZeroAndMergedWithAWarning) {
   EXPECT_EQ(model.frame("tip").body, 1);
   EXPECT_EQ(model.frame("tip").pose.translation(), Eigen::Vector3d(0, 3, 0));
   // The same file with the side branch's tip as the end effector: j2 becomes the branch.
-  const RobotModel other = LoadUrdfString(kBranched, "branched.urdf", UrdfOptions{"tip"});
+  const RobotModel other = LoadUrdfString(Branched(), "branched.urdf", UrdfOptions{"tip"});
   EXPECT_EQ(other.joint_names(), (std::vector<std::string>{"j1", "side_joint", "tip_joint"}));
   EXPECT_EQ(other.warnings().size(), 1u);
 }
 
 TEST(UrdfLoader, WorldJointSetsTheBaseKindAndPose) {
-  const std::string base =
-      R"(<link name="base"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>)";
+  const std::string base = Link("base");
   const auto with_world = [&](const std::string& joint) {
     return LoadUrdfString(R"(<robot name="w"><link name="world"/>)" + base + joint + "</robot>",
                           "w.urdf");
@@ -377,12 +400,10 @@ TEST(UrdfLoader, WorldJointSetsTheBaseKindAndPose) {
 }
 
 TEST(UrdfLoader, MergedLinksMayBeMasslessFrames) {
-  const RobotModel model = LoadUrdfString(R"(<robot name="m">
-  <link name="base"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>
-  <link name="marker"><inertial><mass value="0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>
-  <joint name="m" type="fixed"><parent link="base"/><child link="marker"/><origin xyz="0 0 1"/></joint>
-</robot>)",
-                                          "m.urdf");
+  const RobotModel model =
+      LoadUrdfString(Robot({Link("base"), Link("marker", "0", "0 0 0"),
+                            Joint("m", "fixed", "base", "marker", R"(<origin xyz="0 0 1"/>)")}),
+                     "m.urdf");
   EXPECT_EQ(model.total_mass(), 1.0);
   EXPECT_EQ(model.bodies()[0].mass_properties.center_of_mass, Eigen::Vector3d::Zero());
 }
@@ -393,7 +414,7 @@ TEST(UrdfLoader, MergedLinksMayBeMasslessFrames) {
 // 8 limit, 10 link1, 12 its mass, 13 its inertia.
 const char kArm[] = R"(<robot name="r">
   <link name="base">
-    <inertial><mass value="10"/><inertia ixx="2" ixy="0" ixz="0" iyy="2" iyz="0" izz="2"/></inertial>
+  <inertial><mass value="10"/><inertia ixx="2" ixy="0" ixz="0" iyy="2" iyz="0" izz="2"/></inertial>
   </link>
   <joint name="j1" type="revolute">
     <parent link="base"/><child link="link1"/>
@@ -421,9 +442,19 @@ std::string Edited(std::string text, const std::string& from, const std::string&
   return text;
 }
 
-TEST(UrdfErrors, ArmEditsEachGiveFileLineOwnerAndField) {
+void ExpectArmEditsRejected(const std::vector<BadArm>& cases) {
+  for (const BadArm& bad : cases) {
+    const std::string xml = Edited(kArm, bad.from, bad.to);
+    ASSERT_NE(xml, kArm) << bad.from;
+    EXPECT_THAT([&] { LoadUrdfString(xml, "arm.urdf"); },
+                ThrowsMessage<RobotModelError>(StrEq(bad.message)))
+        << xml;
+  }
+}
+
+TEST(UrdfErrors, InertialEditsNameFileLineLinkAndField) {
   const std::string ixx1 = R"(ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1")";
-  const std::vector<BadArm> cases{
+  ExpectArmEditsRejected({
       {R"(<mass value="2"/>)", R"(<mass value="-3"/>)",
        "arm.urdf:12: link 'link1': inertial/mass must be > 0, got -3"},
       {R"(<mass value="10"/>)", R"(<mass value="0"/>)",
@@ -444,10 +475,19 @@ TEST(UrdfErrors, ArmEditsEachGiveFileLineOwnerAndField) {
       {"<inertial>\n      <mass value=\"2\"/>\n      <inertia " + ixx1 + "/>\n    </inertial>", "",
        "arm.urdf:10: link 'link1': inertial is required for a link that moves on its own (it "
        "roots body 1), none found"},
-      {R"(<inertial><mass value="10"/><inertia ixx="2" ixy="0" ixz="0" iyy="2" iyz="0" izz="2"/></inertial>)",
+      {R"(<inertial><mass value="10"/>)"
+       R"(<inertia ixx="2" ixy="0" ixz="0" iyy="2" iyz="0" izz="2"/></inertial>)",
        "",
        "arm.urdf:2: link 'base': inertial is required for a link that moves on its own (it "
        "roots body 0), none found"},
+      {R"(ixy="0" ixz="0" iyy="1" iyz="0" izz="1")", R"(ixz="0" iyy="1" iyz="0" izz="1")",
+       "arm.urdf:10: link 'link1': urdfdom could not read it: Inertial: inertia element missing "
+       "ixy attribute; Could not parse inertial element for Link [link1]"},
+  });
+}
+
+TEST(UrdfErrors, JointEditsNameFileLineJointAndField) {
+  ExpectArmEditsRejected({
       {R"(type="revolute")", R"(type="unknown")",
        "arm.urdf:5: joint 'j1': type must be revolute, continuous, prismatic or fixed (floating "
        "or planar only from link 'world' to the base), got 'unknown'"},
@@ -479,38 +519,26 @@ TEST(UrdfErrors, ArmEditsEachGiveFileLineOwnerAndField) {
       {R"(velocity="1"/>)", R"(velocity="1"/><mimic joint="j0"/>)",
        "arm.urdf:8: joint 'j1': mimic is not supported: every arm joint is a coordinate of its "
        "own"},
+  });
+}
+
+TEST(UrdfErrors, DocumentEditsNameFileAndLine) {
+  ExpectArmEditsRejected({
       {"robot", "robt", "arm.urdf:1: the root element must be <robot>, got <robt>"},
       {R"(<robot name="r">)", "<robot>", "arm.urdf:1: robot: name is required, none found"},
       {"</joint>", "", "arm.urdf:16: XML syntax error: Error reading end tag."},
       {R"(<link name="link1">)", R"(<link name="link1"><visual><geometry/></visual>)",
        "arm.urdf:10: link 'link1': urdfdom could not read it: Geometry tag contains no child "
        "element.; Could not parse visual element for Link [link1]"},
-      {R"(ixy="0" ixz="0" iyy="1" iyz="0" izz="1")", R"(ixz="0" iyy="1" iyz="0" izz="1")",
-       "arm.urdf:10: link 'link1': urdfdom could not read it: Inertial: inertia element missing "
-       "ixy attribute; Could not parse inertial element for Link [link1]"},
-  };
-  for (const BadArm& bad : cases) {
-    const std::string xml = Edited(kArm, bad.from, bad.to);
-    ASSERT_NE(xml, kArm) << bad.from;
-    EXPECT_THAT([&] { LoadUrdfString(xml, "arm.urdf"); },
-                ThrowsMessage<RobotModelError>(StrEq(bad.message)))
-        << xml;
-  }
+  });
 }
 
 TEST(UrdfErrors, RejectsTheEts7PublishedLinkInertia) {
   // ETS-VII's published link 1 inertia, about the link frame, read as a central inertia.
   EXPECT_THAT(
-      [] {
-        LoadUrdfString(R"(<robot name="ets7">
-  <link name="link1">
-    <inertial><mass value="35"/><inertia ixx="0.25" ixy="0" ixz="0" iyy="0.25" iyz="0" izz="1.69"/></inertial>
-  </link>
-</robot>)",
-                       "published.urdf");
-      },
+      [] { LoadUrdfString(Robot({Link("link1", "35", "0.25 0.25 1.69")}), "published.urdf"); },
       ThrowsMessage<RobotModelError>(
-          ::testing::AllOf(HasSubstr("published.urdf:3: link 'link1': inertial/inertia"),
+          ::testing::AllOf(HasSubstr("published.urdf:2: link 'link1': inertial/inertia"),
                            HasSubstr("triangle inequality"))));
 }
 
@@ -520,91 +548,78 @@ struct BadFile {
   std::string message;
 };
 
-// A link with a valid inertial, on one line.
-std::string Link(const std::string& name) {
-  return R"(<link name=")" + name +
-         R"("><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>)";
-}
-
-std::string Joint(const std::string& name, const std::string& type, const std::string& parent,
-                  const std::string& child) {
-  return R"(<joint name=")" + name + R"(" type=")" + type + R"("><parent link=")" + parent +
-         R"("/><child link=")" + child + R"("/></joint>)";
-}
-
-TEST(UrdfErrors, TreeAndEndEffectorProblemsGiveFileLineAndNames) {
-  const std::string a = Link("a"), b = Link("b"), c = Link("c");
-  const std::vector<BadFile> cases{
-      {"two parents",
-       "<robot name='r'>\n" + a + "\n" + b + "\n" + c + "\n" + Joint("ab", "continuous", "a", "b") +
-           "\n" + Joint("bc", "continuous", "b", "c") + "\n" + Joint("cb", "continuous", "c", "b") +
-           "\n</robot>",
-       {},
-       "t.urdf:7: joint 'cb': child link 'b' already has parent joint 'ab' (line 5); a link has "
-       "one parent only (URDF is a tree: no kinematic loops)"},
-      {"loop without a root",
-       "<robot name='r'>\n" + a + "\n" + b + "\n" + c + "\n" + Joint("ab", "continuous", "a", "b") +
-           "\n" + Joint("bc", "continuous", "b", "c") + "\n" + Joint("ca", "continuous", "c", "a") +
-           "\n</robot>",
-       {},
-       "t.urdf:7: joint 'ca': closes the kinematic loop 'a' -> 'b' -> 'c' -> 'a'; URDF is a tree: "
-       "loops are not supported"},
-      {"two roots",
-       "<robot name='r'>\n" + a + "\n" + b + "\n</robot>",
-       {},
-       "t.urdf:3: link 'b': has no parent joint, nor has link 'a' (line 2); a URDF must be one "
-       "tree with one root"},
-      {"two leaves",
-       "<robot name='r'>\n" + a + "\n" + b + "\n" + c + "\n" + Joint("ab", "continuous", "a", "b") +
-           "\n" + Joint("ac", "continuous", "a", "c") + "\n</robot>",
-       {},
-       "t.urdf: the end effector is ambiguous: the tree has 2 leaf links, 'b' (line 3), 'c' (line "
-       "4); name one in UrdfOptions::end_effector"},
-      {"unknown end effector",
-       "<robot name='r'>\n" + a + "\n" + b + "\n" + Joint("ab", "continuous", "a", "b") +
-           "\n</robot>",
-       {"hand"},
-       "t.urdf: UrdfOptions::end_effector must name a link of the file ('a' (line 2), 'b' (line "
-       "3)), got 'hand'"},
-      {"world as end effector",
-       "<robot name='r'>\n<link name='world'/>\n" + a + "\n" +
-           Joint("w", "floating", "world", "a") + "\n</robot>",
-       {"world"},
-       "t.urdf:2: link 'world': UrdfOptions::end_effector must be a link reachable from the base "
-       "'a', got 'world' (the inertial frame)"},
-      {"world joint revolute",
-       "<robot name='r'>\n<link name='world'/>\n" + a + "\n" +
-           Joint("w", "continuous", "world", "a") + "\n</robot>",
-       {},
-       "t.urdf:4: joint 'w': type must be floating, planar or fixed from link 'world' to the "
-       "base, got 'continuous'"},
-      {"world with two children",
-       "<robot name='r'>\n<link name='world'/>\n" + a + "\n" + b + "\n" +
-           Joint("wa", "floating", "world", "a") + "\n" + Joint("wb", "fixed", "world", "b") +
-           "\n</robot>",
-       {},
-       "t.urdf:2: link 'world': must have exactly one child joint (to the base), got 2: 'wa', "
-       "'wb'"},
-      {"world as a child",
-       "<robot name='r'>\n<link name='world'/>\n" + a + "\n" + Joint("aw", "fixed", "a", "world") +
-           "\n</robot>",
-       {},
-       "t.urdf:4: joint 'aw': child/link must not be 'world': 'world' is the inertial frame, the "
-       "root"},
-      {"massive merged link",
-       "<robot name='r'>\n" + a + "\n" +
-           R"(<link name="b"><inertial><mass value="-1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial></link>)" +
-           "\n" + Joint("ab", "fixed", "a", "b") + "\n</robot>",
-       {},
-       "t.urdf:3: link 'b': inertial/mass must be > 0, got -1 (or 0 with a zero inertia: a "
-       "massless frame)"},
-  };
+void ExpectFilesRejected(const std::vector<BadFile>& cases) {
   for (const BadFile& bad : cases) {
     EXPECT_THAT([&] { LoadUrdfString(bad.xml, "t.urdf", bad.options); },
                 ThrowsMessage<RobotModelError>(StrEq(bad.message)))
         << bad.name << "\n"
         << bad.xml;
   }
+}
+
+TEST(UrdfErrors, TreeProblemsNameFileLineAndLinks) {
+  const std::string a = Link("a"), b = Link("b"), c = Link("c");
+  ExpectFilesRejected({
+      {"two parents",
+       Robot({a, b, c, Joint("ab", "continuous", "a", "b"), Joint("bc", "continuous", "b", "c"),
+              Joint("cb", "continuous", "c", "b")}),
+       {},
+       "t.urdf:7: joint 'cb': child link 'b' already has parent joint 'ab' (line 5); a link has "
+       "one parent only (URDF is a tree: no kinematic loops)"},
+      {"loop without a root",
+       Robot({a, b, c, Joint("ab", "continuous", "a", "b"), Joint("bc", "continuous", "b", "c"),
+              Joint("ca", "continuous", "c", "a")}),
+       {},
+       "t.urdf:7: joint 'ca': closes the kinematic loop 'a' -> 'b' -> 'c' -> 'a'; URDF is a tree: "
+       "loops are not supported"},
+      {"two roots",
+       Robot({a, b}),
+       {},
+       "t.urdf:3: link 'b': has no parent joint, nor has link 'a' (line 2); a URDF must be one "
+       "tree with one root"},
+      {"massive merged link",
+       Robot({a, Link("b", "-1"), Joint("ab", "fixed", "a", "b")}),
+       {},
+       "t.urdf:3: link 'b': inertial/mass must be > 0, got -1 (or 0 with a zero inertia: a "
+       "massless frame)"},
+  });
+}
+
+TEST(UrdfErrors, EndEffectorAndWorldProblemsNameFileLineAndLinks) {
+  const std::string a = Link("a"), b = Link("b"), c = Link("c"), world = R"(<link name="world"/>)";
+  ExpectFilesRejected({
+      {"two leaves",
+       Robot({a, b, c, Joint("ab", "continuous", "a", "b"), Joint("ac", "continuous", "a", "c")}),
+       {},
+       "t.urdf: the end effector is ambiguous: the tree has 2 leaf links, 'b' (line 3), 'c' (line "
+       "4); name one in UrdfOptions::end_effector"},
+      {"unknown end effector",
+       Robot({a, b, Joint("ab", "continuous", "a", "b")}),
+       {"hand"},
+       "t.urdf: UrdfOptions::end_effector must name a link of the file ('a' (line 2), 'b' (line "
+       "3)), got 'hand'"},
+      {"world as end effector",
+       Robot({world, a, Joint("w", "floating", "world", "a")}),
+       {"world"},
+       "t.urdf:2: link 'world': UrdfOptions::end_effector must be a link reachable from the base "
+       "'a', got 'world' (the inertial frame)"},
+      {"world joint revolute",
+       Robot({world, a, Joint("w", "continuous", "world", "a")}),
+       {},
+       "t.urdf:4: joint 'w': type must be floating, planar or fixed from link 'world' to the "
+       "base, got 'continuous'"},
+      {"world with two children",
+       Robot({world, a, b, Joint("wa", "floating", "world", "a"),
+              Joint("wb", "fixed", "world", "b")}),
+       {},
+       "t.urdf:2: link 'world': must have exactly one child joint (to the base), got 2: 'wa', "
+       "'wb'"},
+      {"world as a child",
+       Robot({world, a, Joint("aw", "fixed", "a", "world")}),
+       {},
+       "t.urdf:4: joint 'aw': child/link must not be 'world': 'world' is the inertial frame, the "
+       "root"},
+  });
 }
 
 TEST(UrdfErrors, MissingFileNamesIt) {
@@ -621,10 +636,11 @@ TEST(UrdfLoader, NeverWritesToTheConsole) {
                                      R"(<link name="link1"><visual><geometry/></visual>)"),
                               "quiet.urdf"),
                RobotModelError);
-  const RobotModel model = LoadUrdfString(
-      R"(<robot name="r"><link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
-    <visual><geometry><sphere radius="1"/></geometry><material name="undefined_here"/></visual></link></robot>)",
-      "quiet.urdf");
+  const RobotModel model =
+      LoadUrdfString(Edited(Robot({Link("a")}), "</inertial>",
+                            R"(</inertial><visual><geometry><sphere radius="1"/></geometry>)"
+                            R"(<material name="undefined_here"/></visual>)"),
+                     "quiet.urdf");
   EXPECT_EQ(::testing::internal::GetCapturedStdout(), "");
   EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
   EXPECT_THAT(model.warnings(),
