@@ -19,6 +19,7 @@ find_package(Simbody CONFIG REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(CLI11 CONFIG QUIET)
+find_package(yaml-cpp 0.7 CONFIG REQUIRED)     # scenario files; the imported target is yaml-cpp
 
 # Debian's Simbody was built without NDEBUG and StateImpl.h changes layout under NDEBUG:
 # every translation unit that includes Simbody must be compiled with -UNDEBUG.
