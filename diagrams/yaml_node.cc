@@ -109,6 +109,24 @@ std::optional<std::pair<int, int>> FindIndentationTab(const std::string& text, i
   return std::nullopt;
 }
 
+/// Whether the quoted scalar starting at `pos` of `text` has its closing quote: yaml-cpp
+/// 0.7 ends an unclosed quote at the end of the text without complaint. True for a scalar
+/// that does not start with a quote there (a block scalar, a node made in code).
+bool QuoteIsClosed(const std::string& text, int pos) {
+  if (pos < 0 || static_cast<std::size_t>(pos) >= text.size()) return true;
+  const char quote = text[static_cast<std::size_t>(pos)];
+  if (quote != '"' && quote != '\'') return true;
+  for (std::size_t i = static_cast<std::size_t>(pos) + 1; i < text.size(); ++i) {
+    if (quote == '"' && text[i] == '\\') {
+      ++i;  // an escaped character
+    } else if (text[i] == quote) {
+      if (quote == '"' || i + 1 == text.size() || text[i + 1] != '\'') return true;
+      ++i;  // '' is a quote inside single quotes
+    }
+  }
+  return false;
+}
+
 /// A plain-words hint for yaml-cpp's commonest syntax errors.
 std::string SyntaxHint(const std::string& message) {
   static const std::map<std::string, std::string> kHints = {
@@ -144,6 +162,18 @@ std::string KeyPath(const std::string& parent, const std::string& key) {
 
 }  // namespace
 
+struct YamlNode::Member {
+  std::string name;
+  YamlNode key;
+  YamlNode value;
+};
+
+struct YamlNode::Walk {
+  const std::string& text;            // the parsed text
+  std::vector<YAML::Node> visited;    // maps and sequences seen
+  std::vector<YAML::Node> ancestors;  // of the node being checked
+};
+
 YAML::Node YamlNode::ParseFile(const std::string& path) {
   std::error_code error;
   if (std::filesystem::is_directory(path, error)) {
@@ -173,7 +203,8 @@ YAML::Node YamlNode::ParseText(const std::string& text, const std::string& sourc
     throw InputError(source, mark.line + 1, mark.column + 1, "",
                      "expected one YAML document, got a second one here");
   }
-  YamlNode(documents.front(), source).CheckUniqueKeys();
+  Walk walk{text, {}, {}};
+  YamlNode(documents.front(), source).CheckTree(walk);
   return documents.front();
 }
 
@@ -201,12 +232,6 @@ InputError YamlNode::Error(const std::string& message) const {
 std::string YamlNode::InPath() const { return path_.empty() ? "" : " in '" + path_ + "'"; }
 
 // ---- Maps.
-
-struct YamlNode::Member {
-  std::string name;
-  YamlNode key;
-  YamlNode value;
-};
 
 std::vector<YamlNode::Member> YamlNode::Members() const {
   RequireMap();
@@ -388,7 +413,7 @@ Eigen::Matrix3d YamlNode::Matrix3(const Bounds& bounds) const {
   const std::string expected = "a 3x3 matrix (3 rows of 3 numbers)";
   RequireSequence(expected);
   if (node_.size() != 3) {
-    throw Error("expected " + expected + ", got " + Count(node_.size(), "row"));
+    throw Error("expected " + expected + ", got " + Count(node_.size(), "item"));
   }
   Eigen::Matrix3d matrix;
   for (int i = 0; i < 3; ++i) matrix.row(i) = Item(i).Vector(3, bounds).transpose();
@@ -428,24 +453,23 @@ std::string YamlNode::FoundKind() const {
   return "an empty value";
 }
 
-void YamlNode::CheckUniqueKeys() const {
-  std::vector<YAML::Node> visited, ancestors;
-  CheckTree(visited, ancestors);
-}
-
-/// Rejects duplicate keys and recursive aliases; visits a node shared by aliases once.
-void YamlNode::CheckTree(std::vector<YAML::Node>& visited,
-                         std::vector<YAML::Node>& ancestors) const {
+/// Rejects what yaml-cpp 0.7 lets through: duplicate keys, recursive aliases, and a quote
+/// left open at the end of the text. Visits a node shared by aliases once.
+void YamlNode::CheckTree(Walk& walk) const {
+  const YAML::Mark& mark = node_.Mark();
+  if (node_.IsScalar() && node_.Tag() == "!" && !QuoteIsClosed(walk.text, mark.pos)) {
+    throw Error("invalid YAML: a quote is not closed");
+  }
   if (!node_.IsMap() && !node_.IsSequence()) return;
   const auto same = [this](const YAML::Node& other) { return other.is(node_); };
-  if (std::any_of(ancestors.begin(), ancestors.end(), same)) {
+  if (std::any_of(walk.ancestors.begin(), walk.ancestors.end(), same)) {
     throw Error("an alias refers to a node that contains it (a recursive alias)");
   }
-  if (std::any_of(visited.begin(), visited.end(), same)) return;
-  visited.push_back(node_);
-  ancestors.push_back(node_);
+  if (std::any_of(walk.visited.begin(), walk.visited.end(), same)) return;
+  walk.visited.push_back(node_);
+  walk.ancestors.push_back(node_);
   if (node_.IsSequence()) {
-    for (const YamlNode& item : Items()) item.CheckTree(visited, ancestors);
+    for (const YamlNode& item : Items()) item.CheckTree(walk);
   } else {
     const std::vector<Member> members = Members();
     for (std::size_t i = 0; i < members.size(); ++i) {
@@ -456,10 +480,11 @@ void YamlNode::CheckTree(std::vector<YAML::Node>& visited,
                                    " (first at " + std::to_string(first.line()) + ':' +
                                    std::to_string(first.column()) + ')');
       }
-      members[i].value.CheckTree(visited, ancestors);
+      members[i].key.CheckTree(walk);
+      members[i].value.CheckTree(walk);
     }
   }
-  ancestors.pop_back();
+  walk.ancestors.pop_back();
 }
 
 }  // namespace iac

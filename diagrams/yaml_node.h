@@ -120,8 +120,8 @@ class YamlNode {
   std::string Found() const;
   std::string FoundKind() const;
   std::string InPath() const;
-  void CheckTree(std::vector<YAML::Node>& visited, std::vector<YAML::Node>& ancestors) const;
-  void CheckUniqueKeys() const;
+  struct Walk;  // the state of CheckTree
+  void CheckTree(Walk& walk) const;
 
   YAML::Node node_;
   std::shared_ptr<const std::string> file_;    // the document's file
