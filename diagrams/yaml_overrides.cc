@@ -78,10 +78,10 @@ std::vector<YamlOverrides::Step> YamlOverrides::ParsePath(const std::string& pat
   while (i < path.size()) {
     if (path[i] == '[') {
       const std::size_t close = path.find(']', i);
+      if (steps.empty() || close == std::string::npos) throw malformed;
       int index = -1;
       const char* end = path.data() + close;
-      if (steps.empty() || close == std::string::npos ||
-          std::from_chars(path.data() + i + 1, end, index).ptr != end || index < 0) {
+      if (std::from_chars(path.data() + i + 1, end, index).ptr != end || index < 0) {
         throw malformed;
       }
       prefix += path.substr(i, close - i + 1);

@@ -97,21 +97,21 @@ YamlWriter& YamlWriter::Value(const std::string& value) {
 
 YamlWriter& YamlWriter::Value(const char* value) { return Value(std::string(value)); }
 
-YamlWriter& YamlWriter::Value(const Eigen::VectorXd& values) {
+YamlWriter& YamlWriter::Vector(const Eigen::VectorXd& values) {
   std::size_t width = 2;
   for (const double value : values) width += NumberLiteral(value).size() + 2;
-  Numbers(values, width <= kMaxFlowWidth);
+  NumberSequence(values, width <= kMaxFlowWidth);
   return *this;
 }
 
-YamlWriter& YamlWriter::Value(const Eigen::Matrix3d& matrix) {
+YamlWriter& YamlWriter::Matrix3(const Eigen::Matrix3d& matrix) {
   emitter_ << YAML::BeginSeq;
-  for (int i = 0; i < 3; ++i) Numbers(matrix.row(i).transpose(), true);
+  for (int i = 0; i < 3; ++i) NumberSequence(matrix.row(i).transpose(), true);
   emitter_ << YAML::EndSeq;
   return *this;
 }
 
-void YamlWriter::Numbers(const Eigen::Ref<const Eigen::VectorXd>& values, bool flow) {
+void YamlWriter::NumberSequence(const Eigen::Ref<const Eigen::VectorXd>& values, bool flow) {
   if (flow) emitter_ << YAML::Flow;
   emitter_ << YAML::BeginSeq;
   for (const double value : values) emitter_ << NumberLiteral(value);

@@ -16,7 +16,7 @@ namespace iac {
 ///   out.BeginMap();
 ///   out.Key("duration").Value(10.0);
 ///   out.Key("gains").BeginMap();
-///   out.Key("kp").Value(Eigen::Vector2d(4, 4));
+///   out.Key("kp").Vector(Eigen::Vector2d(4, 4));
 ///   out.EndMap();
 ///   out.EndMap();
 ///   std::cout << out.Text();
@@ -40,16 +40,18 @@ class YamlWriter {
   YamlWriter& Value(bool value);
   YamlWriter& Value(const std::string& value);
   YamlWriter& Value(const char* value);
-  YamlWriter& Value(const Eigen::VectorXd& values);
-  /// Three rows, each a flow sequence of three numbers.
-  YamlWriter& Value(const Eigen::Matrix3d& matrix);
+  /// A sequence of numbers (what YamlNode::Vector reads): flow style if it fits on a short
+  /// line, else one number per line.
+  YamlWriter& Vector(const Eigen::VectorXd& values);
+  /// Three rows, each a flow sequence of three numbers (what YamlNode::Matrix3 reads).
+  YamlWriter& Matrix3(const Eigen::Matrix3d& matrix);
 
   /// The document, ending in a newline. Throws std::logic_error if a map or sequence is
   /// still open or the calls did not form a document (e.g. Value without Key in a map).
   std::string Text() const;
 
  private:
-  void Numbers(const Eigen::Ref<const Eigen::VectorXd>& values, bool flow);
+  void NumberSequence(const Eigen::Ref<const Eigen::VectorXd>& values, bool flow);
 
   YAML::Emitter emitter_;
   int depth_ = 0;  // open maps and sequences
