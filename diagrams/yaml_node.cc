@@ -11,8 +11,6 @@
 #include <map>
 #include <sstream>
 
-#include "framework/number_text.h"
-
 namespace iac {
 namespace {
 

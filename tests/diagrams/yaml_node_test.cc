@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gmock/gmock.h>
@@ -28,9 +29,9 @@ struct Malformed {
 
 std::ostream& operator<<(std::ostream& out, const Malformed& c) { return out << c.name; }
 
-const std::vector<Malformed>& MalformedInputs() {
+std::vector<Malformed> KeysAndTypes() {
   // clang-format off
-  static const std::vector<Malformed> cases = {
+  return {
       // Unknown keys at several depths, with suggestions.
       {"unknown_root_key", "durration: 10\n" + kController, 1, 1, "durration",
        {"unknown key 'durration' (did you mean 'duration'?); ",
@@ -56,6 +57,13 @@ const std::vector<Malformed>& MalformedInputs() {
       {"sequence_root", "- 1\n- 2\n", 1, 1, "", {"expected a map, got a sequence"}},
       {"scalar_root", "hello\n", 1, 1, "", {"expected a map, got the scalar 'hello'"}},
       {"non_scalar_key", "? [a, b]\n: 1\n", 1, 3, "", {"expected a key name, got a sequence"}},
+  };
+  // clang-format on
+}
+
+std::vector<Malformed> Scalars() {
+  // clang-format off
+  return {
       // Numbers: not numbers, out of bounds, not finite.
       {"text_for_number", "duration: ten\n", 1, 11, "duration",
        {"expected a number > 0, got 'ten'"}},
@@ -86,6 +94,13 @@ const std::vector<Malformed>& MalformedInputs() {
        {"expected one of paper, extended, got 'papr' (did you mean 'paper'?)"}},
       {"map_for_choice", "controller:\n  law: {a: 1}\n", 2, 8, "controller.law",
        {"expected one of paper, extended, got a map"}},
+  };
+  // clang-format on
+}
+
+std::vector<Malformed> SequencesAndMatrices() {
+  // clang-format off
+  return {
       // Vectors and matrices.
       {"non_numeric_entry", "controller:\n  law: paper\n  gains: {kp: [4, x], kv: [4, 4]}\n",
        3, 19, "controller.gains.kp[1]", {"expected a number > 0, got 'x'"}},
@@ -113,6 +128,13 @@ const std::vector<Malformed>& MalformedInputs() {
        kController + "spacecraft:\n  mass: 5\n  inertia:\n    - [1, 0, 0]\n    - [0, one, 0]\n"
                      "    - [0, 0, 1]\n",
        8, 11, "spacecraft.inertia[1][1]", {"expected a number, got 'one'"}},
+  };
+  // clang-format on
+}
+
+std::vector<Malformed> SyntaxAndDocuments() {
+  // clang-format off
+  return {
       // YAML syntax.
       {"unclosed_bracket", "name: x\nduration: [1, 2\ncontroller: {}\n", 3, 11, "",
        {"invalid YAML: end of sequence flow not found", "'[' is not closed by ']'"}},
@@ -149,6 +171,16 @@ const std::vector<Malformed>& MalformedInputs() {
        {"expected one YAML document"}},
   };
   // clang-format on
+}
+
+const std::vector<Malformed>& MalformedInputs() {
+  static const std::vector<Malformed> cases = [] {
+    std::vector<Malformed> all;
+    for (auto group : {KeysAndTypes, Scalars, SequencesAndMatrices, SyntaxAndDocuments}) {
+      for (Malformed& c : group()) all.push_back(std::move(c));
+    }
+    return all;
+  }();
   return cases;
 }
 
