@@ -20,6 +20,7 @@ find_package(urdfdom REQUIRED)                   # Debian liburdfdom-dev 3.0 (pa
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(CLI11 CONFIG QUIET)
+find_package(yaml-cpp 0.7 CONFIG REQUIRED)     # scenario files; the imported target is yaml-cpp
 
 # Debian's Simbody was built without NDEBUG and StateImpl.h changes layout under NDEBUG:
 # every translation unit that includes Simbody must be compiled with -UNDEBUG.
