@@ -1,2 +1,4 @@
 iac_library(iac_diagrams diagrams)
 target_link_libraries(iac_diagrams PUBLIC iac_blocks iac_plant iac_framework)
+# AnimationPage::DefaultPlayerDir falls back to this source tree's player files.
+target_compile_definitions(iac_diagrams PRIVATE IAC_ANIMATE_DIR="${PROJECT_SOURCE_DIR}/scripts/animate")

@@ -1,0 +1,38 @@
+# The animation player in a real browser (ctest -L browser): animation_demo_pages writes
+# demo pages, animation_test.py checks them in headless Chromium and exits 77 (skipped)
+# when there is no Chromium. The expect-fail tests prove the checks catch a page with no
+# bodies, a script error, and a browser without WebGL.
+add_executable(animation_demo_pages animation_demo_pages.cc)
+target_link_libraries(animation_demo_pages PRIVATE iac_diagrams iac_warnings)
+
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT Python3_Interpreter_FOUND)
+  message(STATUS "browser tests skipped: needs python3")
+  return()
+endif()
+find_program(IAC_CHROMIUM NAMES chromium chromium-browser)
+if(NOT IAC_CHROMIUM)
+  set(IAC_CHROMIUM /usr/bin/chromium)  # absent: the test reports itself skipped
+endif()
+
+set(pages ${CMAKE_CURRENT_BINARY_DIR}/animations)
+add_test(NAME animation_demo_pages COMMAND animation_demo_pages ${pages})
+set_tests_properties(animation_demo_pages PROPERTIES FIXTURES_SETUP animation_pages
+                                                     LABELS browser)
+
+function(iac_browser_test name page)
+  add_test(NAME ${name}
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/animation_test.py
+                   ${pages}/${page} --chromium ${IAC_CHROMIUM} ${ARGN})
+  set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED animation_pages LABELS browser
+                                          SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+endfunction()
+
+iac_browser_test(browser_animation_planar planar.html --times 0.25 6.5)
+iac_browser_test(browser_animation_spatial spatial.html --times 0.5 4.75)
+iac_browser_test(browser_animation_fails_without_bodies no_bodies.html --times 2
+                 --expect-fail pixels)
+iac_browser_test(browser_animation_fails_on_script_error planar.html --times 2
+                 --inject-error --expect-fail dom)
+iac_browser_test(browser_animation_fails_without_webgl planar.html --times 2
+                 --no-webgl --expect-fail pixels)
