@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -164,15 +167,6 @@ struct Picture {
   Vector2d At(const Vector3d& p) const { return map(view(p)); }
 };
 
-void AppendObstacles(Picture& pic) {
-  for (const Scene::Obstacle& obstacle : pic.scene.obstacles) {
-    const Vector2d c = pic.At(Vec(obstacle.centre));
-    pic.svg += "<circle class=\"obstacle\" cx=\"" + Px(c.x()) + "\" cy=\"" + Px(c.y()) + "\" r=\"" +
-               Px(obstacle.radius * pic.map.scale) +
-               "\" fill=\"#e63946\" fill-opacity=\"0.35\" stroke=\"#e63946\"/>\n";
-  }
-}
-
 void AppendAxes(Picture& pic, double length_m) {
   const char* colours[] = {"#e63946", "#2a9d8f", "#4361ee"};
   const Vector2d origin = pic.At(Vector3d::Zero());
@@ -215,24 +209,82 @@ std::vector<Vector2d> Silhouette(const Picture& pic, const PlacedShape& placed) 
   return outline;
 }
 
-void AppendBodies(Picture& pic) {
-  struct Drawn {
-    double depth;
-    std::string svg;
+/// `colour` ("#rrggbb") with each channel scaled by `factor` in [0, 1].
+std::string Shade(const std::string& colour, double factor) {
+  char text[8];
+  const long rgb = std::strtol(colour.c_str() + 1, nullptr, 16);
+  auto channel = [&](int shift) {
+    return static_cast<int>(std::lround(((rgb >> shift) & 0xff) * factor));
   };
-  std::vector<Drawn> drawn;
+  std::snprintf(text, sizeof(text), "#%02x%02x%02x", channel(16), channel(8), channel(0));
+  return text;
+}
+
+std::string Polygon(const std::vector<Vector2d>& points, const std::string& fill) {
+  return "<polygon points=\"" + PointList(points) + "\" fill=\"" + fill + "\"/>";
+}
+
+/// A box's faces that look toward the viewer, lit like the player's sun.
+std::string BoxFaces(const Picture& pic, const PlacedShape& placed) {
+  const Vector3d light = Vector3d(1, -2, 3).normalized();
+  std::string faces;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (double side : {-1.0, 1.0}) {
+      const Vector3d n = placed.rotation * (side * Vector3d::Unit(axis));
+      if (n.dot(pic.view.toward) <= 1e-9) continue;
+      const Vector3d u = placed.rotation * Vector3d::Unit((axis + 1) % 3);
+      const Vector3d v = placed.rotation * Vector3d::Unit((axis + 2) % 3);
+      const Scene::Vec3& size = placed.shape->size;
+      const Vector3d centre = placed.centre + n * size[axis] / 2;
+      const double hu = size[(axis + 1) % 3] / 2, hv = size[(axis + 2) % 3] / 2;
+      std::vector<Vector2d> corners;
+      for (const auto& [a, b] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}})
+        corners.push_back(pic.At(centre + a * hu * u + b * hv * v));
+      faces +=
+          Polygon(corners, Shade(placed.shape->colour, 0.55 + 0.45 * std::max(0.0, n.dot(light))));
+    }
+  }
+  return faces;
+}
+
+/// An element of the picture and its depth (m toward the viewer) for painter's order.
+struct Drawn {
+  double depth;
+  std::string svg;
+};
+
+void AddObstacles(const Picture& pic, std::vector<Drawn>& drawn) {
+  for (const Scene::Obstacle& obstacle : pic.scene.obstacles) {
+    const Vector2d c = pic.At(Vec(obstacle.centre));
+    drawn.push_back({Vec(obstacle.centre).dot(pic.view.toward),
+                     "<circle class=\"obstacle\" cx=\"" + Px(c.x()) + "\" cy=\"" + Px(c.y()) +
+                         "\" r=\"" + Px(obstacle.radius * pic.map.scale) +
+                         "\" fill=\"#e63946\" fill-opacity=\"0.35\" stroke=\"#e63946\"/>\n"});
+  }
+}
+
+void AddBodies(const Picture& pic, std::vector<Drawn>& drawn) {
   const Scene::Frame& frame = pic.scene.frames[pic.frame];
   for (size_t i = 0; i < pic.scene.bodies.size(); ++i) {
     if (!frame.visible[i]) continue;
     for (const Scene::Shape& shape : pic.scene.bodies[i].shapes) {
       const PlacedShape placed = Place(frame.poses[i], shape);
+      const std::string outline = shape.kind == Scene::ShapeKind::kBox
+                                      ? BoxFaces(pic, placed)
+                                      : Polygon(Silhouette(pic, placed), shape.colour);
       drawn.push_back({placed.centre.dot(pic.view.toward),
-                       "<polygon class=\"shape\" data-body=\"" +
-                           MarkupText(pic.scene.bodies[i].name) + "\" points=\"" +
-                           PointList(Silhouette(pic, placed)) + "\" fill=\"" + shape.colour +
-                           "\" stroke=\"#000\" stroke-opacity=\"0.5\"/>\n"});
+                       "<g class=\"shape\" data-body=\"" + MarkupText(pic.scene.bodies[i].name) +
+                           "\" stroke=\"#000\" stroke-opacity=\"0.5\">" + outline + "</g>\n"});
     }
   }
+}
+
+/// Obstacles and bodies, far to near (obstacles first at equal depth: a planar run's discs
+/// lie under its bodies).
+void AppendSolids(Picture& pic) {
+  std::vector<Drawn> drawn;
+  AddObstacles(pic, drawn);
+  AddBodies(pic, drawn);
   std::stable_sort(drawn.begin(), drawn.end(),
                    [](const Drawn& a, const Drawn& b) { return a.depth < b.depth; });
   for (const Drawn& d : drawn) pic.svg += d.svg;
@@ -271,10 +323,9 @@ std::string AnimationStill::Svg(const AnimationScene& scene, size_t frame) const
             "\" viewBox=\"0 0 " + w + " " + h + "\">\n<title>" + MarkupText(scene.title) +
             "</title>\n<rect class=\"background\" width=\"" + w + "\" height=\"" + h +
             "\" fill=\"" + kBackground + "\"/>\n";
-  AppendObstacles(pic);
   AppendAxes(pic, 0.1 * (bounds.max - bounds.min).maxCoeff());
   AppendPaths(pic);
-  AppendBodies(pic);
+  AppendSolids(pic);
   AppendLabels(pic);
   return pic.svg + "</svg>\n";
 }

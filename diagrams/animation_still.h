@@ -11,11 +11,12 @@ namespace iac {
 /// page. An orthographic projection: a planar run's plane seen from above (x to the right,
 /// y up); a 3-D run from a fixed oblique view (looking from azimuth -55 deg, elevation
 /// 25 deg, like the player's first view), z up. The scale fits the whole run, so stills of
-/// one run share it. Drawn far to near: obstacles (circles, class "obstacle"), the world
-/// axes ("axis"), the desired path (dashed, "desired"), the flown path up to the frame
-/// ("flown"), each visible body's shapes as filled silhouettes (<polygon class="shape"
-/// data-body="name">, nearest last), the end effector ("end-effector"), the title ("title")
-/// and the time ("time").
+/// one run share it. Drawn in this order: the world axes (<line class="axis">), the desired
+/// path (dashed, <polyline class="desired">), the flown path up to the frame (<polyline
+/// class="flown">), then far to near the obstacles (<circle class="obstacle">) and each
+/// visible body's shapes (<g class="shape" data-body="name">: a box's faces seen, shaded;
+/// other shapes as filled silhouettes), the end effector (<circle class="end-effector">),
+/// the title (<text class="title">) and the time (<text class="time">).
 class AnimationStill {
  public:
   /// A picture of width_px x height_px (SVG user units, px).
