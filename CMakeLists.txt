@@ -83,6 +83,8 @@ endif()
 set(IAC_INSTALL_PLOT_DIR ${CMAKE_INSTALL_DATADIR}/iac/plot)  # iac plot looks in ../share/iac/plot
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/plot/ DESTINATION ${IAC_INSTALL_PLOT_DIR}
         FILES_MATCHING PATTERN "*.gp")
+# AnimationPage::DefaultPlayerDir looks in <prefix>/share/iac/animate.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/animate/ DESTINATION ${CMAKE_INSTALL_DATADIR}/iac/animate)
 
 set(IAC_INSTALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/iac)
 install(EXPORT iacTargets NAMESPACE iac:: DESTINATION ${IAC_INSTALL_CMAKE_DIR})

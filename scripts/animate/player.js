@@ -10,7 +10,10 @@
 
   const SPEEDS = [0.25, 0.5, 1, 2, 4, 8];
   /// Camera direction from the target, degrees; the 3-D one is AnimationStill's view.
-  const VIEWS = { planar: { azimuth: -90, elevation: 75 }, spatial: { azimuth: -55, elevation: 25 } };
+  const VIEWS = {
+    planar: { azimuth: -90, elevation: 75 },
+    spatial: { azimuth: -55, elevation: 25 },
+  };
   const COLOURS = { background: 0x1b1f27, grid: 0x4a5263, desired: 0x4cc9f0, flown: 0xffb703,
     obstacle: 0xe63946 };
 
@@ -226,7 +229,8 @@
     view.paths = pathLines(scene, extent);
     view.eeMarker = pointMarker(COLOURS.flown, extent / 200, false);
     view.desiredMarker = pointMarker(COLOURS.desired, extent / 120, true);
-    for (const object of [view.paths.desired, view.paths.flown, view.eeMarker, view.desiredMarker]) {
+    const markers = [view.eeMarker, view.desiredMarker];
+    for (const object of [view.paths.desired, view.paths.flown].concat(markers)) {
       view.world.add(object);
     }
     for (const obstacle of scene.obstacles) view.world.add(obstacleObject(obstacle, scene.planar));
@@ -356,8 +360,11 @@
       button.type = "button";
       button.textContent = marker.name;
       button.title = marker.name + " at t = " + marker.t + " s";
-      button.style.left = (100 * (marker.t - start) / span) + "%";
-      button.addEventListener("click", function () { setPlaying(player, false); seek(player, marker.t); });
+      button.style.left = Math.min(Math.max(100 * (marker.t - start) / span, 0), 100) + "%";
+      button.addEventListener("click", function () {
+        setPlaying(player, false);
+        seek(player, marker.t);
+      });
       markers.appendChild(button);
     }
   }
@@ -376,7 +383,9 @@
       setPlaying(player, !player.playing);
     });
     const speed = document.getElementById("speed");
-    for (const value of SPEEDS) speed.add(new Option(value + "x", String(value), value === 1, value === 1));
+    for (const value of SPEEDS) {
+      speed.add(new Option(value + "x", String(value), value === 1, value === 1));
+    }
     speed.addEventListener("change", function () { player.speed = Number(speed.value); });
     player.view.controls.addEventListener("change", function () { player.dirty = true; });
     window.addEventListener("resize", function () { resize(player); });

@@ -171,7 +171,8 @@ def check_dom(dom, t, width, height):
         inside = (max(0, min(box[2], width) - max(box[0], 0)) *
                   max(0, min(box[3], height) - max(box[1], 0)))
         if inside < 0.5 * (box[2] - box[0]) * (box[3] - box[1]):
-            problems.append("the robot box %s is mostly off the %dx%d screen" % (box, width, height))
+            problems.append("the robot box %s is mostly off the %dx%d screen" %
+                            (box, width, height))
     return problems, box
 
 
