@@ -122,6 +122,12 @@ FreeFloatingPlant::FreeFloatingPlant(std::string name, const RobotParameters& tr
     const SimTK::Vector& udot = RealizeAcceleration(c).getUDot();
     for (int i = 0; i < 3; ++i) y[i] = udot[i];
   });
+  DeclareOutput("ee_acceleration", 2, [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
+    const SimbodyRobot& r = impl_->robot;
+    const SimTK::Vec3 a =
+        r.last_link().findStationAccelerationInGround(RealizeAcceleration(c), r.tip_station());
+    y << a[0], a[1];
+  });
   DeclareOutput(
       "ee_position", 2,
       [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {

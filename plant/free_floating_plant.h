@@ -40,7 +40,8 @@ namespace iac {
 ///    "payload_velocity" (2): the payload's centre (the tip when there is no payload).
 ///    These depend on the state only (Feedthrough::None).
 ///  - "qdd_m" (n, rad/s^2) and "xdd_s" (3): accelerations, direct feedthrough from "u"
-///    (qdd_m is the estimator's measurement z of eq. 12).
+///    (qdd_m is the estimator's measurement z of eq. 12); "ee_acceleration" (2, m/s^2): the
+///    tip's, J_s xdd_s + J_m qdd_m + bias (eq. 48), the measurement of the direct extended law.
 ///  - Diagnostics, state only: the true reduced model of eq. (46) of the robot with its
 ///    payload (before the release) or without it (after): "H_m" (n*n, row-major), "V_m"
 ///    (n), and the true x of eq. (13), "x_true" (n*(n+1), FreeFloatingModel's layout).

@@ -13,6 +13,7 @@
 #include "framework/diagram_builder.h"
 #include "framework/primitives/time_function_source.h"
 #include "framework/simulator.h"
+#include "plant/end_effector_kinematics.h"
 #include "plant/free_floating_model.h"
 #include "tests/plant/closed_form_planar_robot.h"
 
@@ -106,7 +107,7 @@ TEST(FreeFloatingPlant, OnlyAccelerationsAreDirectFeedthrough) {
   const FreeFloatingPlant plant("plant", RobotParameters::Paper());
   for (int i = 0; i < plant.num_outputs(); ++i) {
     const std::string& name = plant.output(i).name();
-    const bool accel = name == "qdd_m" || name == "xdd_s";
+    const bool accel = name == "qdd_m" || name == "xdd_s" || name == "ee_acceleration";
     EXPECT_EQ(plant.HasDirectFeedthrough(0, i), accel) << name;
   }
   const std::vector<std::pair<std::string, int>> sizes = {{"q_m", 2},
@@ -115,6 +116,7 @@ TEST(FreeFloatingPlant, OnlyAccelerationsAreDirectFeedthrough) {
                                                           {"x_s", 3},
                                                           {"xd_s", 3},
                                                           {"xdd_s", 3},
+                                                          {"ee_acceleration", 2},
                                                           {"ee_position", 2},
                                                           {"ee_velocity", 2},
                                                           {"momentum", 3},
@@ -158,6 +160,13 @@ TEST_P(PlantAccelerations, MatchClosedFormReducedDynamics) {
     const Eigen::Vector3d xdd_s =
         -H.topLeftCorner(3, 3).ldlt().solve(H.topRightCorner(3, 2) * qdd + V.head(3));
     EXPECT_LT(RelativeError(context->Eval(plant.output("xdd_s")), xdd_s), 1e-9) << trial;
+    // The tip's acceleration, eq. (48): J_s xdd_s + J_m qdd_m + bias.
+    const FreeFloatingModel model(truth);
+    EndEffectorKinematics kin = EndEffectorKinematics::Sized(2);
+    model.CalcEndEffector(q, v, &kin);
+    const Eigen::Vector2d ee_acceleration = kin.J_s * xdd_s + kin.J_m * qdd + kin.bias;
+    EXPECT_LT(RelativeError(context->Eval(plant.output("ee_acceleration")), ee_acceleration), 1e-9)
+        << trial;
     // Diagnostics: the true H_m (row-major), V_m and x of eq. (13).
     const Eigen::VectorXd h = context->Eval(plant.output("H_m"));
     EXPECT_LT(RelativeError(Eigen::Map<const Eigen::Matrix2d>(h.data()).transpose(), H_m), 1e-9);
