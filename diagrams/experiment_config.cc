@@ -53,6 +53,11 @@ const std::vector<std::pair<std::string, EstimatorForm>> kForms{
     {"information", EstimatorForm::kInformation},
     {"covariance", EstimatorForm::kCovariance},
     {"sampled", EstimatorForm::kSampled}};
+const std::vector<std::pair<std::string, ExtendedForm>> kExtendedForms{
+    {"composed", ExtendedForm::kComposed}, {"direct", ExtendedForm::kDirect}};
+const std::vector<std::pair<std::string, InverseEstimate::Symmetry>> kSymmetries{
+    {"keep_skew", InverseEstimate::Symmetry::kKeepSkew},
+    {"symmetrize", InverseEstimate::Symmetry::kSymmetrize}};
 const std::vector<std::pair<std::string, IntegrationScheme>> kSchemes{
     {"rk4", IntegrationScheme::kRungeKutta4}, {"dopri5", IntegrationScheme::kDormandPrince54}};
 
@@ -125,6 +130,14 @@ const std::map<std::string, Key>& Registry() {
       {"kv", Number("1/s, velocity gain, eq. (50)", &ExperimentConfig::kv)},
       {"sample_period",
        Number("s, controller sample-and-hold period", &ExperimentConfig::sample_period)},
+      {"extended_form", Choice("extended law: what its estimator measures",
+                               &ExperimentConfig::extended_form, kExtendedForms)},
+      {"ext_singular_threshold", Number("extended law: damping when s_min(A) < this * s_max(A)",
+                                        &ExperimentConfig::ext_singular_threshold)},
+      {"ext_max_damping", Number("extended law: largest damping, relative to s_max(A)",
+                                 &ExperimentConfig::ext_max_damping)},
+      {"inverse_symmetry", Choice("eq. 51 with IAC: skew part of Mbar",
+                                  &ExperimentConfig::inverse_symmetry, kSymmetries)},
       {"t_end", Number("s, end of the run", &ExperimentConfig::t_end)},
       {"log_period", Number("s, CSV row period", &ExperimentConfig::log_period)},
       {"divergence_error", Number("m, tracking error at which a run counts as diverged",
@@ -205,6 +218,8 @@ void ExperimentConfig::Validate() const {
   require(alpha > 0, "alpha must be > 0");
   require(kp >= 0 && kv >= 0, "kp and kv must be >= 0");
   require(sample_period > 0, "sample_period must be > 0");
+  require(ext_singular_threshold > 0 && ext_max_damping > 0,
+          "ext_singular_threshold and ext_max_damping must be > 0");
   require(t_end > 0, "t_end must be > 0");
   require(log_period > 0, "log_period must be > 0");
   require(divergence_error > 0 && divergence_torque > 0, "divergence bounds must be > 0");

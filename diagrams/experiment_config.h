@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "blocks/integrated_adaptive_estimator.h"
+#include "blocks/inverse_estimate.h"
 #include "framework/simulator_config.h"
 #include "plant/robot_parameters.h"
 
@@ -14,6 +15,12 @@ namespace iac {
 enum class ControlLaw {
   kPaper,     ///< eqs. (49, 51) with the measured spacecraft acceleration (sampled loop)
   kExtended,  ///< our extension: u = A^-1 (Xdd_c - d), no spacecraft-acceleration loop
+};
+
+/// What the extended law's estimator measures (ControlLaw::kExtended only).
+enum class ExtendedForm {
+  kComposed,  ///< z = [qdd_m; xdd_s]; A = J_m M + J_s M_s, d = J_m b + J_s b_s + bias
+  kDirect,    ///< z = Xdd, the end-effector acceleration; xbar = [A | d] itself
 };
 
 /// Where the controller's model comes from.
@@ -51,6 +58,16 @@ struct ExperimentConfig {
   double kp = 4.0;              ///< 1/s^2, eq. (50)
   double kv = 4.0;              ///< 1/s, eq. (50)
   double sample_period = 1e-3;  ///< s, controller sample-and-hold
+
+  // Variants of the controller (experiments on the method, not on the robot).
+  /// What the extended law's estimator measures (adaptive runs; a fixed model gives the
+  /// same A and d either way).
+  ExtendedForm extended_form = ExtendedForm::kComposed;
+  /// The extended law's damped least squares, relative to s_max(A).
+  double ext_singular_threshold = 1e-3;
+  double ext_max_damping = 1e-2;
+  /// Eq. 51 with IAC: InverseEstimate keeps the skew part of Mbar or symmetrizes it.
+  InverseEstimate::Symmetry inverse_symmetry = InverseEstimate::Symmetry::kKeepSkew;
 
   // Simulation and output.
   double t_end = 10.0;             ///< s

@@ -27,10 +27,11 @@ std::vector<std::string> Indexed(const std::string& prefix, int n) {
   return names;
 }
 
-/// Columns of an estimate laid out [m_1; b_1; ...; m_n; b_n].
-std::vector<std::string> EstimateNames(const std::string& m, const std::string& b, int n) {
+/// Columns of an estimate laid out [m_1; b_1; ...; m_rows; b_rows], each m_i of size n.
+std::vector<std::string> EstimateNames(const std::string& m, const std::string& b, int n,
+                                       int rows = -1) {
   std::vector<std::string> names;
-  for (int i = 1; i <= n; ++i) {
+  for (int i = 1; i <= (rows < 0 ? n : rows); ++i) {
     for (int j = 1; j <= n; ++j) names.push_back(m + std::to_string(i) + std::to_string(j));
     names.push_back(b + std::to_string(i));
   }
@@ -105,10 +106,16 @@ ExperimentDiagram::ExperimentDiagram(const ExperimentConfig& config) : config_(c
 
   // The measurement z (and, for the sampled form, the velocities whose rate it is).
   const bool extended = config_.law == ControlLaw::kExtended;
-  const int m = extended ? n + 3 : n;
+  // A fixed model gives the same A and d either way: the law composes them from the model.
+  const bool direct = extended && adaptive && config_.extended_form == ExtendedForm::kDirect;
+  const bool composed = extended && !direct;
+  const int m = direct ? 2 : (extended ? n + 3 : n);
   const OutputPort* z = &plant.output("qdd_m");
   const OutputPort* z_velocity = &plant.output("qd_m");
-  if (extended) {
+  if (direct) {
+    z = &plant.output("ee_acceleration");
+    z_velocity = &plant.output("ee_velocity");
+  } else if (composed) {
     auto& zm = b.Add<Mux>("z", std::vector<int>{n, 3});
     b.Connect(plant.output("qdd_m"), zm.input("u0"));
     b.Connect(plant.output("xdd_s"), zm.input("u1"));
@@ -131,9 +138,10 @@ ExperimentDiagram::ExperimentDiagram(const ExperimentConfig& config) : config_(c
     ec.reset_period = config_.reset_period;
     ec.sample_period = config_.sample_period;
     if (config_.initial_estimate == InitialEstimate::kNominal) {
-      ec.initial_estimate =
-          extended ? model.JointAndBaseEstimate(q0, v0) : model.JointEstimate(q0, v0);
-    }  // else empty: M = I, b = 0 (and M_s = 0, b_s = 0)
+      ec.initial_estimate = direct     ? model.EndEffectorEstimate(q0, v0)
+                            : extended ? model.JointAndBaseEstimate(q0, v0)
+                                       : model.JointEstimate(q0, v0);
+    }  // else empty: M = I, b = 0 (and M_s = 0, b_s = 0); direct: A = I, d = 0
     auto& estimator = b.Add<IntegratedAdaptiveEstimator>("estimator", ec);
     b.Connect(hold.output("y"), estimator.input("u"));
     b.Connect(sampled ? *z_velocity : *z, estimator.input(sampled ? "v" : "z"));
@@ -151,18 +159,22 @@ ExperimentDiagram::ExperimentDiagram(const ExperimentConfig& config) : config_(c
   const OutputPort* u = nullptr;
   const OutputPort* singular = nullptr;
   if (extended) {
-    auto& law = b.Add<ExtendedOperationalSpaceComputedTorque>("law", nominal);
+    const DampedLeastSquares dls{config_.ext_singular_threshold, config_.ext_max_damping};
+    auto& law = direct ? b.Add<ExtendedOperationalSpaceComputedTorque>("law", n, dls)
+                       : b.Add<ExtendedOperationalSpaceComputedTorque>("law", nominal, dls);
     b.Connect(pd.output("Xdd_c"), law.input("Xdd_c"));
     b.Connect(*xbar, law.input("xbar"));
-    b.Connect(q.output("y"), law.input("q"));
-    b.Connect(v.output("y"), law.input("v"));
+    if (composed) {
+      b.Connect(q.output("y"), law.input("q"));
+      b.Connect(v.output("y"), law.input("v"));
+    }
     u = &law.output("u");
     singular = &law.output("singular");
   } else {
     auto& law = b.Add<OperationalSpaceComputedTorque>("law", nominal);
     b.Connect(pd.output("Xdd_c"), law.input("Xdd_c"));
     if (adaptive) {
-      auto& inverse = b.Add<InverseEstimate>("inverse", n, config_.alpha);
+      auto& inverse = b.Add<InverseEstimate>("inverse", n, config_.alpha, config_.inverse_symmetry);
       b.Connect(*xbar, inverse.input("xbar"));
       b.Connect(inverse.output("H"), law.input("H"));
       b.Connect(inverse.output("V"), law.input("V"));
@@ -181,7 +193,7 @@ ExperimentDiagram::ExperimentDiagram(const ExperimentConfig& config) : config_(c
   // The joint rows of the estimate and of the residual, for the log.
   const OutputPort* xbar_joint = xbar;
   const OutputPort* innovation_joint = innovation;
-  if (extended) {
+  if (composed) {
     auto& split = b.Add<Demux>("xbar_joint", std::vector<int>{n * (n + 1), 3 * (n + 1)});
     b.Connect(*xbar, split.input("u"));
     xbar_joint = &split.output("y0");
@@ -206,9 +218,13 @@ ExperimentDiagram::ExperimentDiagram(const ExperimentConfig& config) : config_(c
   log.Add(plant.output("x_s"), {"theta_s", "x_s", "y_s"});
   log.Add(loop_gain.output("rho"), {"rho_G"});
   log.Add(*singular, {"singular"});
-  log.Add(*xbar_joint, EstimateNames("M_hat_", "b_hat_", n));
+  if (direct) {
+    log.Add(*xbar, EstimateNames("A_hat_", "d_hat_", n, 2));  // [A | d]: no joint rows
+  } else {
+    log.Add(*xbar_joint, EstimateNames("M_hat_", "b_hat_", n));
+  }
   log.Add(plant.output("x_true"), EstimateNames("M_", "b_", n));
-  log.Add(*innovation_joint, Indexed("innov_", n));
+  log.Add(*innovation_joint, Indexed("innov_", innovation_joint->size()));
   logger_ = &log.Build(b, config_.log_period, config_.t_end);
 
   diagram_ = b.Build();
