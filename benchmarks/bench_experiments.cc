@@ -37,7 +37,8 @@ namespace {
 
 ExperimentConfig Fig4Ext() {
   ExperimentConfig config = FindExperiment("fig4-ext");
-  config.log_period = config.t_end;  // no logging cost on either side
+  config.extended_form = ExtendedForm::kComposed;  // the form the fused loop writes out
+  config.log_period = config.t_end;                // no logging cost on either side
   return config;
 }
 

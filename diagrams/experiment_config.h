@@ -62,7 +62,7 @@ struct ExperimentConfig {
   // Variants of the controller (experiments on the method, not on the robot).
   /// What the extended law's estimator measures (adaptive runs; a fixed model gives the
   /// same A and d either way).
-  ExtendedForm extended_form = ExtendedForm::kComposed;
+  ExtendedForm extended_form = ExtendedForm::kDirect;
   /// The extended law's damped least squares, relative to s_max(A).
   double ext_singular_threshold = 1e-3;
   double ext_max_damping = 1e-2;

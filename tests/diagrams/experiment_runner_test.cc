@@ -54,19 +54,24 @@ TEST(ExperimentRunnerTest, Fig3UnknownPayloadDegradesAndCollides) {
 }
 
 TEST(ExperimentRunnerTest, Fig4ExtendedAdaptiveIsCloseToIdeal) {
-  // With the paper's k0 = 50 the extended law reaches 1.44x fig2's RMS, short of the 1.2x
-  // we aimed for; a weaker prior (k0 = 500) gets within 1.2x (0.90x). Both are findings.
+  // The extended law estimating A and d from the end-effector acceleration (the default,
+  // extended_form=direct) stays within 5% of fig2's RMS from either initial estimate.
   const double ideal = Cached("fig2").summary.rms_error_m;
-  const RunSummary& s = Cached("fig4-ext").summary;
-  EXPECT_FALSE(s.diverged);
-  EXPECT_LE(s.rms_error_m, 1.5 * ideal);
-  EXPECT_GT(s.obstacle_clearance_m, 0.0);
-  ExperimentConfig weak_prior = FindExperiment("fig4-ext");
-  weak_prior.name = "fig4-ext-k0-500";
-  weak_prior.Set("k0", "500");
-  const RunSummary fast = RunExperiment(weak_prior, "").summary;
-  EXPECT_FALSE(fast.diverged);
-  EXPECT_LE(fast.rms_error_m, 1.2 * ideal);
+  for (const std::string name : {"fig4-ext", "fig4b-ext"}) {
+    const RunSummary& s = Cached(name).summary;
+    EXPECT_FALSE(s.diverged) << name;
+    EXPECT_LE(s.rms_error_m, 1.05 * ideal) << name;
+    EXPECT_GT(s.obstacle_clearance_m, 0.0) << name;
+  }
+  // The composed form (z = [qdd_m; xdd_s]) reaches only 1.44x: with the 200 kg payload
+  // J_m M and J_s M_s are each ~20x A and cancel, so its row errors are amplified ~20x.
+  ExperimentConfig composed = FindExperiment("fig4-ext");
+  composed.name = "fig4-ext-composed";
+  composed.Set("extended_form", "composed");
+  const RunSummary c = RunExperiment(composed, "").summary;
+  EXPECT_FALSE(c.diverged);
+  EXPECT_GT(c.rms_error_m, 1.3 * ideal);
+  EXPECT_LE(c.rms_error_m, 1.5 * ideal);
 }
 
 TEST(ExperimentRunnerTest, Fig4PaperFormDivergesThroughTheXddsLoop) {
