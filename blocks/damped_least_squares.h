@@ -11,8 +11,8 @@
 namespace iac {
 
 /// Settings of the damped least-squares inverse used by the operational-space laws. With
-/// s_min, s_max the singular values of the 2 x n task matrix and a scale s (1 for absolute
-/// settings, s_max for relative ones):
+/// s_min, s_max the singular values of the k x n task matrix (k <= n) and a scale s (1 for
+/// absolute settings, s_max for relative ones):
 ///   singular  <=>  s_min < threshold * s,
 ///   lambda^2 = (1 - (s_min / (threshold s))^2) (max_damping s)^2 when singular, else 0
 /// (Nakamura / Chiaverini), and y = A^T (A A^T + lambda^2 I)^-1 r.
@@ -28,13 +28,20 @@ struct DampedLeastSquares {
   static DampedLeastSquares Relative() { return {1e-3, 1e-2}; }
 };
 
-/// y = A^T (A A^T + lambda^2 I)^-1 r for a 2 x n matrix A (= A^-1 r when A is square and
-/// not singular), with the settings above (`relative`: scale s = s_max). Returns true when
-/// singular (damping active). Writes y (size n, preallocated); does not allocate. Throws
-/// std::invalid_argument if the settings are not positive.
-bool SolveDampedLeastSquares(const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Vector2d& r,
-                             double threshold, double max_damping, bool relative,
-                             Eigen::Ref<Eigen::VectorXd> y);
+/// y = A^T (A A^T + lambda^2 I)^-1 r for a k x n matrix A with k <= n (= A^-1 r when A is
+/// square and not singular; the minimum-norm solution of A y = r when n > k), with the
+/// settings above (`relative`: scale s = s_max). Returns true when singular (damping
+/// active). Writes y (size n, preallocated); does not allocate for k = 2, 3 or 6 (the task
+/// dimensions: fixed-size Eigen types). Throws std::invalid_argument if the settings are
+/// not positive or the sizes disagree, NumericalFailure if A is zero.
+bool SolveDampedLeastSquares(const Eigen::Ref<const Eigen::MatrixXd>& A,
+                             const Eigen::Ref<const Eigen::VectorXd>& r, double threshold,
+                             double max_damping, bool relative, Eigen::Ref<Eigen::VectorXd> y);
+
+/// Throws std::invalid_argument "<law> '<block>': a task of k rows needs at least k joints,
+/// the arm has n" when n < k: the laws that invert a k x n task matrix reject such an arm
+/// when they are built.
+void RequireEnoughJoints(const std::string& law, const std::string& block, int n, int k);
 
 /// The block parameters "singular_threshold" and "max_damping" (1 each, > 0) of a law that
 /// solves with DampedLeastSquares settings, so that every such law declares and reads them
@@ -51,7 +58,8 @@ class DampedLeastSquaresParameters {
 
   /// SolveDampedLeastSquares with the values of both parameters in `context`.
   bool Solve(const BlockContext& context, const Eigen::Ref<const Eigen::MatrixXd>& A,
-             const Eigen::Vector2d& r, bool relative, Eigen::Ref<Eigen::VectorXd> y) const;
+             const Eigen::Ref<const Eigen::VectorXd>& r, bool relative,
+             Eigen::Ref<Eigen::VectorXd> y) const;
 
  private:
   const Parameter* threshold_ = nullptr;

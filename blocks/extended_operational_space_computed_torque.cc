@@ -3,49 +3,68 @@
 #include <cstdint>
 #include <stdexcept>
 
-#include "plant/end_effector_kinematics.h"
+#include "plant/task_kinematics.h"
 
 namespace iac {
 
 class ExtendedOperationalSpaceComputedTorque::Scratch : public BlockScratch {
  public:
-  explicit Scratch(int n) : kin(EndEffectorKinematics::Sized(n)), J(2, n + 3), A(2, n), u(n) {}
+  Scratch(int n, int k, int nb, TaskKind kind)
+      : kin(TaskKinematics::Sized(kind, nb, n)), J(k, n + nb), A(k, n), d(k), r(k), pull(n), u(n) {}
   std::uint64_t epoch = 0;
-  EndEffectorKinematics kin;
-  Eigen::MatrixXd J;  // [J_m, J_s]: the rows of xbar are joints first, then the base
+  TaskKinematics kin;
+  Eigen::MatrixXd J;  // [J_m, J_s]: the columns of xbar are joints first, then the base
   Eigen::MatrixXd A;
-  Eigen::Vector2d d = Eigen::Vector2d::Zero();
-  Eigen::VectorXd u;
+  Eigen::VectorXd d, r, pull, u;
   bool singular = false;
 };
 
 ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
-    std::string name, const RobotParameters& nominal, DampedLeastSquares dls)
+    std::string name, const RobotSetup& nominal, DampedLeastSquares dls)
     : ExtendedOperationalSpaceComputedTorque(std::move(name), FreeFloatingModel(nominal),
-                                             nominal.num_joints(), dls) {}
+                                             nominal.robot.num_joints(), nominal.task.dimension(),
+                                             dls) {}
 
 ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
-    std::string name, int num_joints, DampedLeastSquares dls)
-    : ExtendedOperationalSpaceComputedTorque(std::move(name), std::nullopt, num_joints, dls) {}
+    std::string name, int num_joints, int task_dimension, DampedLeastSquares dls)
+    : ExtendedOperationalSpaceComputedTorque(std::move(name), std::nullopt, num_joints,
+                                             task_dimension, dls) {}
 
 ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
-    std::string name, std::optional<FreeFloatingModel> model, int num_joints,
+    std::string name, std::optional<FreeFloatingModel> model, int num_joints, int task_dimension,
     DampedLeastSquares dls)
-    : LeafBlock(std::move(name)), model_(std::move(model)), n_(num_joints) {
-  if (n_ < 1) {
+    : LeafBlock(std::move(name)),
+      model_(std::move(model)),
+      n_(num_joints),
+      k_(task_dimension),
+      nb_(model_ ? model_->num_base_v() : 0) {
+  if (n_ < 1 || k_ < 1) {
     throw std::invalid_argument("ExtendedOperationalSpaceComputedTorque '" + path() +
-                                "': num_joints must be >= 1, got " + std::to_string(n_));
+                                "': num_joints and task_dimension must be >= 1, got " +
+                                std::to_string(n_) + " and " + std::to_string(k_));
   }
-  Xdd_c_ = &DeclareInput("Xdd_c", 2);
-  xbar_ = &DeclareMatrixInput("xbar", n_ + 1, is_direct() ? 2 : n_ + 3);
+  RequireEnoughJoints("ExtendedOperationalSpaceComputedTorque", path(), n_, k_);
+  Xdd_c_ = &DeclareInput("Xdd_c", k_);
+  xbar_ = &DeclareMatrixInput("xbar", n_ + 1, is_direct() ? k_ : n_ + nb_);
   if (!is_direct()) {
-    q_ = &DeclareInput("q", 3 + n_);
-    v_ = &DeclareInput("v", 3 + n_);
+    q_ = &DeclareInput("q", model_->num_q());
+    v_ = &DeclareInput("v", model_->num_v());
+  } else if (n_ > k_) {
+    q_m_ = &DeclareInput("q_m", n_);
+    qd_m_ = &DeclareInput("qd_m", n_);
   }
   dls_ = DampedLeastSquaresParameters(
       dls, [this](std::string parameter, double value) -> const Parameter& {
         return DeclareScalarParameter(std::move(parameter), value, ParameterSign::kPositive);
       });
+  if (n_ > k_) {
+    posture_ = NullSpacePosture(
+        0.0, 0.0, Eigen::VectorXd::Zero(n_),
+        [this](std::string parameter, const Eigen::VectorXd& value,
+               ParameterSign sign) -> const Parameter& {
+          return DeclareParameter(std::move(parameter), value, sign);
+        });
+  }
   DeclareOutput("u", n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> u) {
     u = Update(context).u;
   });
@@ -56,25 +75,26 @@ ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
 }
 
 std::unique_ptr<BlockScratch> ExtendedOperationalSpaceComputedTorque::AllocateScratch() const {
-  return std::make_unique<Scratch>(n_);
+  const TaskKind kind = model_ ? model_->task_kind() : TaskKind::kPosition;
+  return std::make_unique<Scratch>(n_, k_, nb_, kind);
 }
 
 void ExtendedOperationalSpaceComputedTorque::TaskModel(const Eigen::VectorXd& xbar,
-                                                       const Eigen::VectorXd& q,
-                                                       const Eigen::VectorXd& v, Scratch* s) const {
+                                                       const Eigen::VectorXd* q,
+                                                       const Eigen::VectorXd* v, Scratch* s) const {
   const int r = n_ + 1;
   if (is_direct()) {
-    // xbar = [a_1; d_1; a_2; d_2]: column i of this r x 2 map is row i of [A | d].
-    const Eigen::Map<const Eigen::MatrixXd> X(xbar.data(), r, 2);
+    // Column i of this r x k map is row i of [A | d].
+    const Eigen::Map<const Eigen::MatrixXd> X(xbar.data(), r, k_);
     s->A = X.topRows(n_).transpose();
     s->d = X.row(n_).transpose();
     return;
   }
-  // Column j of this r x (n+3) map is row j of [M | b; M_s | b_s].
-  const Eigen::Map<const Eigen::MatrixXd> X(xbar.data(), r, n_ + 3);
-  model_->CalcEndEffector(q, v, &s->kin);
+  // Column j of this r x (n+nb) map is row j of [M | b; M_s | b_s].
+  const Eigen::Map<const Eigen::MatrixXd> X(xbar.data(), r, n_ + nb_);
+  model_->CalcTaskKinematics(*q, *v, &s->kin);
   s->J.leftCols(n_) = s->kin.J_m;
-  s->J.rightCols(3) = s->kin.J_s;
+  s->J.rightCols(nb_) = s->kin.J_s;
   s->A.noalias() = s->J * X.topRows(n_).transpose();  // J_m M + J_s M_s
   s->d = s->kin.bias;
   s->d.noalias() += s->J * X.row(n_).transpose();  // + J_m b + J_s b_s
@@ -84,15 +104,15 @@ void ExtendedOperationalSpaceComputedTorque::CalcTaskModel(const Eigen::VectorXd
                                                            const Eigen::VectorXd& q,
                                                            const Eigen::VectorXd& v,
                                                            Eigen::MatrixXd* A,
-                                                           Eigen::Vector2d* d) const {
-  const int size = (is_direct() ? 2 : n_ + 3) * (n_ + 1);
-  if (xbar.size() != size || (!is_direct() && (q.size() != 3 + n_ || v.size() != 3 + n_))) {
+                                                           Eigen::VectorXd* d) const {
+  if (xbar.size() != xbar_->size() ||
+      (!is_direct() && (q.size() != model_->num_q() || v.size() != model_->num_v()))) {
     throw std::invalid_argument("ExtendedOperationalSpaceComputedTorque '" + path() +
-                                "'::CalcTaskModel: xbar must have size " + std::to_string(size) +
-                                " and q, v size " + std::to_string(3 + n_));
+                                "'::CalcTaskModel: xbar must have size " +
+                                std::to_string(xbar_->size()) + " (and q, v the model's sizes)");
   }
-  Scratch s(n_);
-  TaskModel(xbar, q, v, &s);
+  Scratch s(n_, k_, nb_, model_ ? model_->task_kind() : TaskKind::kPosition);
+  TaskModel(xbar, &q, &v, &s);
   *A = s.A;
   *d = s.d;
 }
@@ -103,12 +123,23 @@ ExtendedOperationalSpaceComputedTorque::Update(const BlockContext& context) cons
   if (s.epoch == context.epoch()) return s;
   const Eigen::VectorXd& xbar = xbar_->Eval(context);
   if (is_direct()) {
-    TaskModel(xbar, xbar, xbar, &s);  // q, v unused in the direct form
+    TaskModel(xbar, nullptr, nullptr, &s);
   } else {
-    TaskModel(xbar, q_->Eval(context), v_->Eval(context), &s);
+    TaskModel(xbar, &q_->Eval(context), &v_->Eval(context), &s);
   }
-  const Eigen::Vector2d r = Xdd_c_->Eval(context) - s.d;
-  s.singular = dls_.Solve(context, s.A, r, /*relative=*/true, s.u);
+  s.r = Xdd_c_->Eval(context) - s.d;
+  if (posture_.Active(context)) {
+    // u = z + A^# (r - A z): the posture torque z only in the task's null space.
+    const int first = is_direct() ? 0 : model_->num_q() - n_;
+    const Eigen::VectorXd& q = is_direct() ? q_m_->Eval(context) : q_->Eval(context);
+    const Eigen::VectorXd& v = is_direct() ? qd_m_->Eval(context) : v_->Eval(context);
+    posture_.CalcPull(context, q.segment(first, n_), v.tail(n_), s.pull);
+    s.r.noalias() -= s.A * s.pull;
+    s.singular = dls_.Solve(context, s.A, s.r, /*relative=*/true, s.u);
+    s.u += s.pull;
+  } else {
+    s.singular = dls_.Solve(context, s.A, s.r, /*relative=*/true, s.u);
+  }
   s.epoch = context.epoch();
   return s;
 }

@@ -7,37 +7,37 @@
 
 #include "framework/leaf_block.h"
 #include "plant/free_floating_model.h"
-#include "plant/robot_parameters.h"
+#include "plant/robot_setup.h"
 
 namespace iac {
 
-/// The reduced model of eq. (46) computed from a given parameter set at the measured
-/// state: Hbar = H_m and Vbar = V_m of a FreeFloatingModel of `parameters`. With the
-/// nominal (wrong) parameters it is the non-adaptive controller's model; with the true
-/// ones, the "ideal" controller's (Sec. VI). It also gives the estimator's initial
-/// estimate xbar(0) (eq. 17).
+/// The reduced model of eq. (46) computed from a given RobotSetup at the measured state:
+/// Hbar = H_m and Vbar = V_m of a FreeFloatingModel of `setup`. With the nominal (wrong)
+/// setup it is the non-adaptive controller's model; with the true one, the "ideal"
+/// controller's (Sec. VI). It also gives the estimators' initial estimates xbar(0) (eq. 17).
+/// nb = the base's velocity coordinates, k = the task's rows (plant/coordinates.h).
 ///
-/// Inputs: "q" (3+n) and "v" (3+n), [theta, x, y, q_m] and rates.
+/// Inputs: "q" (nq) and "v" (nv), measured.
 /// Outputs: "H" (n x n, kg m^2), "V" (n, N m), "x" ((n+1) x n: [M | b]^T of eqs. 8-9, the
-/// estimator's xbar layout), "x_extended" ((n+1) x (n+3): as JointAndBaseEstimate,
-/// [M | b; M_s | b_s]^T, the model ExtendedOperationalSpaceComputedTorque needs), all
-/// feeding through from q and v.
+/// estimator's xbar layout), "x_extended" ((n+1) x (n+nb): [M | b; M_s | b_s]^T as
+/// JointAndBaseEstimate, the model ExtendedOperationalSpaceComputedTorque's composed form
+/// needs), all feeding through from q and v.
 class NominalModel : public LeafBlock {
  public:
-  NominalModel(std::string name, const RobotParameters& parameters);
+  NominalModel(std::string name, const RobotSetup& setup);
 
   int num_joints() const { return n_; }
   const FreeFloatingModel& model() const { return model_; }
 
-  /// xbar(0) for an estimator of z = qdd_m: [M | b] of this model at (q, v), size n(n+1).
+  /// xbar(0) for an estimator of z = qdd_m: [M | b]^T of this model at (q, v), n (n+1).
   Eigen::VectorXd JointEstimate(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
-  /// xbar(0) for z = [qdd_m; xdd_s] (ExtendedOperationalSpaceComputedTorque, composed):
-  /// the rows [M | b] then [M_s | b_s] with M_s = -H_ss^-1 H_sm M and
-  /// b_s = -H_ss^-1 (H_sm b + V_s) (the base rows of H qdd + V = [0; u]); size (n+3)(n+1).
+  /// xbar(0) for z = [qdd_m; vd_s] (the composed extended law): the rows [M | b] then
+  /// [M_s | b_s] with M_s = -H_ss^-1 H_sm M and b_s = -H_ss^-1 (H_sm b + V_s) (the base rows
+  /// of H vd + V = [0; u]); size (n+nb)(n+1).
   Eigen::VectorXd JointAndBaseEstimate(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
-  /// xbar(0) for z = Xdd (the direct form): [A | d] with A = J_m M + J_s M_s and
-  /// d = J_m b + J_s b_s + bias; size 2(n+1).
-  Eigen::VectorXd EndEffectorEstimate(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
+  /// xbar(0) for z = Xdd (the direct extended law): [A | d]^T with A = J_m M + J_s M_s and
+  /// d = J_m b + J_s b_s + bias; size k (n+1).
+  Eigen::VectorXd TaskEstimate(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
   /// M = I, b = 0 (the paper's arbitrary initial estimate), size n(n+1).
   static Eigen::VectorXd IdentityEstimate(int num_joints);
 
@@ -48,7 +48,7 @@ class NominalModel : public LeafBlock {
   void CheckState(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
 
   FreeFloatingModel model_;
-  int n_;
+  int n_, nb_;
   const InputPort* q_;
   const InputPort* v_;
 };

@@ -1,48 +1,35 @@
 #include "blocks/spacecraft_loop_gain.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 
-#include "plant/end_effector_kinematics.h"
-#include "plant/reduced_dynamics.h"
-
 namespace iac {
 
-namespace {
-
-RobotParameters WithoutPayload(RobotParameters p) {
-  p.payload_mass = 0.0;
-  return p;
+SpacecraftLoopGain::SpacecraftLoopGain(std::string name, int num_base_v, int num_joints,
+                                       int task_dimension)
+    : LeafBlock(std::move(name)) {
+  const int nv = num_base_v + num_joints;
+  const InputPort& H = DeclareMatrixInput("H", nv, nv);
+  const InputPort& J = DeclareMatrixInput("J", task_dimension, nv);
+  DeclareOutput("rho", 1,
+                [H = &H, J = &J, num_base_v](const BlockContext& context,
+                                             Eigen::Ref<Eigen::VectorXd> rho) {
+                  rho[0] = SpectralRadius(H->EvalMatrix(context), J->EvalMatrix(context),
+                                          num_base_v);
+                });
 }
 
-}  // namespace
-
-SpacecraftLoopGain::SpacecraftLoopGain(std::string name, const RobotParameters& truth,
-                                       std::optional<double> release_time)
-    : LeafBlock(std::move(name)), loaded_(truth), release_time_(release_time) {
-  const int n = truth.num_joints();
-  if (release_time_ && truth.payload_mass > 0.0) released_.emplace(WithoutPayload(truth));
-  const InputPort& q = DeclareInput("q", 3 + n);
-  const InputPort& v = DeclareInput("v", 3 + n);
-  DeclareOutput(
-      "rho", 1,
-      [this, q = &q, v = &v](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> rho) {
-        const bool after = released_ && context.time() >= *release_time_;
-        rho[0] = SpectralRadius(after ? *released_ : loaded_, q->Eval(context), v->Eval(context));
-      });
-}
-
-SpacecraftLoopGain::~SpacecraftLoopGain() = default;
-
-double SpacecraftLoopGain::SpectralRadius(const FreeFloatingModel& model, const Eigen::VectorXd& q,
-                                          const Eigen::VectorXd& v) {
-  const int n = model.num_joints();
-  ReducedDynamics dynamics = ReducedDynamics::Sized(n);
-  EndEffectorKinematics kinematics = EndEffectorKinematics::Sized(n);
-  model.CalcReducedDynamics(q, v, &dynamics);
-  model.CalcEndEffector(q, v, &kinematics);
-  const Eigen::MatrixXd G = kinematics.J_m.completeOrthogonalDecomposition().solve(
-      kinematics.J_s * dynamics.H_ss.ldlt().solve(dynamics.H_sm));
+double SpacecraftLoopGain::SpectralRadius(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                                          const Eigen::Ref<const Eigen::MatrixXd>& J,
+                                          int num_base_v) {
+  const int nb = num_base_v;
+  const int n = static_cast<int>(H.rows()) - nb;
+  if (nb == 0) return 0.0;
+  const Eigen::MatrixXd base_solve = H.topLeftCorner(nb, nb).ldlt().solve(H.topRightCorner(nb, n));
+  const Eigen::MatrixXd J_m = J.rightCols(n);
+  const Eigen::MatrixXd G =
+      J_m.completeOrthogonalDecomposition().solve(J.leftCols(nb) * base_solve);
   return G.eigenvalues().cwiseAbs().maxCoeff();
 }
 

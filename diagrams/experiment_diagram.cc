@@ -12,6 +12,7 @@
 #include "blocks/operational_space_computed_torque.h"
 #include "blocks/spacecraft_loop_gain.h"
 #include "diagrams/paper_path.h"
+#include "plant/planar_setup.h"
 #include "framework/diagram_builder.h"
 #include "framework/primitives/demux.h"
 #include "framework/primitives/mux.h"
@@ -77,18 +78,15 @@ ExperimentDiagram::ExperimentDiagram(const ExperimentConfig& config) : config_(c
 
   DiagramBuilder b(config_.name);
   auto& trajectory = b.AddBlock(PaperPath::MakeTrajectory("trajectory"));
-  auto& plant = b.Add<FreeFloatingPlant>("plant", truth, release);
+  auto& plant =
+      b.Add<FreeFloatingPlant>("plant", PlanarSetup(truth, release), PlanarInitialQ(truth));
   plant_ = &plant;
-  auto& q = b.Add<Mux>("q", std::vector<int>{3, n});
-  auto& v = b.Add<Mux>("v", std::vector<int>{3, n});
-  b.Connect(plant.output("x_s"), q.input("u0"));
-  b.Connect(plant.output("q_m"), q.input("u1"));
-  b.Connect(plant.output("xd_s"), v.input("u0"));
-  b.Connect(plant.output("qd_m"), v.input("u1"));
+  const OutputPort& q = plant.output("q");
+  const OutputPort& v = plant.output("v");
 
   auto& pd = b.Add<OperationalPdLaw>("pd", Eigen::Vector2d::Constant(config_.kp),
                                      Eigen::Vector2d::Constant(config_.kv));
-  b.Connect(plant.output("ee_position"), pd.input("X"));
+  b.Connect(plant.output("ee_pose"), pd.input("X"));
   b.Connect(plant.output("ee_velocity"), pd.input("Xd"));
   b.Connect(trajectory.output("X_d"), pd.input("X_d"));
   b.Connect(trajectory.output("Xd_d"), pd.input("Xd_d"));
@@ -98,11 +96,11 @@ ExperimentDiagram::ExperimentDiagram(const ExperimentConfig& config) : config_(c
   b.Connect(hold.output("y"), plant.input("u"));
 
   // The estimator's initial estimate, from the nominal model at the initial state.
-  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(3 + n), v0 = Eigen::VectorXd::Zero(3 + n);
-  q0.tail(n) = nominal.initial_joint_angles;
-  auto& model = b.Add<NominalModel>("model", nominal);
-  b.Connect(q.output("y"), model.input("q"));
-  b.Connect(v.output("y"), model.input("v"));
+  const Eigen::VectorXd q0 = PlanarInitialQ(nominal), v0 = Eigen::VectorXd::Zero(3 + n);
+  const RobotSetup nominal_setup = PlanarSetup(nominal);
+  auto& model = b.Add<NominalModel>("model", nominal_setup);
+  b.Connect(q, model.input("q"));
+  b.Connect(v, model.input("v"));
 
   // The measurement z (and, for the sampled form, the velocities whose rate it is).
   const bool extended = config_.law == ControlLaw::kExtended;
@@ -138,7 +136,7 @@ ExperimentDiagram::ExperimentDiagram(const ExperimentConfig& config) : config_(c
     ec.reset_period = config_.reset_period;
     ec.sample_period = config_.sample_period;
     if (config_.initial_estimate == InitialEstimate::kNominal) {
-      ec.initial_estimate = direct     ? model.EndEffectorEstimate(q0, v0)
+      ec.initial_estimate = direct     ? model.TaskEstimate(q0, v0)
                             : extended ? model.JointAndBaseEstimate(q0, v0)
                                        : model.JointEstimate(q0, v0);
     }  // else empty: M = I, b = 0 (and M_s = 0, b_s = 0); direct: A = I, d = 0
@@ -160,18 +158,18 @@ ExperimentDiagram::ExperimentDiagram(const ExperimentConfig& config) : config_(c
   const OutputPort* singular = nullptr;
   if (extended) {
     const DampedLeastSquares dls{config_.ext_singular_threshold, config_.ext_max_damping};
-    auto& law = direct ? b.Add<ExtendedOperationalSpaceComputedTorque>("law", n, dls)
-                       : b.Add<ExtendedOperationalSpaceComputedTorque>("law", nominal, dls);
+    auto& law = direct ? b.Add<ExtendedOperationalSpaceComputedTorque>("law", n, 2, dls)
+                       : b.Add<ExtendedOperationalSpaceComputedTorque>("law", nominal_setup, dls);
     b.Connect(pd.output("Xdd_c"), law.input("Xdd_c"));
     b.Connect(*xbar, law.input("xbar"));
     if (composed) {
-      b.Connect(q.output("y"), law.input("q"));
-      b.Connect(v.output("y"), law.input("v"));
+      b.Connect(q, law.input("q"));
+      b.Connect(v, law.input("v"));
     }
     u = &law.output("u");
     singular = &law.output("singular");
   } else {
-    auto& law = b.Add<OperationalSpaceComputedTorque>("law", nominal);
+    auto& law = b.Add<OperationalSpaceComputedTorque>("law", nominal_setup);
     b.Connect(pd.output("Xdd_c"), law.input("Xdd_c"));
     if (adaptive) {
       auto& inverse = b.Add<InverseEstimate>("inverse", n, config_.alpha, config_.inverse_symmetry);
@@ -182,8 +180,8 @@ ExperimentDiagram::ExperimentDiagram(const ExperimentConfig& config) : config_(c
       b.Connect(model.output("H"), law.input("H"));
       b.Connect(model.output("V"), law.input("V"));
     }
-    b.Connect(q.output("y"), law.input("q"));
-    b.Connect(v.output("y"), law.input("v"));
+    b.Connect(q, law.input("q"));
+    b.Connect(v, law.input("v"));
     b.Connect(plant.output("xdd_s"), law.input("xdd_s"));
     u = &law.output("u");
     singular = &law.output("singular");
@@ -202,16 +200,16 @@ ExperimentDiagram::ExperimentDiagram(const ExperimentConfig& config) : config_(c
     innovation_joint = &split_innovation.output("y0");
   }
 
-  auto& loop_gain = b.Add<SpacecraftLoopGain>("loop_gain", truth, release);
-  b.Connect(q.output("y"), loop_gain.input("q"));
-  b.Connect(v.output("y"), loop_gain.input("v"));
+  auto& loop_gain = b.Add<SpacecraftLoopGain>("loop_gain", 3, n, 2);
+  b.Connect(plant.output("H"), loop_gain.input("H"));
+  b.Connect(plant.output("J"), loop_gain.input("J"));
 
   LogWiring log;
-  log.Add(plant.output("ee_position"), {"ee_x", "ee_y"});
+  log.Add(plant.output("ee_pose"), {"ee_x", "ee_y"});
   log.Add(trajectory.output("X_d"), {"ee_x_des", "ee_y_des"});
   log.Add(hold.output("y"), Indexed("u_", n));
   log.Add(plant.output("qdd_m"), Indexed("qdd_", n));
-  log.Add(plant.output("momentum"), {"p_x", "p_y", "L_z"});
+  log.Add(plant.output("momentum"), {"L_z", "p_x", "p_y"});
   log.Add(plant.output("ee_velocity"), {"ee_vx", "ee_vy"});
   log.Add(trajectory.output("Xd_d"), {"ee_vx_des", "ee_vy_des"});
   log.Add(plant.output("q_m"), Indexed("q_", n));

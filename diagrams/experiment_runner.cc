@@ -19,7 +19,7 @@ ExperimentRun RunExperiment(const ExperimentConfig& config, const std::string& o
   const Diagram& diagram = experiment.diagram();
   Simulator simulator(diagram, nullptr, config.simulator);
 
-  const OutputPort& ee = diagram.child("plant").output("ee_position");
+  const OutputPort& ee = diagram.child("plant").output("ee_pose");
   const OutputPort& ee_des = diagram.child("trajectory").output("X_d");
   const OutputPort& torque = diagram.child("hold").output("y");
   double next_progress = 0.5;

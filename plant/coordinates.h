@@ -51,16 +51,31 @@ constexpr const char* BaseKindName(BaseKind kind) {
   return kind == BaseKind::kFree ? "free" : kind == BaseKind::kPlanar ? "planar" : "fixed";
 }
 
-/// What the end-effector task controls:
-///  - kPlanarPosition: (x, y) of the task frame's origin in the plane frame P (m);
-///  - kPosition: the task frame's origin in W (m);
-///  - kPose: [attitude; position] of the task frame in W, angular first as every spatial
-///    vector (its Jacobian rows: [w; v]).
+/// What the end-effector task controls (T = the task frame):
+///  - kPlanarPosition: (x, y) of T's origin in the plane frame P (m) (P = the base's plane
+///    for a planar base, W otherwise); velocity, acceleration: their derivatives (k = 2);
+///  - kPosition: T's origin in W (m); its velocity and acceleration in W (k = 3);
+///  - kPose: the pose [qw, qx, qy, qz, px, py, pz] of T in W (the attitude quaternion of
+///    R_WT then the position, the layout of a free base's q: 7 numbers); velocity [w; v]
+///    (T's angular velocity and its origin's velocity, in W) and acceleration [dw/dt; dv/dt]
+///    (k = 6): angular first, as every spatial vector; the Jacobian rows are [w; v].
 enum class TaskKind { kPlanarPosition, kPosition, kPose };
 
-/// Rows of the task: 2, 3, 6.
+/// Rows of the task (its velocity's size): 2, 3, 6.
 constexpr int TaskDimension(TaskKind kind) {
   return kind == TaskKind::kPlanarPosition ? 2 : kind == TaskKind::kPosition ? 3 : 6;
+}
+
+/// Size of the task pose: 2, 3, 7.
+constexpr int TaskPoseSize(TaskKind kind) {
+  return kind == TaskKind::kPlanarPosition ? 2 : kind == TaskKind::kPosition ? 3 : 7;
+}
+
+/// "planar_position", "position", "pose" (for messages and files).
+constexpr const char* TaskKindName(TaskKind kind) {
+  return kind == TaskKind::kPlanarPosition ? "planar_position"
+         : kind == TaskKind::kPosition     ? "position"
+                                           : "pose";
 }
 
 /// The quaternion (w, x, y, z) as an Eigen quaternion (not normalized).

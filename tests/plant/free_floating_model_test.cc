@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "tests/allocation_counter.h"  // the one file of plant_tests that includes it
+#include "plant/planar_setup.h"
+#include "plant/urdf_loader.h"
 #include "tests/plant/closed_form_planar_robot.h"
 
 namespace iac {
@@ -47,10 +49,10 @@ class ModelVsClosedForm : public ::testing::TestWithParam<Case> {};
 
 TEST_P(ModelVsClosedForm, FullAndReducedDynamicsMatchLagrangian) {
   const RobotParameters p = OddRobot(GetParam().links, GetParam().payload);
-  const FreeFloatingModel model(p);
+  const FreeFloatingModel model(PlanarSetup(p));
   const ClosedFormPlanarRobot reference(p, /*with_payload=*/true);
   const int n = p.num_joints();
-  ReducedDynamics d = ReducedDynamics::Sized(n);
+  ReducedDynamics d = ReducedDynamics::Sized(3, n);
   std::mt19937 rng(7);
   for (int trial = 0; trial < 8; ++trial) {
     const RandomState s = MakeRandomState(n, rng);
@@ -75,17 +77,17 @@ TEST_P(ModelVsClosedForm, FullAndReducedDynamicsMatchLagrangian) {
 
 TEST_P(ModelVsClosedForm, EndEffectorMatchesClosedFormAndFiniteDifferences) {
   const RobotParameters p = OddRobot(GetParam().links, GetParam().payload);
-  const FreeFloatingModel model(p);
+  const FreeFloatingModel model(PlanarSetup(p));
   const ClosedFormPlanarRobot reference(p, true);
   const int n = p.num_joints();
-  EndEffectorKinematics k = EndEffectorKinematics::Sized(n);
-  EndEffectorKinematics kp = k, km = k;
+  TaskKinematics k = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, n);
+  TaskKinematics kp = k, km = k;
   std::mt19937 rng(11);
   const double h = 1e-6;
   for (int trial = 0; trial < 6; ++trial) {
     const RandomState s = MakeRandomState(n, rng);
-    model.CalcEndEffector(s.q, s.v, &k);
-    EXPECT_LT((k.position - reference.TipPosition(s.q)).norm(), 1e-12);
+    model.CalcTaskKinematics(s.q, s.v, &k);
+    EXPECT_LT((k.pose - reference.TipPosition(s.q)).norm(), 1e-12);
     const Eigen::MatrixXd J = reference.TipJacobian(s.q);
     EXPECT_LT(RelativeError(k.J_s, J.leftCols(3)), 1e-12);
     EXPECT_LT(RelativeError(k.J_m, J.rightCols(n)), 1e-12);
@@ -97,48 +99,57 @@ TEST_P(ModelVsClosedForm, EndEffectorMatchesClosedFormAndFiniteDifferences) {
       Eigen::VectorXd qp = s.q, qm = s.q;
       qp[j] += h;
       qm[j] -= h;
-      model.CalcEndEffector(qp, s.v, &kp);
-      model.CalcEndEffector(qm, s.v, &km);
-      J_fd.col(j) = (kp.position - km.position) / (2 * h);
+      model.CalcTaskKinematics(qp, s.v, &kp);
+      model.CalcTaskKinematics(qm, s.v, &km);
+      J_fd.col(j) = (kp.pose - km.pose) / (2 * h);
     }
     EXPECT_LT(RelativeError(k.J_s, J_fd.leftCols(3)), 1e-8);
     EXPECT_LT(RelativeError(k.J_m, J_fd.rightCols(n)), 1e-8);
     // eq. (47): xd = J_s xd_s + J_m qd_m.
     EXPECT_LT(RelativeError(k.velocity, k.J_s * s.v.head(3) + k.J_m * s.v.tail(n)), 1e-12);
     // Bias = d/dt (J) v along q(t) = q + t v with v held: d/dt of the velocity.
-    model.CalcEndEffector(s.q + h * s.v, s.v, &kp);
-    model.CalcEndEffector(s.q - h * s.v, s.v, &km);
+    model.CalcTaskKinematics(s.q + h * s.v, s.v, &kp);
+    model.CalcTaskKinematics(s.q - h * s.v, s.v, &km);
     EXPECT_LT(RelativeError(k.bias, (kp.velocity - km.velocity) / (2 * h)), 1e-7);
   }
 }
 
 TEST_P(ModelVsClosedForm, GeneralizedJacobianGivesTipVelocityAtZeroMomentum) {
   const RobotParameters p = OddRobot(GetParam().links, GetParam().payload);
-  const FreeFloatingModel model(p);
+  const FreeFloatingModel model(PlanarSetup(p));
   const ClosedFormPlanarRobot reference(p, true);
   const int n = p.num_joints();
   std::mt19937 rng(13);
-  EndEffectorKinematics k = EndEffectorKinematics::Sized(n);
+  TaskKinematics k = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, n);
   for (int trial = 0; trial < 5; ++trial) {
     RandomState s = MakeRandomState(n, rng);
     // Base velocity that makes the total momentum zero (the closed-form H): eq. (46)'s
     // base rows with H_ss xd_s + H_sm qd_m = 0.
     const Eigen::MatrixXd H = reference.H(s.q);
     s.v.head(3) = -H.topLeftCorner(3, 3).ldlt().solve(H.topRightCorner(3, n) * s.v.tail(n));
-    EXPECT_LT(model.CalcMomentum(s.q, s.v).norm(), 1e-9);
-    model.CalcEndEffector(s.q, s.v, &k);
+    const SystemMomentum h = model.CalcMomentum(s.q, s.v);
+    EXPECT_LT(h.linear.norm() + h.angular.norm(), 1e-9);
+    model.CalcTaskKinematics(s.q, s.v, &k);
     EXPECT_LT(RelativeError(k.J_star * s.v.tail(n), k.velocity), 1e-10);
   }
 }
 
 TEST_P(ModelVsClosedForm, MomentumAndKineticEnergyMatchClosedForm) {
   const RobotParameters p = OddRobot(GetParam().links, GetParam().payload);
-  const FreeFloatingModel model(p);
+  const FreeFloatingModel model(PlanarSetup(p));
   const ClosedFormPlanarRobot reference(p, true);
   std::mt19937 rng(17);
   for (int trial = 0; trial < 5; ++trial) {
     const RandomState s = MakeRandomState(p.num_joints(), rng);
-    EXPECT_LT(RelativeError(model.CalcMomentum(s.q, s.v), reference.Momentum(s.q, s.v)), 1e-12);
+    // The closed form's (p_x, p_y, L_z) about the origin; the model's angular momentum is
+    // about the centre of mass c: L_c = L_o - (c x p).
+    const Eigen::Vector3d expected = reference.Momentum(s.q, s.v);
+    const SystemMomentum h = model.CalcMomentum(s.q, s.v);
+    const Eigen::Vector3d p_world(expected.x(), expected.y(), 0.0);
+    const double L_c = expected.z() - h.center_of_mass.cross(p_world).z();
+    EXPECT_LT(RelativeError(h.linear, p_world), 1e-12);
+    EXPECT_NEAR(h.angular.z(), L_c, 1e-12 * std::abs(expected.z()) + 1e-12);
+    EXPECT_NEAR(h.angular.head<2>().norm(), 0.0, 1e-12);
     EXPECT_NEAR(model.CalcKineticEnergy(s.q, s.v), reference.KineticEnergy(s.q, s.v),
                 1e-12 * reference.KineticEnergy(s.q, s.v));
   }
@@ -149,26 +160,26 @@ INSTANTIATE_TEST_SUITE_P(Robots, ModelVsClosedForm,
                                            Case{1, 30.0}, Case{3, 0.0}, Case{3, 80.0}));
 
 TEST(FreeFloatingModel, PaperRobotStartsWithTheTipAtOnePointFiveRootThree) {
-  const FreeFloatingModel model(RobotParameters::Paper());
+  const FreeFloatingModel model(PlanarSetup(RobotParameters::Paper()));
   Eigen::VectorXd q(5), v = Eigen::VectorXd::Zero(5);
   q << 0, 0, 0, 0, 2 * M_PI / 3;
-  EndEffectorKinematics k = EndEffectorKinematics::Sized(2);
-  model.CalcEndEffector(q, v, &k);
-  EXPECT_NEAR(k.position.x(), 1.5, 1e-14);
-  EXPECT_NEAR(k.position.y(), std::sqrt(3.0), 1e-14);
-  EXPECT_EQ(k.velocity, Eigen::Vector2d::Zero());
-  EXPECT_EQ(k.bias, Eigen::Vector2d::Zero());
+  TaskKinematics k = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
+  model.CalcTaskKinematics(q, v, &k);
+  EXPECT_NEAR(k.pose.x(), 1.5, 1e-14);
+  EXPECT_NEAR(k.pose.y(), std::sqrt(3.0), 1e-14);
+  EXPECT_EQ(k.velocity, Eigen::VectorXd(Eigen::Vector2d::Zero()));
+  EXPECT_EQ(k.bias, Eigen::VectorXd(Eigen::Vector2d::Zero()));
 }
 
 TEST(FreeFloatingModel, PayloadChangesTheReducedModelAsAPointMassAtTheTip) {
   RobotParameters p = RobotParameters::Paper();
-  const FreeFloatingModel bare(p);
+  const FreeFloatingModel bare(PlanarSetup(p));
   p.payload_mass = 200.0;
-  const FreeFloatingModel loaded(p);
+  const FreeFloatingModel loaded(PlanarSetup(p));
   Eigen::VectorXd q(5), v(5);
   q << 0.2, 0.1, -0.3, 0.4, 1.9;
   v << 0.1, -0.2, 0.3, 0.5, -0.7;
-  ReducedDynamics a = ReducedDynamics::Sized(2), b = ReducedDynamics::Sized(2);
+  ReducedDynamics a = ReducedDynamics::Sized(3, 2), b = ReducedDynamics::Sized(3, 2);
   bare.CalcReducedDynamics(q, v, &a);
   loaded.CalcReducedDynamics(q, v, &b);
   // The total mass (H_ss(x, x)) grows by exactly the payload.
@@ -179,7 +190,7 @@ TEST(FreeFloatingModel, PayloadChangesTheReducedModelAsAPointMassAtTheTip) {
 
 TEST(FreeFloatingModel, GeneralizedParametersAreRowWiseInverseAndBias) {
   const RobotParameters p = OddRobot(3, 40.0);
-  const FreeFloatingModel model(p);
+  const FreeFloatingModel model(PlanarSetup(p));
   const int n = 3;
   Eigen::VectorXd q(6), v(6);
   q << 0.3, 1.0, -2.0, 0.5, -1.2, 2.2;
@@ -187,7 +198,7 @@ TEST(FreeFloatingModel, GeneralizedParametersAreRowWiseInverseAndBias) {
   Eigen::VectorXd x;
   model.CalcGeneralizedParameters(q, v, &x);
   ASSERT_EQ(x.size(), n * (n + 1));
-  ReducedDynamics d = ReducedDynamics::Sized(n);
+  ReducedDynamics d = ReducedDynamics::Sized(3, n);
   model.CalcReducedDynamics(q, v, &d);
   // x = [m_1; b_1; m_2; b_2; m_3; b_3], m_i^T = row i of H_m^-1.
   for (int i = 0; i < n; ++i) {
@@ -212,25 +223,25 @@ TEST(FreeFloatingModel, GeneralizedParametersAreRowWiseInverseAndBias) {
 
 TEST(FreeFloatingModel, InterleavedQueriesAtDifferentStatesAreNotStale) {
   const RobotParameters p = OddRobot(2, 60.0);
-  const FreeFloatingModel model(p);
+  const FreeFloatingModel model(PlanarSetup(p));
   std::mt19937 rng(3);
   const RandomState s1 = MakeRandomState(2, rng), s2 = MakeRandomState(2, rng);
-  ReducedDynamics d1 = ReducedDynamics::Sized(2), d2 = d1, again = d1;
-  EndEffectorKinematics k1 = EndEffectorKinematics::Sized(2), k2 = k1;
+  ReducedDynamics d1 = ReducedDynamics::Sized(3, 2), d2 = d1, again = d1;
+  TaskKinematics k1 = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2), k2 = k1;
   model.CalcReducedDynamics(s1.q, s1.v, &d1);
-  model.CalcEndEffector(s2.q, s2.v, &k2);
+  model.CalcTaskKinematics(s2.q, s2.v, &k2);
   model.CalcReducedDynamics(s2.q, s2.v, &d2);
-  model.CalcEndEffector(s1.q, s1.v, &k1);
+  model.CalcTaskKinematics(s1.q, s1.v, &k1);
   model.CalcReducedDynamics(s1.q, s1.v, &again);
-  const FreeFloatingModel fresh(p);
-  ReducedDynamics expected = ReducedDynamics::Sized(2);
-  EndEffectorKinematics expected_k = EndEffectorKinematics::Sized(2);
+  const FreeFloatingModel fresh(PlanarSetup(p));
+  ReducedDynamics expected = ReducedDynamics::Sized(3, 2);
+  TaskKinematics expected_k = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
   fresh.CalcReducedDynamics(s1.q, s1.v, &expected);
-  fresh.CalcEndEffector(s1.q, s1.v, &expected_k);
+  fresh.CalcTaskKinematics(s1.q, s1.v, &expected_k);
   EXPECT_EQ(again.H_m, expected.H_m);
   EXPECT_EQ(again.V_m, expected.V_m);
   EXPECT_EQ(k1.J_star, expected_k.J_star);
-  EXPECT_EQ(k1.position, expected_k.position);
+  EXPECT_EQ(k1.pose, expected_k.pose);
   // Only v changes: V must follow, H must not.
   Eigen::VectorXd v = s1.v * 2.0;
   model.CalcReducedDynamics(s1.q, v, &d2);
@@ -239,19 +250,19 @@ TEST(FreeFloatingModel, InterleavedQueriesAtDifferentStatesAreNotStale) {
 }
 
 TEST(FreeFloatingModel, RejectsBadSizesAndBadParameters) {
-  const FreeFloatingModel model(RobotParameters::Paper());
-  ReducedDynamics d = ReducedDynamics::Sized(2);
+  const FreeFloatingModel model(PlanarSetup(RobotParameters::Paper()));
+  ReducedDynamics d = ReducedDynamics::Sized(3, 2);
   EXPECT_THAT([&] { model.CalcReducedDynamics(Eigen::VectorXd(4), Eigen::VectorXd(5), &d); },
               ::testing::ThrowsMessage<std::invalid_argument>(::testing::StrEq(
-                  "FreeFloatingModel::CalcReducedDynamics: q must have 3 + num_joints() = 5 "
-                  "entries (theta, x, y, q_m), got 4")));
-  EndEffectorKinematics k = EndEffectorKinematics::Sized(2);
-  EXPECT_THAT([&] { model.CalcEndEffector(Eigen::VectorXd(5), Eigen::VectorXd(2), &k); },
+                  "FreeFloatingModel::CalcReducedDynamics: q and v must have 5 and 5 entries "
+                  "(plant/coordinates.h), got 4 and 5")));
+  TaskKinematics k = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
+  EXPECT_THAT([&] { model.CalcTaskKinematics(Eigen::VectorXd(5), Eigen::VectorXd(2), &k); },
               ::testing::ThrowsMessage<std::invalid_argument>(
-                  ::testing::HasSubstr("CalcEndEffector: v must have 3 + num_joints() = 5")));
+                  ::testing::HasSubstr("CalcTaskKinematics: q and v must have 5 and 5 entries")));
   RobotParameters bad = RobotParameters::Paper();
   bad.links[1].inertia = 0.0;
-  EXPECT_THAT([&] { FreeFloatingModel m(bad); },
+  EXPECT_THAT([&] { FreeFloatingModel m(PlanarSetup(bad)); },
               ::testing::ThrowsMessage<std::invalid_argument>(
                   ::testing::StrEq("RobotParameters: links[1].inertia must be > 0, got 0")));
 }
@@ -261,9 +272,9 @@ TEST(FreeFloatingModel, RejectsBadSizesAndBadParameters) {
 TEST(FreeFloatingModel, AllocatesOnlyInsideSimbodyOperatorsAtANewState) {
   RobotParameters p = RobotParameters::Paper();
   p.payload_mass = 200.0;
-  const FreeFloatingModel model(p);
-  ReducedDynamics d = ReducedDynamics::Sized(2);
-  EndEffectorKinematics kin = EndEffectorKinematics::Sized(2);
+  const FreeFloatingModel model(PlanarSetup(p));
+  ReducedDynamics d = ReducedDynamics::Sized(3, 2);
+  TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
   Eigen::VectorXd x(6);
   Eigen::VectorXd q(5), v(5);
   q << 0.1, 0.2, -0.3, 0.3, 1.9;
@@ -275,7 +286,7 @@ TEST(FreeFloatingModel, AllocatesOnlyInsideSimbodyOperatorsAtANewState) {
   };
   count([&] {  // warm-up: the first realization sizes Simbody's caches
     model.CalcReducedDynamics(q, v, &d);
-    model.CalcEndEffector(q, v, &kin);
+    model.CalcTaskKinematics(q, v, &kin);
     model.CalcGeneralizedParameters(q, v, &x);
   });
   long new_state = 0, end_effector = 0;
@@ -286,7 +297,7 @@ TEST(FreeFloatingModel, AllocatesOnlyInsideSimbodyOperatorsAtANewState) {
     EXPECT_EQ(count([&] { model.CalcReducedDynamics(q, v, &d); }), 0);
     EXPECT_EQ(count([&] { model.CalcGeneralizedParameters(q, v, &x); }), 0);
     // Simbody's station Jacobian allocates on every call.
-    end_effector += count([&] { model.CalcEndEffector(q, v, &kin); });
+    end_effector += count([&] { model.CalcTaskKinematics(q, v, &kin); });
     q(3) += 1e-3;  // a new state: realization itself does not allocate
     EXPECT_EQ(count([&] {
                 model.CalcMomentum(q, v);
@@ -297,6 +308,140 @@ TEST(FreeFloatingModel, AllocatesOnlyInsideSimbodyOperatorsAtANewState) {
   EXPECT_GT(new_state, 0) << "no longer allocates: update plant/free_floating_model.h";
   RecordProperty("new_state_reduced_dynamics_allocations", static_cast<int>(new_state / 5));
   RecordProperty("same_state_end_effector_allocations", static_cast<int>(end_effector / 5));
+}
+
+}  // namespace
+}  // namespace iac
+
+namespace iac {
+namespace {
+
+std::string RobotFile(const std::string& name) {
+  return std::string(IAC_SOURCE_DIR) + "/robots/" + name;
+}
+
+/// A random state of `robot` (a unit quaternion for a free base).
+void RandomRobotState(const RobotModel& robot, std::mt19937& rng, Eigen::VectorXd* q,
+                      Eigen::VectorXd* v) {
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  *q = Eigen::VectorXd::NullaryExpr(robot.num_q(), [&] { return d(rng); });
+  *v = Eigen::VectorXd::NullaryExpr(robot.num_v(), [&] { return 0.5 * d(rng); });
+  if (robot.base_kind() == BaseKind::kFree) q->head<4>().normalize();
+}
+
+/// q advanced by dt along v (the free base's quaternion by the exact rotation of w_WB dt).
+Eigen::VectorXd Advance(const RobotModel& robot, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+                        double dt) {
+  Eigen::VectorXd out = q;
+  const int nb = NumBaseV(robot.base_kind());
+  if (robot.base_kind() == BaseKind::kFree) {
+    const Eigen::Vector3d w = v.head<3>();
+    const Eigen::Quaterniond dq(Eigen::AngleAxisd(w.norm() * dt, w.normalized()));
+    out.head<4>() = WxyzFromQuaternion(dq * QuaternionFromWxyz(q.head<4>()));
+    out.segment<3>(4) += dt * v.segment<3>(3);
+  } else {
+    out.head(nb) += dt * v.head(nb);
+  }
+  out.tail(robot.num_joints()) += dt * v.tail(robot.num_joints());
+  return out;
+}
+
+/// The task's pose difference as a velocity-sized vector (an attitude difference as the
+/// rotation vector of R_b R_a^T, in W).
+Eigen::VectorXd PoseDifference(TaskKind kind, const Eigen::VectorXd& b, const Eigen::VectorXd& a) {
+  if (kind != TaskKind::kPose) return b - a;
+  const Eigen::AngleAxisd r(QuaternionFromWxyz(b.head<4>()) *
+                            QuaternionFromWxyz(a.head<4>()).conjugate());
+  Eigen::VectorXd out(6);
+  out << r.angle() * r.axis(), b.tail<3>() - a.tail<3>();
+  return out;
+}
+
+struct RobotTask {
+  std::string file;
+  TaskKind kind;
+};
+void PrintTo(const RobotTask& c, std::ostream* os) { *os << c.file << " " << TaskKindName(c.kind); }
+class TaskKinematicsOfEveryRobot : public ::testing::TestWithParam<RobotTask> {};
+
+// J v = d/dt of the task pose, and the bias = d/dt (J) v, by central differences along the
+// motion q(t) with v held, for every shipped robot and task kind.
+TEST_P(TaskKinematicsOfEveryRobot, JacobianAndBiasMatchFiniteDifferences) {
+  RobotSetup setup{LoadUrdfFile(RobotFile(GetParam().file)), {}, {}};
+  setup.task.kind = GetParam().kind;
+  const FreeFloatingModel model(setup);
+  const RobotModel& robot = setup.robot;
+  const int nb = NumBaseV(robot.base_kind()), n = robot.num_joints();
+  TaskKinematics k = TaskKinematics::Sized(GetParam().kind, nb, n), kp = k, km = k;
+  std::mt19937 rng(23);
+  const double h = 1e-6;
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd q, v;
+    RandomRobotState(robot, rng, &q, &v);
+    model.CalcTaskKinematics(q, v, &k);
+    model.CalcTaskKinematics(Advance(robot, q, v, h), v, &kp);
+    model.CalcTaskKinematics(Advance(robot, q, v, -h), v, &km);
+    const Eigen::VectorXd velocity_fd = PoseDifference(GetParam().kind, kp.pose, km.pose) / (2 * h);
+    const Eigen::VectorXd Jv = k.J_s * v.head(nb) + k.J_m * v.tail(n);
+    EXPECT_LT(RelativeError(Jv, velocity_fd), 1e-7) << "trial " << trial;
+    EXPECT_LT(RelativeError(k.velocity, Jv), 1e-12);
+    EXPECT_LT(RelativeError(k.bias, (kp.velocity - km.velocity) / (2 * h)), 1e-6) << trial;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Robots, TaskKinematicsOfEveryRobot,
+    ::testing::Values(RobotTask{"paper.urdf", TaskKind::kPlanarPosition},
+                      RobotTask{"paper.urdf", TaskKind::kPosition},
+                      RobotTask{"paper.urdf", TaskKind::kPose},
+                      RobotTask{"planar3.urdf", TaskKind::kPlanarPosition},
+                      RobotTask{"planar3.urdf", TaskKind::kPose},
+                      RobotTask{"ets7.urdf", TaskKind::kPosition},
+                      RobotTask{"ets7.urdf", TaskKind::kPose},
+                      RobotTask{"ets7.urdf", TaskKind::kPlanarPosition}));
+
+/// The paper's robot on a free base: the same bodies, joints and frames.
+RobotModel WithFreeBase(const RobotModel& planar) {
+  return RobotModel(BaseKind::kFree, Eigen::Isometry3d::Identity(), planar.bodies(),
+                    planar.joints(), planar.frames(), planar.end_effector_frame().name);
+}
+
+TEST(FreeFloatingModelSpatial, ThePaperRobotOnAFreeBaseEqualsThePlanarModelInThePlane) {
+  RobotParameters parameters = RobotParameters::Paper();
+  parameters.payload_mass = 200.0;
+  const RobotSetup planar = PlanarSetup(parameters);
+  RobotSetup spatial = planar;
+  spatial.robot = WithFreeBase(planar.robot);
+  const FreeFloatingModel planar_model(planar), spatial_model(spatial);
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  for (int trial = 0; trial < 5; ++trial) {
+    // In the plane: attitude about z, position in x-y, rates likewise.
+    Eigen::VectorXd q(5), v(5);
+    for (int i = 0; i < 5; ++i) {
+      q[i] = 2.0 * d(rng);
+      v[i] = d(rng);
+    }
+    Eigen::VectorXd qs(9), vs(8);
+    qs << std::cos(q[0] / 2), 0, 0, std::sin(q[0] / 2), q[1], q[2], 0, q[3], q[4];
+    vs << 0, 0, v[0], v[1], v[2], 0, v[3], v[4];
+    ReducedDynamics a = ReducedDynamics::Sized(3, 2), b = ReducedDynamics::Sized(6, 2);
+    planar_model.CalcReducedDynamics(q, v, &a);
+    spatial_model.CalcReducedDynamics(qs, vs, &b);
+    EXPECT_LT(RelativeError(b.H_m, a.H_m), 1e-10) << trial;
+    EXPECT_LT(RelativeError(b.V_m, a.V_m), 1e-10) << trial;
+    TaskKinematics ka = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
+    TaskKinematics kb = TaskKinematics::Sized(TaskKind::kPlanarPosition, 6, 2);
+    planar_model.CalcTaskKinematics(q, v, &ka);
+    spatial_model.CalcTaskKinematics(qs, vs, &kb);
+    // The planar base's (theta, x, y) are the free base's (w_z, v_x, v_y).
+    Eigen::MatrixXd J_s_in_plane(2, 3);
+    J_s_in_plane << kb.J_s.col(2), kb.J_s.col(3), kb.J_s.col(4);
+    EXPECT_LT(RelativeError(J_s_in_plane, ka.J_s), 1e-10) << trial;
+    EXPECT_LT(RelativeError(kb.J_m, ka.J_m), 1e-10) << trial;
+    EXPECT_LT(RelativeError(kb.pose, ka.pose), 1e-12) << trial;
+    EXPECT_LT(RelativeError(kb.bias, ka.bias), 1e-10) << trial;
+  }
 }
 
 }  // namespace
