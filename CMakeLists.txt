@@ -21,12 +21,24 @@ find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(CLI11 CONFIG QUIET)
 find_package(yaml-cpp 0.7 CONFIG REQUIRED)     # scenario files; the imported target is yaml-cpp
+find_package(mujoco 2.2 CONFIG REQUIRED)       # Debian libmujoco-dev 2.2.2; the target is mujoco::mujoco
 
 # Debian's Simbody was built without NDEBUG and StateImpl.h changes layout under NDEBUG:
 # every translation unit that includes Simbody must be compiled with -UNDEBUG.
 foreach(simbody_target SimTKcommon SimTKmath SimTKsimbody)
   set_property(TARGET ${simbody_target} APPEND PROPERTY INTERFACE_COMPILE_OPTIONS -UNDEBUG)
 endforeach()
+
+# Debian's mujoco 2.2.2 target lists /usr/include/libqhull_r/ (from libqhull-dev, which its
+# headers do not need and which may be absent): keep only the include directories that exist.
+get_target_property(mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+set(mujoco_existing_includes)
+foreach(directory IN LISTS mujoco_includes)
+  if(EXISTS ${directory})
+    list(APPEND mujoco_existing_includes ${directory})
+  endif()
+endforeach()
+set_property(TARGET mujoco::mujoco PROPERTY INTERFACE_INCLUDE_DIRECTORIES ${mujoco_existing_includes})
 
 # Warnings on, for our own targets only.
 add_library(iac_warnings INTERFACE)

@@ -2,3 +2,5 @@ iac_library(iac_plant plant)
 target_link_libraries(iac_plant PUBLIC iac_framework SimTKsimbody SimTKmath SimTKcommon)
 # urdfdom reads URDF files; its tinyxml (linked by urdfdom_model) gives the XML line numbers.
 target_link_libraries(iac_plant PRIVATE urdfdom::urdfdom_model)
+# MuJoCo is the second engine (plant/mujoco_model.h); no public header includes mujoco.h.
+target_link_libraries(iac_plant PRIVATE mujoco::mujoco)

@@ -16,10 +16,12 @@
 #include <cstdlib>
 #include <new>
 
+#include "tests/allocation_count.h"
+
 namespace iac::testing {
 
-/// Heap allocations (operator new, malloc, calloc, realloc) so far in this process.
-inline std::atomic<long>& allocation_count() {
+// Not inline: defined once, here, and declared for the other test files by allocation_count.h.
+std::atomic<long>& allocation_count() {
   static std::atomic<long> count{0};
   return count;
 }
