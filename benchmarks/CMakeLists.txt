@@ -8,6 +8,9 @@ endfunction()
 
 iac_benchmark(bench_framework iac_framework)
 iac_benchmark(bench_plant iac_plant)
+if(TARGET bench_plant)
+  target_compile_definitions(bench_plant PRIVATE IAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # robots/
+endif()
 iac_benchmark(bench_experiments iac_diagrams)
 
 # The fused loop of bench_experiments must compute what the diagram computes.

@@ -2,13 +2,16 @@
 // system and state (issue 3: the ratio BM_PlantDerivatives / BM_SimbodyForwardDynamics must
 // be <= 1.3). Both realize the paper's robot with a held 200 kg payload (the releasable
 // payload mobilizer included) from Position to Acceleration with joint torques applied.
+// BM_MujocoForward: MuJoCo's forward dynamics of the same robot and state, and of ETS-VII.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
 
 #include "framework/context.h"
 #include "plant/free_floating_plant.h"
+#include "plant/mujoco_model.h"
 #include "plant/simbody_robot.h"
+#include "plant/urdf_loader.h"
 
 namespace {
 
@@ -73,6 +76,34 @@ void BM_SimbodyForwardDynamics(benchmark::State& bench) {
   }
 }
 BENCHMARK(BM_SimbodyForwardDynamics);
+
+// MuJoCo 2.2's forward dynamics (plant/mujoco_model.h) on a fixed state: our (q, v, u) to
+// qpos, qvel, qfrc_applied, mj_forward, and qacc back to vdot. "paper": the same robot, state
+// and torques as above, the 200 kg payload a jointless body on the tool frame; "ets7": the
+// ETS-VII free-floating base with its 6 joints (robots/ets7.urdf).
+void BM_MujocoForward(benchmark::State& bench, bool ets7) {
+  const iac::MujocoModel model =
+      ets7 ? iac::MujocoModel(iac::LoadUrdfFile(std::string(IAC_SOURCE_DIR) + "/robots/ets7.urdf"))
+           : iac::MujocoModel(iac::RobotModel::FromParameters(iac::RobotParameters::Paper()),
+                              {iac::Payload::PointMass("payload", "tool", 200.0)});
+  Eigen::VectorXd q(model.num_q()), v(model.num_v()), u(model.num_joints());
+  if (ets7) {
+    q << 0.9, 0.1, -0.3, 0.2, 0.5, -0.2, 0.1, 0.3, -0.5, 0.8, 0.2, -0.4, 0.6;
+    v << 0.01, -0.02, 0.03, 0.05, 0.0, -0.04, 0.2, -0.1, 0.3, 0.05, -0.2, 0.1;
+    u << 12.0, -7.0, 5.0, 3.0, -2.0, 1.0;
+  } else {
+    q = RobotQ();
+    v = RobotV();
+    u << 12.0, -7.0;
+  }
+  Eigen::VectorXd vdot(model.num_v());
+  for (auto _ : bench) {
+    model.CalcAcceleration(q, v, u, vdot);
+    benchmark::DoNotOptimize(vdot.data());
+  }
+}
+BENCHMARK_CAPTURE(BM_MujocoForward, paper, false);
+BENCHMARK_CAPTURE(BM_MujocoForward, ets7, true);
 
 }  // namespace
 
