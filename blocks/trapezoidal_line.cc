@@ -35,33 +35,35 @@ TrapezoidalLine::TrapezoidalLine(const Eigen::VectorXd& from, const Eigen::Vecto
   accel_time_ = accel_fraction * duration;
   decel_time_ = decel_fraction * duration;
   peak_speed_ = length_ / (duration * (1.0 - 0.5 * (accel_fraction + decel_fraction)));
+  peak_rate_ = 1.0 / (duration * (1.0 - 0.5 * (accel_fraction + decel_fraction)));
 }
 
 void TrapezoidalLine::Evaluate(double tau, Eigen::Ref<Eigen::VectorXd> X,
                                Eigen::Ref<Eigen::VectorXd> Xd,
                                Eigen::Ref<Eigen::VectorXd> Xdd) const {
+  const Profile p = ProfileAt(tau, peak_speed_, length_);
+  X = from_ + p.s * direction_;
+  Xd = p.s_dot * direction_;
+  Xdd = p.s_ddot * direction_;
+}
+
+SegmentProgress TrapezoidalLine::Progress(double tau) const {
+  const Profile p = ProfileAt(tau, peak_rate_, 1.0);
+  return {p.s, p.s_dot, p.s_ddot};
+}
+
+TrapezoidalLine::Profile TrapezoidalLine::ProfileAt(double tau, double v, double length) const {
   tau = std::clamp(tau, 0.0, duration_);
-  const double v = peak_speed_;
-  double s, s_dot, s_ddot;  // arc length along the line, its rate and acceleration
   if (tau < accel_time_) {
     const double a = v / accel_time_;
-    s = 0.5 * a * tau * tau;
-    s_dot = a * tau;
-    s_ddot = a;
-  } else if (tau <= duration_ - decel_time_ || decel_time_ == 0.0) {
-    s = 0.5 * v * accel_time_ + v * (tau - accel_time_);
-    s_dot = v;
-    s_ddot = 0.0;
-  } else {
-    const double d = v / decel_time_;
-    const double r = duration_ - tau;
-    s = length_ - 0.5 * d * r * r;
-    s_dot = d * r;
-    s_ddot = -d;
+    return {0.5 * a * tau * tau, a * tau, a};
   }
-  X = from_ + s * direction_;
-  Xd = s_dot * direction_;
-  Xdd = s_ddot * direction_;
+  if (tau <= duration_ - decel_time_ || decel_time_ == 0.0) {
+    return {0.5 * v * accel_time_ + v * (tau - accel_time_), v, 0.0};
+  }
+  const double d = v / decel_time_;
+  const double r = duration_ - tau;
+  return {length - 0.5 * d * r * r, d * r, -d};
 }
 
 }  // namespace iac

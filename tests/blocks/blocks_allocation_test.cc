@@ -24,6 +24,7 @@
 #include "plant/free_floating_model.h"
 #include "plant/reduced_dynamics.h"
 #include "tests/allocation_counter.h"
+#include "tests/blocks/pose_test_path.h"
 #include "tests/blocks/robot_test_state.h"
 #include "tests/blocks/toy_plant.h"
 
@@ -151,6 +152,36 @@ TEST(BlocksAllocation, ModelBasedBlocksDoNotAllocate) {
   }
   EXPECT_EQ(blocks, queries) << "the plant/ queries alone allocate " << queries << " times";
   RecordProperty("plant_query_allocations", static_cast<int>(queries));
+}
+
+TEST(BlocksAllocation, PoseTrajectoryAndPoseLawDoNotAllocate) {
+  // A 3-D line + arc + line with a 30 deg attitude change, tracked by a pose PD law whose
+  // "measured" pose is the same path 0.2 s late (so every error term is nonzero).
+  const testing::PoseTestPath path;
+  DiagramBuilder builder("pose");
+  auto& desired = builder.Add<EndEffectorTrajectory>("desired", path.Segments(), 0.5);
+  auto& measured = builder.Add<EndEffectorTrajectory>("measured", path.Segments(), 0.7);
+  auto& pd = builder.Add<OperationalPdLaw>("pd", TaskKind::kPose);
+  builder.Connect(measured.output("X_d"), pd.input("X"));
+  builder.Connect(measured.output("Xd_d"), pd.input("Xd"));
+  builder.Connect(desired.output("X_d"), pd.input("X_d"));
+  builder.Connect(desired.output("Xd_d"), pd.input("Xd_d"));
+  builder.Connect(desired.output("Xdd_d"), pd.input("Xdd_d"));
+  auto diagram = builder.Build();
+  Context context(*diagram);
+  context.SetTime(0.0);
+  context.Eval(pd.output("Xdd_c"));  // the first evaluation may size buffers
+  Eigen::VectorXd X(7), Xd(6), Xdd(6);
+  double sum = 0.0;
+  const long before = testing::allocation_count().load();
+  for (double t = 0.0; t < 6.0; t += 0.01) {
+    context.SetTime(t);
+    sum += context.Eval(pd.output("Xdd_c")).norm();
+    desired.Evaluate(t, X, Xd, Xdd);  // the direct call too
+    sum += X.norm() + Xd.norm() + Xdd.norm();
+  }
+  EXPECT_EQ(testing::allocation_count().load() - before, 0);
+  EXPECT_GT(sum, 0.0);
 }
 
 }  // namespace

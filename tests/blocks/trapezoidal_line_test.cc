@@ -1,5 +1,7 @@
 #include "blocks/trapezoidal_line.h"
 
+#include <utility>
+
 #include <gtest/gtest.h>
 
 namespace iac {
@@ -44,6 +46,32 @@ TEST(TrapezoidalLine, ZeroFractionsStartAtSpeedAndDwellsStayPut) {
   EXPECT_EQ(Xd.norm() + Xdd.norm(), 0.0);
   EXPECT_THROW(TrapezoidalLine(Eigen::Vector2d::Zero(), Eigen::Vector3d::Zero(), 1.0),
                std::invalid_argument);
+}
+
+TEST(TrapezoidalLine, ProgressIsTheNormalizedArcLength) {
+  const Eigen::Vector3d from(1.0, 1.0, 0.0), to(4.0, 5.0, 2.0);
+  for (const auto& [fa, fd] : {std::pair{0.25, 0.5}, std::pair{0.0, 0.3}, std::pair{0.4, 0.0}}) {
+    const TrapezoidalLine line(from, to, 4.0, fa, fd);
+    const double L = line.length();
+    Eigen::VectorXd X(3), Xd(3), Xdd(3);
+    for (double tau = 0.0; tau <= 4.0; tau += 0.01) {
+      line.Evaluate(tau, X, Xd, Xdd);
+      const SegmentProgress p = line.Progress(tau);
+      EXPECT_NEAR(p.sigma, (X - from).norm() / L, 1e-15) << "tau = " << tau;
+      EXPECT_NEAR(p.sigma_dot, Xd.norm() / L, 1e-15) << "tau = " << tau;
+      EXPECT_NEAR(p.sigma_ddot * L, Xdd.dot(line.to() - line.from()) / L, 1e-14);
+    }
+    EXPECT_EQ(line.Progress(0.0).sigma, 0.0);
+    EXPECT_NEAR(line.Progress(4.0).sigma, 1.0, 1e-15);
+    EXPECT_EQ(line.Progress(-3.0).sigma, 0.0);
+  }
+  // A dwell (from == to) keeps the trapezoidal law: a rest-to-rest progress.
+  const TrapezoidalLine dwell(from, from, 2.0);
+  EXPECT_NEAR(dwell.Progress(1.0).sigma, 0.5, 1e-15);
+  EXPECT_EQ(dwell.Progress(0.0).sigma_dot, 0.0);
+  EXPECT_EQ(dwell.Progress(2.0).sigma_dot, 0.0);
+  EXPECT_EQ(dwell.Progress(2.0).sigma, 1.0);
+  EXPECT_NEAR(dwell.Progress(1.0).sigma_dot, 1.0 / (2.0 * 0.75), 1e-15);
 }
 
 }  // namespace
