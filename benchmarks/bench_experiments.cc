@@ -10,8 +10,6 @@
 
 #include <benchmark/benchmark.h>
 
-#include <Simbody.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -28,9 +26,10 @@
 #include "diagrams/experiment_diagram.h"
 #include "diagrams/paper_path.h"
 #include "framework/simulator.h"
-#include "plant/end_effector_kinematics.h"
 #include "plant/free_floating_model.h"
-#include "plant/simbody_robot.h"
+#include "plant/planar_setup.h"
+#include "plant/simbody_system.h"
+#include "plant/task_kinematics.h"
 
 namespace iac {
 namespace {
@@ -57,7 +56,7 @@ class DiagramRun {
   RunEnd Run() const {
     const Diagram& diagram = experiment_.diagram();
     Simulator simulator(diagram, nullptr, config_.simulator);
-    const OutputPort& ee = diagram.child("plant").output("ee_position");
+    const OutputPort& ee = diagram.child("plant").output("ee_pose");
     const OutputPort& ee_des = diagram.child("trajectory").output("X_d");
     const OutputPort& torque = diagram.child("hold").output("y");
     simulator.set_monitor([&](const Context& context) {
@@ -82,24 +81,27 @@ class FusedRun {
  public:
   explicit FusedRun(const ExperimentConfig& config)
       : config_(config),
-        robot_(config.TrueRobot(), SimbodyRobot::Payload::kReleasable),
-        nominal_(config.NominalRobot()),
+        robot_(PlanarSetup(config.TrueRobot()).robot, PlanarSetup(config.TrueRobot()).payloads,
+               SimbodySystem::PayloadMode::kLockable),
+        nominal_(PlanarSetup(config.NominalRobot())),
         trajectory_(PaperPath::MakeTrajectory("trajectory")),
         n_(robot_.num_joints()),
         r_(n_ + 1),
         m_(n_ + 3),
         nq_(robot_.default_state().getNQ()),
         nu_(robot_.default_state().getNU()),
-        kinematics_(EndEffectorKinematics::Sized(n_)) {
+        kinematics_(TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, n_)) {
     // xbar(0) from the nominal model at the initial state, as the diagram does.
-    Eigen::VectorXd q0 = Eigen::VectorXd::Zero(3 + n_), v0 = Eigen::VectorXd::Zero(3 + n_);
-    q0.tail(n_) = config.NominalRobot().initial_joint_angles;
-    xbar0_ = NominalModel("model", config.NominalRobot()).JointAndBaseEstimate(q0, v0);
+    const Eigen::VectorXd q0 = PlanarInitialQ(config.NominalRobot());
+    const Eigen::VectorXd v0 = Eigen::VectorXd::Zero(3 + n_);
+    xbar0_ = NominalModel("model", PlanarSetup(config.NominalRobot())).JointAndBaseEstimate(q0, v0);
   }
 
   RunEnd Run() const {
     using State = std::vector<double>;
     SimTK::State state = robot_.default_state();
+    const Eigen::VectorXd q_true0 = PlanarInitialQ(config_.TrueRobot());
+    for (int i = 0; i < q_true0.size(); ++i) state.updQ()[i] = q_true0[i];
     SimTK::Vector torques(nu_, 0.0);
     const int e = nq_ + nu_;  // the estimator's [Omega, Xi] follow the plant's [q; u]
     const int size = e + r_ * r_ + r_ * m_;
@@ -142,10 +144,10 @@ class FusedRun {
     };
     auto end_effector = [&](const State& s, Eigen::Vector2d* p, Eigen::Vector2d* pd) {
       realize_velocity(s);
-      const SimTK::Vec3 a =
-          robot_.last_link().findStationLocationInGround(state, robot_.tip_station());
-      const SimTK::Vec3 b =
-          robot_.last_link().findStationVelocityInGround(state, robot_.tip_station());
+      const SimTK::Vec3 a = robot_.frame_body("tool").findStationLocationInGround(
+          state, robot_.frame_pose("tool").p());
+      const SimTK::Vec3 b = robot_.frame_body("tool").findStationVelocityInGround(
+          state, robot_.frame_pose("tool").p());
       *p << a[0], a[1];
       if (pd != nullptr) *pd << b[0], b[1];
     };
@@ -175,7 +177,7 @@ class FusedRun {
             q[i] = x[i];
             v[i] = x[nq_ + i];
           }
-          nominal_.CalcEndEffector(q, v, &kinematics_);
+          nominal_.CalcTaskKinematics(q, v, &kinematics_);
           J.leftCols(n_) = kinematics_.J_m;
           J.rightCols(3) = kinematics_.J_s;
           A.noalias() = J * Xbar.topRows(n_).transpose();
@@ -221,11 +223,11 @@ class FusedRun {
   }
 
   ExperimentConfig config_;
-  SimbodyRobot robot_;
+  SimbodySystem robot_;
   FreeFloatingModel nominal_;
   std::unique_ptr<EndEffectorTrajectory> trajectory_;
   int n_, r_, m_, nq_, nu_;
-  mutable EndEffectorKinematics kinematics_;
+  mutable TaskKinematics kinematics_;
   Eigen::VectorXd xbar0_;
 };
 

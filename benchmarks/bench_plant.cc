@@ -1,8 +1,8 @@
 // Cost of the plant block's derivative against bare Simbody forward dynamics of the same
-// system and state (issue 3: the ratio BM_PlantDerivatives / BM_SimbodyForwardDynamics must
-// be <= 1.3). Both realize the paper's robot with a held 200 kg payload (the releasable
-// payload mobilizer included) from Position to Acceleration with joint torques applied.
-// BM_MujocoForward: MuJoCo's forward dynamics of the same robot and state, and of ETS-VII.
+// system and state (target: BM_PlantDerivatives / BM_SimbodyForwardDynamics <= 1.3), for the
+// paper's robot with a held 200 kg payload and for ETS-VII holding its 410 kg target (the
+// lockable payload mobilizer included), from Position to Acceleration with joint torques
+// applied; and BM_MujocoForward, MuJoCo's forward dynamics of the same robot and state.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
@@ -10,35 +10,52 @@
 #include "framework/context.h"
 #include "plant/free_floating_plant.h"
 #include "plant/mujoco_model.h"
-#include "plant/simbody_robot.h"
+#include "plant/planar_setup.h"
+#include "plant/simbody_system.h"
 #include "plant/urdf_loader.h"
 
 namespace {
 
-iac::RobotParameters Truth() {
-  iac::RobotParameters p = iac::RobotParameters::Paper();
-  p.payload_mass = 200.0;
-  return p;
-}
+/// The benchmarked robots: the paper's planar robot with a held 200 kg point mass, or
+/// ETS-VII (free base, 6 joints) holding the 410 kg target 0.5 m beyond its tool.
+struct Robot {
+  iac::RobotSetup setup;
+  Eigen::VectorXd q, v, u;
+};
 
-Eigen::VectorXd RobotQ() {
-  Eigen::VectorXd q(5);
-  q << 0.1, 0.2, -0.3, 0.4, 1.9;
-  return q;
-}
-Eigen::VectorXd RobotV() {
-  Eigen::VectorXd v(5);
-  v << 0.05, -0.1, 0.02, 0.3, -0.2;
-  return v;
+Robot MakeRobot(bool ets7) {
+  if (!ets7) {
+    iac::RobotParameters p = iac::RobotParameters::Paper();
+    p.payload_mass = 200.0;
+    Robot r{iac::PlanarSetup(p), Eigen::VectorXd(5), Eigen::VectorXd(5), Eigen::VectorXd(2)};
+    r.q << 0.1, 0.2, -0.3, 0.4, 1.9;
+    r.v << 0.05, -0.1, 0.02, 0.3, -0.2;
+    r.u << 12.0, -7.0;
+    return r;
+  }
+  iac::Payload target = iac::Payload::PointMass("target", "tool", 410.0);
+  target.pose.translation() = Eigen::Vector3d(0.0, 0.0, 0.5);
+  target.mass_properties.inertia = Eigen::Matrix3d::Identity() * 410.0 / 6.0;
+  Robot r{{iac::LoadUrdfFile(std::string(IAC_SOURCE_DIR) + "/robots/ets7.urdf"), {target}, {}},
+          Eigen::VectorXd(13),
+          Eigen::VectorXd(12),
+          Eigen::VectorXd(6)};
+  r.setup.task.kind = iac::TaskKind::kPose;
+  r.q << 0.9, 0.1, -0.3, 0.2, 0.5, -0.2, 0.1, 0.3, -0.5, 0.8, 0.2, -0.4, 0.6;
+  r.q.head<4>().normalize();
+  r.v << 0.01, -0.02, 0.03, 0.05, 0.0, -0.04, 0.2, -0.1, 0.3, 0.05, -0.2, 0.1;
+  r.u << 12.0, -7.0, 5.0, 3.0, -2.0, 1.0;
+  return r;
 }
 
 // The plant's derivative through a Context: each iteration sets time and state (a new
 // epoch, as an integrator stage does) and evaluates xdot.
-void BM_PlantDerivatives(benchmark::State& bench) {
-  const iac::FreeFloatingPlant plant("plant", Truth(), 5.0);
+void BM_PlantDerivatives(benchmark::State& bench, bool ets7) {
+  const Robot robot = MakeRobot(ets7);
+  const iac::FreeFloatingPlant plant("plant", robot.setup);
   auto context = plant.CreateDefaultContext();
-  context->FixInput(0, Eigen::Vector2d(12.0, -7.0));
-  Eigen::VectorXd x = plant.MakeContinuousState(RobotQ(), RobotV());
+  context->FixInput(0, robot.u);
+  Eigen::VectorXd x = plant.MakeContinuousState(robot.q, robot.v);
   Eigen::VectorXd xdot(x.size());
   double t = 0.0;
   for (auto _ : bench) {
@@ -48,26 +65,27 @@ void BM_PlantDerivatives(benchmark::State& bench) {
     benchmark::DoNotOptimize(xdot.data());
   }
 }
-BENCHMARK(BM_PlantDerivatives);
+BENCHMARK_CAPTURE(BM_PlantDerivatives, paper, false);
+BENCHMARK_CAPTURE(BM_PlantDerivatives, ets7, true);
 
-// Bare Simbody: set q, u and the torques, realize Acceleration, read qdot and udot.
-void BM_SimbodyForwardDynamics(benchmark::State& bench) {
-  const iac::SimbodyRobot robot(Truth(), iac::SimbodyRobot::Payload::kReleasable);
-  SimTK::State state = robot.default_state();
-  const Eigen::VectorXd q = RobotQ(), v = RobotV();
+// Bare Simbody on the plant's own system (the lockable payload included): set q, u and the
+// torques, realize Acceleration, read qdot and udot.
+void BM_SimbodyForwardDynamics(benchmark::State& bench, bool ets7) {
+  const Robot robot = MakeRobot(ets7);
+  const iac::SimbodySystem system(robot.setup.robot, robot.setup.payloads,
+                                  iac::SimbodySystem::PayloadMode::kLockable);
+  SimTK::State state = system.default_state();
   SimTK::Vector torques(state.getNU(), 0.0);
-  torques[3] = 12.0;
-  torques[4] = -7.0;
+  const int first = system.num_robot_u() - system.num_joints();
+  for (int i = 0; i < system.num_joints(); ++i) torques[first + i] = robot.u[i];
   Eigen::VectorXd xdot(state.getNQ() + state.getNU());
   for (auto _ : bench) {
     SimTK::Vector& sq = state.updQ();
     SimTK::Vector& su = state.updU();
-    for (int i = 0; i < q.size(); ++i) {
-      sq[i] = q[i];
-      su[i] = v[i];
-    }
-    robot.torques().setAllMobilityForces(state, torques);
-    robot.system().realize(state, SimTK::Stage::Acceleration);
+    for (int i = 0; i < robot.q.size(); ++i) sq[i] = robot.q[i];
+    for (int i = 0; i < robot.v.size(); ++i) su[i] = robot.v[i];
+    system.torques().setAllMobilityForces(state, torques);
+    system.system().realize(state, SimTK::Stage::Acceleration);
     const SimTK::Vector& qdot = state.getQDot();
     const SimTK::Vector& udot = state.getUDot();
     for (int i = 0; i < state.getNQ(); ++i) xdot[i] = qdot[i];
@@ -75,30 +93,19 @@ void BM_SimbodyForwardDynamics(benchmark::State& bench) {
     benchmark::DoNotOptimize(xdot.data());
   }
 }
-BENCHMARK(BM_SimbodyForwardDynamics);
+BENCHMARK_CAPTURE(BM_SimbodyForwardDynamics, paper, false);
+BENCHMARK_CAPTURE(BM_SimbodyForwardDynamics, ets7, true);
 
 // MuJoCo 2.2's forward dynamics (plant/mujoco_model.h) on a fixed state: our (q, v, u) to
 // qpos, qvel, qfrc_applied, mj_forward, and qacc back to vdot. "paper": the same robot, state
 // and torques as above, the 200 kg payload a jointless body on the tool frame; "ets7": the
-// ETS-VII free-floating base with its 6 joints (robots/ets7.urdf).
+// ETS-VII free-floating base with its 6 joints (robots/ets7.urdf), each with its payload.
 void BM_MujocoForward(benchmark::State& bench, bool ets7) {
-  const iac::MujocoModel model =
-      ets7 ? iac::MujocoModel(iac::LoadUrdfFile(std::string(IAC_SOURCE_DIR) + "/robots/ets7.urdf"))
-           : iac::MujocoModel(iac::RobotModel::FromParameters(iac::RobotParameters::Paper()),
-                              {iac::Payload::PointMass("payload", "tool", 200.0)});
-  Eigen::VectorXd q(model.num_q()), v(model.num_v()), u(model.num_joints());
-  if (ets7) {
-    q << 0.9, 0.1, -0.3, 0.2, 0.5, -0.2, 0.1, 0.3, -0.5, 0.8, 0.2, -0.4, 0.6;
-    v << 0.01, -0.02, 0.03, 0.05, 0.0, -0.04, 0.2, -0.1, 0.3, 0.05, -0.2, 0.1;
-    u << 12.0, -7.0, 5.0, 3.0, -2.0, 1.0;
-  } else {
-    q = RobotQ();
-    v = RobotV();
-    u << 12.0, -7.0;
-  }
+  const Robot robot = MakeRobot(ets7);
+  const iac::MujocoModel model(robot.setup.robot, robot.setup.payloads);
   Eigen::VectorXd vdot(model.num_v());
   for (auto _ : bench) {
-    model.CalcAcceleration(q, v, u, vdot);
+    model.CalcAcceleration(robot.q, robot.v, robot.u, vdot);
     benchmark::DoNotOptimize(vdot.data());
   }
 }

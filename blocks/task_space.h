@@ -8,28 +8,20 @@
 /// The task-space representations every trajectory, PD law and task-space controller
 /// shares (the TaskKind of plant/coordinates.h, k = TaskDimension(kind)):
 ///
-///  task POSE X (ports "X", "X_d"), TaskPoseSize(kind) numbers:
+///  task POSE X (ports "X", "X_d"), TaskPoseSize(kind) (plant/coordinates.h) numbers:
 ///    kPlanarPosition: (x, y), m, in the plane frame P;
 ///    kPosition:       (x, y, z), m, in W;
 ///    kPose:           [qw, qx, qy, qz, px, py, pz]: the unit quaternion (w, x, y, z) of the
 ///                     task frame's attitude R_WT, then its origin p_WT in W (m): the layout
 ///                     of a free base's q. q and -q are the same attitude; a desired path's
 ///                     quaternion is continuous in time, so its sign is not canonicalized.
-///  task VELOCITY and ACCELERATION ("Xd", "Xd_d", "Xdd_d", "Xdd_c"), TaskVelocitySize(kind)
+///  task VELOCITY and ACCELERATION ("Xd", "Xd_d", "Xdd_d", "Xdd_c"), TaskDimension(kind)
 ///  = k numbers:
 ///    position tasks: the linear velocity (m/s) and acceleration (m/s^2) of the origin;
 ///    kPose: [w_WT (rad/s); v_WT (m/s)], both expressed in W, angular first as every spatial
 ///           vector, and their time derivatives [dw/dt (rad/s^2); dv/dt (m/s^2)].
 /// The pose's time derivative is therefore not its velocity: dq/dt = 0.5 [0; w] * q.
 namespace iac {
-
-/// Numbers in a task pose: 2, 3, 7.
-constexpr int TaskPoseSize(TaskKind kind) {
-  return kind == TaskKind::kPlanarPosition ? 2 : kind == TaskKind::kPosition ? 3 : 7;
-}
-
-/// Numbers in a task velocity or acceleration: 2, 3, 6 (= TaskDimension).
-constexpr int TaskVelocitySize(TaskKind kind) { return TaskDimension(kind); }
 
 /// The rotation vector theta * a (rad) of `rotation`, the short way (theta in [0, pi]): the
 /// same for q and -q, and for any positive scaling of q (it need not be normalized).

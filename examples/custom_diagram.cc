@@ -33,6 +33,7 @@
 #include "framework/signal_logger.h"
 #include "framework/simulator.h"
 #include "plant/free_floating_plant.h"
+#include "plant/planar_setup.h"
 
 int main(int argc, char** argv) {
   const std::string dot_path = argc > 1 ? argv[1] : "custom_diagram.dot";
@@ -46,7 +47,8 @@ int main(int argc, char** argv) {
   const int n = truth.num_joints();
 
   iac::DiagramBuilder builder("custom");
-  auto& plant = builder.Add<iac::FreeFloatingPlant>("plant", truth);
+  auto& plant = builder.Add<iac::FreeFloatingPlant>("plant", iac::PlanarSetup(truth),
+                                                    iac::PlanarInitialQ(truth));
 
   // 0.2 m straight out from the initial end effector (1.5, sqrt 3) m, rest to rest in 3 s.
   const Eigen::Vector2d start(1.5, std::sqrt(3.0));
@@ -56,25 +58,24 @@ int main(int argc, char** argv) {
       "trajectory", std::vector<std::shared_ptr<const iac::TrajectorySegment>>{line}));
 
   auto& pd = builder.Add<iac::OperationalPdLaw>("pd");  // k_p = 4 / s^2, k_v = 4 / s
-  builder.Connect(plant.output("ee_position"), pd.input("X"));
+  builder.Connect(plant.output("ee_pose"), pd.input("X"));
   builder.Connect(plant.output("ee_velocity"), pd.input("Xd"));
   builder.Connect(trajectory.output("X_d"), pd.input("X_d"));
   builder.Connect(trajectory.output("Xd_d"), pd.input("Xd_d"));
   builder.Connect(trajectory.output("Xdd_d"), pd.input("Xdd_d"));
 
   // The estimator of [A | d], started from the nominal (payload-free) model at t = 0.
-  const iac::NominalModel model("model", nominal);
-  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(3 + n), v0 = Eigen::VectorXd::Zero(3 + n);
-  q0.tail(n) = nominal.initial_joint_angles;
+  const iac::NominalModel model("model", iac::PlanarSetup(nominal));
+  const Eigen::VectorXd q0 = iac::PlanarInitialQ(nominal), v0 = Eigen::VectorXd::Zero(3 + n);
   iac::IntegratedAdaptiveEstimatorConfig estimator_config;
   estimator_config.num_inputs = n;
   estimator_config.num_measurements = 2;
   estimator_config.form = iac::EstimatorForm::kSampled;
   estimator_config.sample_period = kSamplePeriod;
-  estimator_config.initial_estimate = model.EndEffectorEstimate(q0, v0);
+  estimator_config.initial_estimate = model.TaskEstimate(q0, v0);
   auto& estimator = builder.Add<iac::IntegratedAdaptiveEstimator>("estimator", estimator_config);
 
-  auto& law = builder.Add<iac::ExtendedOperationalSpaceComputedTorque>("law", n);
+  auto& law = builder.Add<iac::ExtendedOperationalSpaceComputedTorque>("law", n, 2);
   auto& hold = builder.Add<iac::ZeroOrderHold>("hold", kSamplePeriod, Eigen::VectorXd::Zero(n));
   builder.Connect(pd.output("Xdd_c"), law.input("Xdd_c"));
   builder.Connect(estimator.output("xbar"), law.input("xbar"));
@@ -85,7 +86,7 @@ int main(int argc, char** argv) {
 
   // Log the actual and desired end effector every 10 ms.
   auto& signals = builder.Add<iac::Mux>("log_signals", std::vector<int>{2, 2, n});
-  builder.Connect(plant.output("ee_position"), signals.input("u0"));
+  builder.Connect(plant.output("ee_pose"), signals.input("u0"));
   builder.Connect(trajectory.output("X_d"), signals.input("u1"));
   builder.Connect(hold.output("y"), signals.input("u2"));
   auto& logger = builder.Add<iac::SignalLogger>(

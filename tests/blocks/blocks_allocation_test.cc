@@ -20,9 +20,10 @@
 #include "framework/diagram_builder.h"
 #include "framework/primitives/zero_order_hold.h"
 #include "framework/simulator.h"
-#include "plant/end_effector_kinematics.h"
 #include "plant/free_floating_model.h"
+#include "plant/planar_setup.h"
 #include "plant/reduced_dynamics.h"
+#include "plant/task_kinematics.h"
 #include "tests/allocation_counter.h"
 #include "tests/blocks/pose_test_path.h"
 #include "tests/blocks/robot_test_state.h"
@@ -96,9 +97,9 @@ TEST(BlocksAllocation, AdaptiveLoopStepsDoNotAllocate) {
 
 TEST(BlocksAllocation, ModelBasedBlocksDoNotAllocate) {
   const RobotParameters p = testing::PaperRobot(200.0);
-  NominalModel model("model", p);
-  OperationalSpaceComputedTorque os("os", p);
-  ExtendedOperationalSpaceComputedTorque ext("ext", p);
+  NominalModel model("model", PlanarSetup(p));
+  OperationalSpaceComputedTorque os("os", PlanarSetup(p));
+  ExtendedOperationalSpaceComputedTorque ext("ext", PlanarSetup(p));
   auto cm = model.CreateDefaultContext();
   auto co = os.CreateDefaultContext();
   auto ce = ext.CreateDefaultContext();
@@ -124,13 +125,13 @@ TEST(BlocksAllocation, ModelBasedBlocksDoNotAllocate) {
   evaluate_all();  // the first queries may size buffers
   // plant/'s model queries are outside blocks/: count what they allocate by themselves and
   // require the blocks to add nothing on top.
-  FreeFloatingModel bare(p);
-  ReducedDynamics d = ReducedDynamics::Sized(2);
-  EndEffectorKinematics kin = EndEffectorKinematics::Sized(2);
+  FreeFloatingModel bare(PlanarSetup(p));
+  ReducedDynamics d = ReducedDynamics::Sized(3, 2);
+  TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
   Eigen::VectorXd x(6);
   bare.CalcReducedDynamics(q, v, &d);
   bare.CalcGeneralizedParameters(q, v, &x);
-  bare.CalcEndEffector(q, v, &kin);
+  bare.CalcTaskKinematics(q, v, &kin);
   long queries = 0, blocks = 0;
   for (int k = 1; k <= 20; ++k) {
     q(4) = 2.0 + 0.01 * k;
@@ -138,9 +139,9 @@ TEST(BlocksAllocation, ModelBasedBlocksDoNotAllocate) {
     bare.CalcReducedDynamics(q, v, &d);
     bare.CalcGeneralizedParameters(q, v, &x);  // NominalModel's queries
     q(4) += 1e-3;
-    bare.CalcEndEffector(q, v, &kin);  // OperationalSpaceComputedTorque's
+    bare.CalcTaskKinematics(q, v, &kin);  // OperationalSpaceComputedTorque's
     q(4) += 1e-3;
-    bare.CalcEndEffector(q, v, &kin);  // ExtendedOperationalSpaceComputedTorque's
+    bare.CalcTaskKinematics(q, v, &kin);  // ExtendedOperationalSpaceComputedTorque's
     queries += testing::allocation_count().load() - before;
     q(4) -= 2e-3;
     before = testing::allocation_count().load();

@@ -363,7 +363,7 @@ TEST(EndEffectorTrajectory, PosePathSizesPortsAndEvents) {
   const EndEffectorTrajectory trajectory = path.Make(0.5);
   EXPECT_TRUE(trajectory.has_attitude());
   EXPECT_EQ(trajectory.pose_size(), TaskPoseSize(TaskKind::kPose));
-  EXPECT_EQ(trajectory.velocity_size(), TaskVelocitySize(TaskKind::kPose));
+  EXPECT_EQ(trajectory.velocity_size(), TaskDimension(TaskKind::kPose));
   EXPECT_EQ(trajectory.output("X_d").size(), 7);
   EXPECT_EQ(trajectory.output("Xd_d").size(), 6);
   EXPECT_EQ(trajectory.output("Xdd_d").size(), 6);

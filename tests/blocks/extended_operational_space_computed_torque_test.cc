@@ -7,8 +7,9 @@
 
 #include "blocks/nominal_model.h"
 #include "blocks/operational_space_computed_torque.h"
-#include "plant/end_effector_kinematics.h"
+#include "plant/planar_setup.h"
 #include "plant/reduced_dynamics.h"
+#include "plant/task_kinematics.h"
 #include "tests/blocks/robot_test_state.h"
 
 namespace iac {
@@ -25,9 +26,9 @@ Eigen::Vector2d EndEffectorAcceleration(const RobotParameters& truth, const Eige
   PlantOracle oracle(truth, q, v);
   Eigen::VectorXd qdd, xdd_s;
   oracle.Accelerations(u, &qdd, &xdd_s);
-  FreeFloatingModel model(truth);
-  EndEffectorKinematics kin = EndEffectorKinematics::Sized(2);
-  model.CalcEndEffector(q, v, &kin);
+  FreeFloatingModel model(PlanarSetup(truth));
+  TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
+  model.CalcTaskKinematics(q, v, &kin);
   return kin.J_s * xdd_s + kin.J_m * qdd + kin.bias;
 }
 
@@ -35,10 +36,10 @@ TEST(ExtendedOperationalSpaceComputedTorque,
      ExactEstimatesGiveTheCommandedAccelerationWithNoDelay) {
   for (double payload : {0.0, 200.0}) {
     const RobotParameters truth = PaperRobot(payload);
-    NominalModel model("model", truth);
+    NominalModel model("model", PlanarSetup(truth));
     const Eigen::Vector2d Xdd_c(0.3, -0.7);
     // Composed form: exact M, b, M_s, b_s (the rows of z = [qdd_m; xdd_s]).
-    ExtendedOperationalSpaceComputedTorque law("law", truth);
+    ExtendedOperationalSpaceComputedTorque law("law", PlanarSetup(truth));
     auto context = law.CreateDefaultContext();
     context->FixInput(law.input("Xdd_c"), Xdd_c);
     context->FixInput(law.input("xbar"), model.JointAndBaseEstimate(TestQ(), TestV()));
@@ -49,10 +50,10 @@ TEST(ExtendedOperationalSpaceComputedTorque,
         << "payload " << payload;
     EXPECT_EQ(context->Eval(law.output("singular"))(0), 0.0) << "payload " << payload;
     // Direct form: exact A, d (the rows of z = Xdd) give the same torque.
-    ExtendedOperationalSpaceComputedTorque direct("direct", 2);
+    ExtendedOperationalSpaceComputedTorque direct("direct", 2, 2);
     auto direct_context = direct.CreateDefaultContext();
     direct_context->FixInput(direct.input("Xdd_c"), Xdd_c);
-    direct_context->FixInput(direct.input("xbar"), model.EndEffectorEstimate(TestQ(), TestV()));
+    direct_context->FixInput(direct.input("xbar"), model.TaskEstimate(TestQ(), TestV()));
     EXPECT_LT((direct_context->Eval(direct.output("u")) - u).norm(), 1e-9 * u.norm());
     EXPECT_EQ(direct_context->Eval(direct.output("singular"))(0), 0.0);
   }
@@ -62,8 +63,8 @@ TEST(ExtendedOperationalSpaceComputedTorque, IsTheFixedPointOfTheHeldLaw) {
   // The extended torque is what eq. (51) converges to (at the rate of rho(G)) when fed
   // the spacecraft acceleration it causes.
   const RobotParameters truth = PaperRobot(200.0);
-  NominalModel model("model", truth);
-  ExtendedOperationalSpaceComputedTorque law("law", truth);
+  NominalModel model("model", PlanarSetup(truth));
+  ExtendedOperationalSpaceComputedTorque law("law", PlanarSetup(truth));
   auto context = law.CreateDefaultContext();
   const Eigen::Vector2d Xdd_c(-0.2, 0.5);
   context->FixInput(law.input("Xdd_c"), Xdd_c);
@@ -74,9 +75,9 @@ TEST(ExtendedOperationalSpaceComputedTorque, IsTheFixedPointOfTheHeldLaw) {
   PlantOracle oracle(truth, TestQ(), TestV());
   Eigen::VectorXd qdd, xdd_s;
   oracle.Accelerations(u, &qdd, &xdd_s);
-  OperationalSpaceComputedTorque held("held", truth);
+  OperationalSpaceComputedTorque held("held", PlanarSetup(truth));
   auto held_context = held.CreateDefaultContext();
-  ReducedDynamics d = ReducedDynamics::Sized(2);
+  ReducedDynamics d = ReducedDynamics::Sized(3, 2);
   held.model().CalcReducedDynamics(TestQ(), TestV(), &d);
   held_context->FixInput(held.input("Xdd_c"), Xdd_c);
   held_context->FixInput(held.input("H"), Eigen::VectorXd(d.H_m.reshaped()));
@@ -89,16 +90,16 @@ TEST(ExtendedOperationalSpaceComputedTorque, IsTheFixedPointOfTheHeldLaw) {
 
 TEST(ExtendedOperationalSpaceComputedTorque, TaskModelAndSingularity) {
   const RobotParameters truth = PaperRobot(200.0);
-  NominalModel model("model", truth);
-  ExtendedOperationalSpaceComputedTorque law("law", truth);
+  NominalModel model("model", PlanarSetup(truth));
+  ExtendedOperationalSpaceComputedTorque law("law", PlanarSetup(truth));
   Eigen::MatrixXd A;
-  Eigen::Vector2d d;
+  Eigen::VectorXd d;
   law.CalcTaskModel(model.JointAndBaseEstimate(TestQ(), TestV()), TestQ(), TestV(), &A, &d);
   Eigen::MatrixXd A_direct;
-  Eigen::Vector2d d_direct;
-  ExtendedOperationalSpaceComputedTorque("direct", 2)
-      .CalcTaskModel(model.EndEffectorEstimate(TestQ(), TestV()), Eigen::VectorXd(),
-                     Eigen::VectorXd(), &A_direct, &d_direct);
+  Eigen::VectorXd d_direct;
+  ExtendedOperationalSpaceComputedTorque("direct", 2, 2)
+      .CalcTaskModel(model.TaskEstimate(TestQ(), TestV()), Eigen::VectorXd(), Eigen::VectorXd(),
+                     &A_direct, &d_direct);
   EXPECT_LT((A - A_direct).norm(), 1e-12 * A.norm());
   EXPECT_LT((d - d_direct).norm(), 1e-12 * (1 + d.norm()));
   // Unlike J_m, A is not singular at the stretched arm (the base recoils, so the tip can
@@ -113,7 +114,7 @@ TEST(ExtendedOperationalSpaceComputedTorque, TaskModelAndSingularity) {
     context->FixInput(law.input("v"), TestV());
     EXPECT_EQ(context->Eval(law.output("singular"))(0), 0.0);
   }
-  ExtendedOperationalSpaceComputedTorque direct("direct", 2);
+  ExtendedOperationalSpaceComputedTorque direct("direct", 2, 2);
   auto context = direct.CreateDefaultContext();
   Eigen::VectorXd xbar(6);
   xbar << 1e-3, 2e-3, 0.1, 0.5e-3, 1e-3 * (1 + 1e-7), -0.2;  // rows [a_1 | d_1], [a_2 | d_2]
@@ -129,10 +130,10 @@ TEST(ExtendedOperationalSpaceComputedTorque, TaskModelAndSingularity) {
 }
 
 TEST(ExtendedOperationalSpaceComputedTorque, Ports) {
-  ExtendedOperationalSpaceComputedTorque composed("law", PaperRobot(0.0));
+  ExtendedOperationalSpaceComputedTorque composed("law", PlanarSetup(PaperRobot(0.0)));
   EXPECT_EQ(composed.input("xbar").size(), 15);
   EXPECT_EQ(composed.input("q").size(), 5);
-  ExtendedOperationalSpaceComputedTorque direct("direct", 2);
+  ExtendedOperationalSpaceComputedTorque direct("direct", 2, 2);
   EXPECT_TRUE(direct.is_direct());
   EXPECT_EQ(direct.num_inputs(), 2);
   EXPECT_EQ(direct.input("xbar").size(), 6);

@@ -8,6 +8,8 @@
 #include "plant/reduced_dynamics.h"
 #include "tests/blocks/robot_test_state.h"
 
+#include "plant/planar_setup.h"
+
 namespace iac {
 namespace {
 
@@ -40,8 +42,8 @@ TEST(JointSpaceComputedTorque, ExactModelGivesTheCommandedJointAccelerationOnThe
   // then moves its joints with qdd_m = qdd_c: eq. (4) linearizes the reduced dynamics.
   for (double payload : {0.0, 200.0}) {
     const RobotParameters truth = PaperRobot(payload);
-    FreeFloatingModel model(truth);
-    ReducedDynamics d = ReducedDynamics::Sized(2);
+    FreeFloatingModel model(PlanarSetup(truth));
+    ReducedDynamics d = ReducedDynamics::Sized(3, 2);
     model.CalcReducedDynamics(TestQ(), TestV(), &d);
     JointSpaceComputedTorque law("law", 2);  // k_p = k_v = 4
     auto context = law.CreateDefaultContext();

@@ -3,8 +3,9 @@
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
 
-#include "plant/end_effector_kinematics.h"
+#include "plant/planar_setup.h"
 #include "plant/reduced_dynamics.h"
+#include "plant/task_kinematics.h"
 #include "tests/blocks/robot_test_state.h"
 
 namespace iac {
@@ -24,12 +25,12 @@ void Unpack(const Eigen::VectorXd& x, int m, int n, Eigen::MatrixXd* X, Eigen::V
 
 TEST(NominalModel, OutputsTheReducedModelOfEq46) {
   const RobotParameters p = PaperRobot(200.0);
-  NominalModel model("model", p);
+  NominalModel model("model", PlanarSetup(p));
   auto context = model.CreateDefaultContext();
   context->FixInput(model.input("q"), TestQ());
   context->FixInput(model.input("v"), TestV());
-  FreeFloatingModel reference(p);
-  ReducedDynamics d = ReducedDynamics::Sized(2);
+  FreeFloatingModel reference(PlanarSetup(p));
+  ReducedDynamics d = ReducedDynamics::Sized(3, 2);
   reference.CalcReducedDynamics(TestQ(), TestV(), &d);
   const Eigen::MatrixXd H = Eigen::MatrixXd(context->EvalMatrix(model.output("H")));
   EXPECT_LT((H - d.H_m).norm(), 1e-12 * d.H_m.norm());
@@ -47,15 +48,15 @@ TEST(NominalModel, EstimatesPredictThePlantsAccelerations) {
   // measured accelerations of the (Simbody) plant: eq. (7) for the joints, and the base
   // and end-effector rows used by the extended law.
   const RobotParameters p = PaperRobot(200.0);
-  NominalModel model("model", p);
+  NominalModel model("model", PlanarSetup(p));
   PlantOracle oracle(p, TestQ(), TestV());
   Eigen::MatrixXd M, Ms, A;
   Eigen::VectorXd b, bs, d;
   const Eigen::VectorXd xs = model.JointAndBaseEstimate(TestQ(), TestV());
   Unpack(xs, 5, 2, &M, &b);
-  Unpack(model.EndEffectorEstimate(TestQ(), TestV()), 2, 2, &A, &d);
-  EndEffectorKinematics kin = EndEffectorKinematics::Sized(2);
-  model.model().CalcEndEffector(TestQ(), TestV(), &kin);
+  Unpack(model.TaskEstimate(TestQ(), TestV()), 2, 2, &A, &d);
+  TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
+  model.model().CalcTaskKinematics(TestQ(), TestV(), &kin);
   for (const Eigen::Vector2d& u :
        {Eigen::Vector2d(0, 0), Eigen::Vector2d(30.0, -12.0), Eigen::Vector2d(-5.0, 40.0)}) {
     Eigen::VectorXd qdd, xdd_s;
@@ -70,11 +71,11 @@ TEST(NominalModel, EstimatesPredictThePlantsAccelerations) {
 
 TEST(NominalModel, IdentityEstimateAndValidation) {
   EXPECT_EQ(NominalModel::IdentityEstimate(2), (Eigen::VectorXd(6) << 1, 0, 0, 0, 1, 0).finished());
-  NominalModel model("model", PaperRobot(0.0));
+  NominalModel model("model", PlanarSetup(PaperRobot(0.0)));
   EXPECT_THROW(model.JointEstimate(Eigen::VectorXd::Zero(3), TestV()), std::invalid_argument);
   RobotParameters bad = PaperRobot(0.0);
   bad.links[0].mass = -1.0;
-  EXPECT_THROW(NominalModel("model", bad), std::invalid_argument);
+  EXPECT_THROW(NominalModel("model", PlanarSetup(bad)), std::invalid_argument);
 }
 
 }  // namespace

@@ -62,9 +62,9 @@ TEST(OperationalPdLaw, SizesFollowTheTaskKind) {
     EXPECT_EQ(law.input("X").size(), TaskPoseSize(kind));
     EXPECT_EQ(law.input("X_d").size(), TaskPoseSize(kind));
     for (const char* port : {"Xd", "Xd_d", "Xdd_d"}) {
-      EXPECT_EQ(law.input(port).size(), TaskVelocitySize(kind)) << port;
+      EXPECT_EQ(law.input(port).size(), TaskDimension(kind)) << port;
     }
-    EXPECT_EQ(law.output("Xdd_c").size(), TaskVelocitySize(kind));
+    EXPECT_EQ(law.output("Xdd_c").size(), TaskDimension(kind));
     EXPECT_EQ(law.parameter("k_p").default_value(), Eigen::VectorXd::Constant(law.dimension(), 4));
   }
   EXPECT_THAT(

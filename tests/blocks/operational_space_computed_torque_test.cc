@@ -5,8 +5,9 @@
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
 
-#include "plant/end_effector_kinematics.h"
+#include "plant/planar_setup.h"
 #include "plant/reduced_dynamics.h"
+#include "plant/task_kinematics.h"
 #include "tests/blocks/robot_test_state.h"
 
 namespace iac {
@@ -22,11 +23,11 @@ struct Rig {
   explicit Rig(double payload, const Eigen::VectorXd& q = TestQ(),
                const Eigen::VectorXd& v = TestV())
       : truth(PaperRobot(payload)),
-        law("law", truth),
+        law("law", PlanarSetup(truth)),
         oracle(truth, q, v),
         context(law.CreateDefaultContext()) {
     law.model().CalcReducedDynamics(q, v, &dyn);
-    law.model().CalcEndEffector(q, v, &kin);
+    law.model().CalcTaskKinematics(q, v, &kin);
     context->FixInput(law.input("H"), Eigen::VectorXd(dyn.H_m.reshaped()));
     context->FixInput(law.input("V"), dyn.V_m);
     context->FixInput(law.input("q"), q);
@@ -59,8 +60,8 @@ struct Rig {
   OperationalSpaceComputedTorque law;
   PlantOracle oracle;
   std::unique_ptr<Context> context;
-  ReducedDynamics dyn = ReducedDynamics::Sized(2);
-  EndEffectorKinematics kin = EndEffectorKinematics::Sized(2);
+  ReducedDynamics dyn = ReducedDynamics::Sized(3, 2);
+  TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
 };
 
 TEST(OperationalSpaceComputedTorque, ExactModelAndMeasurementGiveTheCommandedAcceleration) {
@@ -141,7 +142,7 @@ TEST(OperationalSpaceComputedTorque, DampsAndFlagsAKinematicSingularity) {
 }
 
 TEST(OperationalSpaceComputedTorque, PortsAreNamedAndSized) {
-  OperationalSpaceComputedTorque law("law", PaperRobot(0.0));
+  OperationalSpaceComputedTorque law("law", PlanarSetup(PaperRobot(0.0)));
   EXPECT_EQ(law.input("Xdd_c").size(), 2);
   EXPECT_EQ(law.input("H").size(), 4);
   EXPECT_EQ(law.input("V").size(), 2);
@@ -150,7 +151,8 @@ TEST(OperationalSpaceComputedTorque, PortsAreNamedAndSized) {
   EXPECT_EQ(law.input("xdd_s").size(), 3);
   EXPECT_EQ(law.output("u").size(), 2);
   EXPECT_EQ(law.output("singular").size(), 1);
-  EXPECT_THROW(OperationalSpaceComputedTorque("law", PaperRobot(0.0), DampedLeastSquares{0.0, 0.1}),
+  EXPECT_THROW(OperationalSpaceComputedTorque("law", PlanarSetup(PaperRobot(0.0)),
+                                              DampedLeastSquares{0.0, 0.1}),
                std::invalid_argument);
 }
 

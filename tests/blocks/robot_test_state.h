@@ -9,6 +9,7 @@
 
 #include "framework/context.h"
 #include "plant/free_floating_plant.h"
+#include "plant/planar_setup.h"
 #include "plant/robot_parameters.h"
 
 namespace iac::testing {
@@ -36,7 +37,7 @@ inline Eigen::VectorXd TestV() {
 struct PlantOracle {
   explicit PlantOracle(const RobotParameters& truth, const Eigen::VectorXd& q,
                        const Eigen::VectorXd& v)
-      : plant("plant", truth), context(plant.CreateDefaultContext()) {
+      : plant("plant", PlanarSetup(truth)), context(plant.CreateDefaultContext()) {
     context->mutable_continuous_state(plant) = plant.MakeContinuousState(q, v);
   }
   /// [qdd_m; xdd_s] under torques u.

@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
 
-#include "plant/end_effector_kinematics.h"
 #include "plant/free_floating_model.h"
+#include "plant/free_floating_plant.h"
+#include "plant/planar_setup.h"
 #include "plant/reduced_dynamics.h"
+#include "plant/task_kinematics.h"
 #include "tests/blocks/robot_test_state.h"
 #include "tests/plant/closed_form_planar_robot.h"
 
@@ -44,77 +46,82 @@ double ClosedFormRho(const RobotParameters& p, const Eigen::VectorXd& q) {
 
 // rho(G) from the model's own queries, by another factorization and eigen-solver path.
 double ModelRho(const RobotParameters& p, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
-  const FreeFloatingModel model(p);
-  ReducedDynamics d = ReducedDynamics::Sized(2);
-  EndEffectorKinematics kin = EndEffectorKinematics::Sized(2);
+  const FreeFloatingModel model(PlanarSetup(p));
+  ReducedDynamics d = ReducedDynamics::Sized(3, 2);
+  TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
   model.CalcReducedDynamics(q, v, &d);
-  model.CalcEndEffector(q, v, &kin);
+  model.CalcTaskKinematics(q, v, &kin);
   return ReferenceRho(d.H_ss, d.H_sm, kin.J_s, kin.J_m);
 }
 
 // [theta, x, y, q_m(0)] at rest.
-Eigen::VectorXd InitialQ(const RobotParameters& p) {
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(5);
-  q.tail(2) = p.initial_joint_angles;
-  return q;
+Eigen::VectorXd InitialQ(const RobotParameters& p) { return PlanarInitialQ(p); }
+
+/// The true H (5 x 5) and J (2 x 5) of `p` at (q, v), as the plant's "H" and "J" give them.
+void TrueHJ(const RobotParameters& p, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
+            Eigen::MatrixXd* H, Eigen::MatrixXd* J) {
+  const FreeFloatingModel model(PlanarSetup(p));
+  ReducedDynamics d = ReducedDynamics::Sized(3, 2);
+  TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
+  model.CalcReducedDynamics(q, v, &d);
+  model.CalcTaskKinematics(q, v, &kin);
+  H->resize(5, 5);
+  *H << d.H_ss, d.H_sm, d.H_sm.transpose(), d.H_mm;
+  J->resize(2, 5);
+  *J << kin.J_s, kin.J_m;
 }
 
-double BlockRho(SpacecraftLoopGain& block, Context& context, double t, const Eigen::VectorXd& q,
-                const Eigen::VectorXd& v) {
-  context.SetTime(t);
-  context.FixInput(block.input("q"), q);
-  context.FixInput(block.input("v"), v);
-  return context.Eval(block.output("rho"))(0);
+double BlockRho(const RobotParameters& p, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  SpacecraftLoopGain block("gain", 3, 2, 2);
+  auto context = block.CreateDefaultContext();
+  Eigen::MatrixXd H, J;
+  TrueHJ(p, q, v, &H, &J);
+  context->FixInput(block.input("H"), H.reshaped());
+  context->FixInput(block.input("J"), J.reshaped());
+  return context->Eval(block.output("rho"))(0);
 }
 
 TEST(SpacecraftLoopGain, RhoIsTheSpectralRadiusOfTheLoopGain) {
   for (double payload : {0.0, 200.0, 505.0}) {
     const RobotParameters p = PaperRobot(payload);
-    SpacecraftLoopGain block("gain", p);
-    auto context = block.CreateDefaultContext();
     for (const Eigen::VectorXd& q : {TestQ(), InitialQ(p), TestQ(1.0)}) {
-      const double rho = BlockRho(block, *context, 0.0, q, TestV());
+      const double rho = BlockRho(p, q, TestV());
       EXPECT_NEAR(rho, ModelRho(p, q, TestV()), 1e-10) << "payload " << payload;
       EXPECT_NEAR(rho, ClosedFormRho(p, q), 1e-8) << "payload " << payload;
-      EXPECT_NEAR(SpacecraftLoopGain::SpectralRadius(FreeFloatingModel(p), q, TestV()), rho, 1e-15);
     }
   }
 }
 
 TEST(SpacecraftLoopGain, DependsOnPositionsOnly) {
   const RobotParameters p = PaperRobot(200.0);
-  SpacecraftLoopGain block("gain", p);
-  auto context = block.CreateDefaultContext();
-  const double moving = BlockRho(block, *context, 0.0, TestQ(), TestV());
-  const double at_rest = BlockRho(block, *context, 0.0, TestQ(), Eigen::VectorXd::Zero(5));
-  EXPECT_NEAR(moving, at_rest, 1e-12);
+  EXPECT_NEAR(BlockRho(p, TestQ(), TestV()), BlockRho(p, TestQ(), Eigen::VectorXd::Zero(5)), 1e-12);
 }
 
-TEST(SpacecraftLoopGain, SwitchesToTheModelWithoutPayloadAtTheReleaseTime) {
+TEST(SpacecraftLoopGain, FromThePlantItFollowsThePayloadRelease) {
   const RobotParameters p = PaperRobot(505.0);
-  SpacecraftLoopGain block("gain", p, /*release_time=*/5.0);
+  const FreeFloatingPlant plant("plant", PlanarSetup(p, 5.0), TestQ(), TestV());
+  SpacecraftLoopGain block("gain", 3, 2, 2);
+  auto plant_context = plant.CreateDefaultContext();
   auto context = block.CreateDefaultContext();
+  const auto rho_of_plant = [&] {
+    context->FixInput(block.input("H"), plant_context->Eval(plant.output("H")));
+    context->FixInput(block.input("J"), plant_context->Eval(plant.output("J")));
+    return context->Eval(block.output("rho"))(0);
+  };
   const double loaded = ModelRho(p, TestQ(), TestV());
   const double released = ModelRho(PaperRobot(0.0), TestQ(), TestV());
   ASSERT_GT(std::abs(loaded - released), 0.05);  // the switch is visible
-  EXPECT_NEAR(BlockRho(block, *context, 0.0, TestQ(), TestV()), loaded, 1e-10);
-  EXPECT_NEAR(BlockRho(block, *context, 4.999, TestQ(), TestV()), loaded, 1e-10);
-  EXPECT_NEAR(BlockRho(block, *context, 5.0, TestQ(), TestV()), released, 1e-10);
-  EXPECT_NEAR(BlockRho(block, *context, 7.0, TestQ(), TestV()), released, 1e-10);
-  // Without a release time the payload stays on.
-  SpacecraftLoopGain kept("kept", p);
-  auto kept_context = kept.CreateDefaultContext();
-  EXPECT_NEAR(BlockRho(kept, *kept_context, 7.0, TestQ(), TestV()), loaded, 1e-10);
+  EXPECT_NEAR(rho_of_plant(), loaded, 1e-10);
+  static_cast<const DiscreteValue<bool>&>(plant.state_group("held_payload"))
+      .Set(*plant_context, false);
+  EXPECT_NEAR(rho_of_plant(), released, 1e-10);
 }
 
 TEST(SpacecraftLoopGain, HeavierPayloadGivesLargerRho) {
   for (const Eigen::VectorXd& q : {InitialQ(PaperRobot(0.0)), TestQ()}) {
     double previous = 0.0;
     for (double payload : {0.0, 200.0, 505.0, 2000.0}) {
-      const RobotParameters p = PaperRobot(payload);
-      SpacecraftLoopGain block("gain", p);
-      auto context = block.CreateDefaultContext();
-      const double rho = BlockRho(block, *context, 0.0, q, TestV());
+      const double rho = BlockRho(PaperRobot(payload), q, TestV());
       EXPECT_GT(rho, previous) << "payload " << payload << " kg";
       previous = rho;
     }
@@ -123,11 +130,15 @@ TEST(SpacecraftLoopGain, HeavierPayloadGivesLargerRho) {
 
 TEST(SpacecraftLoopGain, PaperRobotWith200KgIsBelowOneAtTheInitialConfiguration) {
   const RobotParameters p = PaperRobot(200.0);
-  SpacecraftLoopGain block("gain", p);
-  auto context = block.CreateDefaultContext();
-  const double rho = BlockRho(block, *context, 0.0, InitialQ(p), Eigen::VectorXd::Zero(5));
+  const double rho = BlockRho(p, InitialQ(p), Eigen::VectorXd::Zero(5));
   EXPECT_GT(rho, 0.5);
   EXPECT_LT(rho, 1.0);
+}
+
+TEST(SpacecraftLoopGain, AFixedBaseHasNoLoop) {
+  EXPECT_EQ(SpacecraftLoopGain::SpectralRadius(Eigen::MatrixXd::Identity(2, 2),
+                                               Eigen::MatrixXd::Identity(2, 2), 0),
+            0.0);
 }
 
 }  // namespace

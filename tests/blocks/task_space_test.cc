@@ -11,11 +11,11 @@ TEST(TaskSpace, SizesOfPosesAndVelocities) {
   static_assert(TaskPoseSize(TaskKind::kPlanarPosition) == 2);
   static_assert(TaskPoseSize(TaskKind::kPosition) == 3);
   static_assert(TaskPoseSize(TaskKind::kPose) == 7);
-  static_assert(TaskVelocitySize(TaskKind::kPlanarPosition) == 2);
-  static_assert(TaskVelocitySize(TaskKind::kPosition) == 3);
-  static_assert(TaskVelocitySize(TaskKind::kPose) == 6);
+  static_assert(TaskDimension(TaskKind::kPlanarPosition) == 2);
+  static_assert(TaskDimension(TaskKind::kPosition) == 3);
+  static_assert(TaskDimension(TaskKind::kPose) == 6);
   for (TaskKind kind : {TaskKind::kPlanarPosition, TaskKind::kPosition, TaskKind::kPose}) {
-    EXPECT_EQ(TaskVelocitySize(kind), TaskDimension(kind));
+    EXPECT_EQ(TaskDimension(kind), TaskDimension(kind));
   }
 }
 

@@ -16,6 +16,8 @@
 #include "plant/urdf_loader.h"
 #include "tests/allocation_count.h"
 
+#include "plant/planar_setup.h"
+
 namespace iac {
 namespace {
 
@@ -162,12 +164,12 @@ TEST_P(MujocoVsSimbody, PaperRobotDynamicsMatchFreeFloatingModel) {
   const double payload_mass = GetParam();
   RobotParameters parameters = RobotParameters::Paper();
   parameters.payload_mass = payload_mass;
-  const FreeFloatingModel simbody(parameters);
+  const FreeFloatingModel simbody(PlanarSetup(parameters));
   std::vector<Payload> held;
   if (payload_mass > 0.0) held.push_back(Payload::PointMass("payload", "tool", payload_mass));
   const MujocoModel mujoco(LoadUrdfFile(RobotPath("paper.urdf")), held);
   ASSERT_EQ(mujoco.num_v(), 5);
-  ReducedDynamics d = ReducedDynamics::Sized(2);
+  ReducedDynamics d = ReducedDynamics::Sized(3, 2);
   Eigen::MatrixXd H(5, 5), M(5, 5);
   Eigen::VectorXd V(5), c(5), vdot(5);
   WorstError worst_h("paper robot, payload " + NumberText(payload_mass) + " kg: M vs Simbody H");
