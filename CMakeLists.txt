@@ -24,10 +24,15 @@ find_package(yaml-cpp 0.7 CONFIG REQUIRED)     # scenario files; the imported ta
 find_package(mujoco 2.2 CONFIG REQUIRED)       # Debian libmujoco-dev 2.2.2; the target is mujoco::mujoco
 
 # Debian's Simbody was built without NDEBUG and StateImpl.h changes layout under NDEBUG:
-# every translation unit that includes Simbody must be compiled with -UNDEBUG.
-foreach(simbody_target SimTKcommon SimTKmath SimTKsimbody)
-  set_property(TARGET ${simbody_target} APPEND PROPERTY INTERFACE_COMPILE_OPTIONS -UNDEBUG)
-endforeach()
+# the targets whose sources include Simbody's headers (iac_plant, and the benchmarks that
+# time bare Simbody) are compiled with -UNDEBUG, PRIVATE, and only they: everything else,
+# the framework's and the blocks' hot loops among them, keeps NDEBUG (Eigen without
+# assertions) in Release. No public header of plant/ includes Simbody (simbody_system.h and
+# simbody_task.h are plant/'s internals).
+function(iac_uses_simbody target)
+  target_link_libraries(${target} PRIVATE SimTKsimbody SimTKmath SimTKcommon)
+  target_compile_options(${target} PRIVATE -UNDEBUG)
+endfunction()
 
 # Debian's mujoco 2.2.2 target lists /usr/include/libqhull_r/ (from libqhull-dev, which its
 # headers do not need and which may be absent): keep only the include directories that exist.
@@ -99,6 +104,9 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/plot/ DESTINATION ${IAC_INSTALL_
         FILES_MATCHING PATTERN "*.gp")
 # AnimationPage::DefaultPlayerDir looks in <prefix>/share/iac/animate.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/animate/ DESTINATION ${CMAKE_INSTALL_DATADIR}/iac/animate)
+# plant/shipped_robots.h's RobotFile looks in <prefix>/share/iac/robots.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/iac/robots
+        FILES_MATCHING PATTERN "*.urdf")
 
 set(IAC_INSTALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/iac)
 install(EXPORT iacTargets NAMESPACE iac:: DESTINATION ${IAC_INSTALL_CMAKE_DIR})

@@ -10,8 +10,12 @@ iac_benchmark(bench_framework iac_framework)
 iac_benchmark(bench_plant iac_plant)
 if(TARGET bench_plant)
   target_compile_definitions(bench_plant PRIVATE IAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # robots/
+  iac_uses_simbody(bench_plant)  # times bare Simbody beside the plant
 endif()
 iac_benchmark(bench_experiments iac_diagrams)
+if(TARGET bench_experiments)
+  iac_uses_simbody(bench_experiments)  # its hand-fused loop calls Simbody directly
+endif()
 
 # The fused loop of bench_experiments must compute what the diagram computes.
 if(TARGET bench_experiments)

@@ -46,4 +46,14 @@ test -s "$work/run/figures/fig2.svg" || fail "no fig2.svg"
 grep -q 'skipping fig3' "$work/plot.err" || fail "no note for the missing fig3 CSV"
 
 "$iac" plot "$work/nosuch" 2> /dev/null && fail "iac plot on a missing directory succeeded"
+
+"$iac" robot ets7 > "$work/robot.txt" || fail "iac robot ets7 exited $?"
+grep -q "base: free (6 dofs), arm: 6 joints" "$work/robot.txt" || fail "iac robot: $(cat "$work/robot.txt")"
+grep -q "condition number" "$work/robot.txt" || fail "iac robot shows no condition number"
+sed 's/ixx="[^"]*" ixy="[^"]*" ixz="[^"]*" iyy="[^"]*" iyz="[^"]*" izz="[^"]*"/ixx="0.25" ixy="0" ixz="0" iyy="0.25" iyz="0" izz="1.69"/' \
+  "$(dirname "$0")/../robots/ets7.urdf" > "$work/bad.urdf"
+"$iac" robot "$work/bad.urdf" > /dev/null 2> "$work/robot.err"
+test $? -eq 2 || fail "iac robot on a bad inertia did not exit 2"
+grep -q "triangle inequality" "$work/robot.err" || fail "bad inertia: $(cat "$work/robot.err")"
+grep -q "bad.urdf:[0-9]*: link" "$work/robot.err" || fail "no file:line: link in: $(cat "$work/robot.err")"
 echo "cli_test: all checks passed"

@@ -6,6 +6,8 @@
 //                                              writes DIR/NAME.csv and DIR/NAME.summary.json
 //   iac dot NAME [--set key=value]...          the experiment's block graph as Graphviz DOT
 //   iac plot DIR                               Figs. 2-9 from DIR/*.csv into DIR/figures/
+//   iac robot NAME|FILE.urdf [--end-effector LINK] [--task KIND] [--q VALUES]
+//                                              a robot model's summary (plant/robot_report.h)
 //
 // Exit codes: 0 success, 1 a run or a tool failed, 2 bad command line (unknown experiment,
 // unknown --set key or bad value). Diverged runs are results, not failures: they exit 0.
@@ -16,6 +18,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -35,6 +38,9 @@
 #include "diagrams/experiment_runner.h"
 #include "diagrams/paper_path.h"
 #include "framework/dot_export.h"
+#include "plant/robot_report.h"
+#include "plant/shipped_robots.h"
+#include "plant/urdf_loader.h"
 
 extern char** environ;
 
@@ -164,6 +170,64 @@ int Run(const std::vector<std::string>& names, const std::string& out_dir,
 int Dot(const std::string& name, const std::vector<std::string>& sets) {
   const iac::ExperimentDiagram experiment(Configure(name, sets));
   std::cout << iac::ToDot(experiment.diagram());
+  return 0;
+}
+
+// ---- robot --------------------------------------------------------------------------------
+
+/// Numbers separated by commas or spaces, e.g. "0, 2.0944".
+Eigen::VectorXd ParseNumbers(const std::string& option, const std::string& text) {
+  std::vector<double> values;
+  std::string field;
+  std::istringstream fields(text);
+  while (fields >> field) {
+    std::istringstream parts(field);
+    for (std::string part; std::getline(parts, part, ',');) {
+      if (part.empty()) continue;
+      char* end = nullptr;
+      const double value = std::strtod(part.c_str(), &end);
+      if (end == part.c_str() || *end != '\0' || !std::isfinite(value)) {
+        throw UsageError(option + ": expected numbers, got '" + part + "'");
+      }
+      values.push_back(value);
+    }
+  }
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+iac::TaskKind ParseTaskKind(const std::string& text) {
+  for (iac::TaskKind kind :
+       {iac::TaskKind::kPlanarPosition, iac::TaskKind::kPosition, iac::TaskKind::kPose}) {
+    if (text == iac::TaskKindName(kind)) return kind;
+  }
+  throw UsageError("--task: expected planar_position, position or pose, got '" + text + "'");
+}
+
+/// `iac robot`: load, validate, summarize. A bad file is a usage error (exit 2).
+int Robot(const std::string& name, const std::string& end_effector, const std::string& task,
+          const std::string& joints) {
+  try {
+    iac::UrdfOptions options;
+    options.end_effector = end_effector;
+    iac::RobotSetup setup{iac::LoadUrdfFile(iac::RobotFile(name), options), {}, {}};
+    const bool planar = setup.robot.base_kind() == iac::BaseKind::kPlanar;
+    setup.task.kind = task.empty()
+                          ? (planar ? iac::TaskKind::kPlanarPosition : iac::TaskKind::kPose)
+                          : ParseTaskKind(task);
+    Eigen::VectorXd q0 = setup.robot.DefaultQ();
+    if (!joints.empty()) {
+      const Eigen::VectorXd q_m = ParseNumbers("--q", joints);
+      if (q_m.size() != setup.robot.num_joints()) {
+        throw UsageError("--q: expected " + std::to_string(setup.robot.num_joints()) +
+                         " joint values, got " + std::to_string(q_m.size()));
+      }
+      q0.tail(q_m.size()) = q_m;
+    }
+    std::cout << "robot " << iac::RobotFile(name) << "\n";
+    iac::WriteRobotReport(setup, q0, std::cout);
+  } catch (const iac::RobotModelError& e) {
+    throw UsageError(e.what());
+  }
   return 0;
 }
 
@@ -423,6 +487,14 @@ int main(int argc, char** argv) {
   std::string plot_dir;
   plot->add_option("DIR", plot_dir, "directory written by `iac run --out DIR`")->required();
 
+  auto* robot = app.add_subcommand("robot", "summarize a robot model (URDF) before flying it");
+  std::string robot_name, robot_end_effector, robot_task, robot_q;
+  robot->add_option("ROBOT", robot_name, "a shipped robot (paper, planar3, ets7) or a URDF file")
+      ->required();
+  robot->add_option("--end-effector", robot_end_effector, "the task link (default: the one leaf)");
+  robot->add_option("--task", robot_task, "planar_position, position or pose (default by base)");
+  robot->add_option("--q", robot_q, "joint angles for q0, comma-separated (default: zeros)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -441,6 +513,9 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("dot")) return Dot(dot_name, dot_sets);
     if (app.got_subcommand("plot")) return Plot(plot_dir);
+    if (app.got_subcommand("robot")) {
+      return Robot(robot_name, robot_end_effector, robot_task, robot_q);
+    }
   } catch (const UsageError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitUsage;

@@ -446,3 +446,30 @@ TEST(FreeFloatingModelSpatial, ThePaperRobotOnAFreeBaseEqualsThePlanarModelInThe
 
 }  // namespace
 }  // namespace iac
+
+namespace iac {
+namespace {
+
+TEST(FreeFloatingModelSpatial, PaperUrdfBuildsTodaysSystem) {
+  RobotSetup from_file{LoadUrdfFile(std::string(IAC_SOURCE_DIR) + "/robots/paper.urdf"), {}, {}};
+  from_file.task.frame = "tool";
+  const FreeFloatingModel urdf(from_file), parameters(PlanarSetup(RobotParameters::Paper()));
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> d(-2.0, 2.0);
+  ReducedDynamics a = ReducedDynamics::Sized(3, 2), b = a;
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = Eigen::VectorXd::NullaryExpr(5, [&] { return d(rng); });
+    const Eigen::VectorXd v = Eigen::VectorXd::NullaryExpr(5, [&] { return d(rng); });
+    urdf.CalcReducedDynamics(q, v, &a);
+    parameters.CalcReducedDynamics(q, v, &b);
+    for (const auto& [x, y] : {std::pair{&a.H_ss, &b.H_ss}, std::pair{&a.H_sm, &b.H_sm},
+                               std::pair{&a.H_mm, &b.H_mm}}) {
+      EXPECT_LT((*x - *y).norm(), 1e-12 * y->norm()) << trial;
+    }
+    EXPECT_LT((a.V_s - b.V_s).norm(), 1e-12 * std::max(1.0, b.V_s.norm())) << trial;
+    EXPECT_LT((a.V_mq - b.V_mq).norm(), 1e-12 * std::max(1.0, b.V_mq.norm())) << trial;
+  }
+}
+
+}  // namespace
+}  // namespace iac

@@ -13,6 +13,7 @@
 #include <Eigen/Cholesky>
 
 #include "plant/free_floating_model.h"
+#include "plant/free_floating_plant.h"
 #include "plant/urdf_loader.h"
 #include "tests/allocation_count.h"
 
@@ -460,6 +461,63 @@ TEST(MujocoModel, QueriesDoNotAllocate) {
   EXPECT_TRUE(vdot.allFinite() && M.allFinite() && c.allFinite() && std::isfinite(energy) &&
               h.allFinite() && X.matrix().allFinite() && q_next.allFinite());
 }
+
+}  // namespace
+}  // namespace iac
+
+namespace iac {
+namespace {
+
+/// Every shipped robot, with and without a held payload: the independent engine's
+/// generalized accelerations equal Simbody's (the plant's) at random states and torques.
+struct ShippedCase {
+  std::string file;
+  bool with_payload;
+};
+void PrintTo(const ShippedCase& c, std::ostream* os) {
+  *os << c.file << (c.with_payload ? " + payload" : "");
+}
+class MujocoVsSimbodyPlant : public ::testing::TestWithParam<ShippedCase> {};
+
+TEST_P(MujocoVsSimbodyPlant, AccelerationsAgreeForEveryShippedRobot) {
+  RobotSetup setup{LoadUrdfFile(std::string(IAC_SOURCE_DIR) + "/robots/" + GetParam().file), {},
+                   {}};
+  if (GetParam().with_payload) {
+    Payload box = HeldBox();
+    if (setup.robot.base_kind() == BaseKind::kPlanar) {  // stays in the plane
+      box.pose = Eigen::Isometry3d::Identity();
+      box.pose.translation() = Eigen::Vector3d(0.1, -0.05, 0.0);
+      box.mass_properties.center_of_mass.z() = 0.0;
+      box.mass_properties.inertia = Eigen::Vector3d(1.0, 2.0, 2.5).asDiagonal();
+    }
+    setup.payloads.push_back(box);
+  }
+  const MujocoModel mujoco(setup.robot, setup.payloads);
+  const FreeFloatingPlant plant("plant", setup);
+  auto context = plant.CreateDefaultContext();
+  WorstError worst("mujoco vs simbody, " + GetParam().file);
+  std::mt19937 rng(41);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::VectorXd q = RandomQ(mujoco, setup.robot.base_kind(), setup.robot.num_q(), rng);
+    const Eigen::VectorXd v = Uniform(mujoco.num_v(), 1.0, rng);
+    const Eigen::VectorXd u = Uniform(mujoco.num_joints(), 20.0, rng);
+    context->mutable_continuous_state(plant) = plant.MakeContinuousState(q, v);
+    context->FixInput(plant.input("u"), u);
+    Eigen::VectorXd simbody(mujoco.num_v());
+    simbody << context->Eval(plant.output("xdd_s")), context->Eval(plant.output("qdd_m"));
+    Eigen::VectorXd vdot(mujoco.num_v());
+    mujoco.CalcAcceleration(q, v, u, vdot);
+    EXPECT_LT(worst(RelativeError(vdot, simbody)), 1e-8) << "trial " << trial;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, MujocoVsSimbodyPlant,
+                         ::testing::Values(ShippedCase{"paper.urdf", false},
+                                           ShippedCase{"paper.urdf", true},
+                                           ShippedCase{"planar3.urdf", false},
+                                           ShippedCase{"planar3.urdf", true},
+                                           ShippedCase{"ets7.urdf", false},
+                                           ShippedCase{"ets7.urdf", true}));
 
 }  // namespace
 }  // namespace iac
