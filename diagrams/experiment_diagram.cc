@@ -1,6 +1,5 @@
 #include "diagrams/experiment_diagram.h"
 
-#include <cmath>
 #include <utility>
 
 #include "blocks/extended_operational_space_computed_torque.h"
@@ -46,12 +45,11 @@ class LogWiring {
     sizes_.push_back(port.size());
     names_.insert(names_.end(), names.begin(), names.end());
   }
-  const SignalLogger& Build(DiagramBuilder& builder, double period, double t_end) {
+  const SignalLogger& Build(DiagramBuilder& builder, double period) {
     auto& mux = builder.Add<Mux>("log_signals", sizes_);
     for (size_t k = 0; k < ports_.size(); ++k)
       builder.Connect(*ports_[k], mux.input(static_cast<int>(k)));
-    const int rows = static_cast<int>(std::ceil(t_end / period)) + 2;
-    auto& logger = builder.Add<SignalLogger>("log", names_, period, rows);
+    auto& logger = builder.Add<SignalLogger>("log", names_, period);
     builder.Connect(mux.output("y"), logger.input("u"));
     return logger;
   }
@@ -225,7 +223,7 @@ ExperimentDiagram::ExperimentDiagram(const ExperimentConfig& config) : config_(c
   }
   log.Add(plant.output("x_true"), EstimateNames("M_", "b_", n));
   log.Add(*innovation_joint, Indexed("innov_", innovation_joint->size()));
-  logger_ = &log.Build(b, config_.log_period, config_.t_end);
+  logger_ = &log.Build(b, config_.log_period);
 
   diagram_ = b.Build();
 }

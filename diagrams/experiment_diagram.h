@@ -23,8 +23,9 @@ namespace iac {
 /// is evaluated at the samples t_k from the measurements at t_k, and plant.xdd_s at t_k was
 /// produced by the previous torque u_(k-1) (the sampled loop of eq. 51). The estimator
 /// integrates continuously with the held torque. Covariance resets, trajectory breakpoints
-/// and the payload release are events of their blocks. A SignalLogger "log" records the
-/// columns of column_names() every log_period.
+/// and the payload release are events of their blocks. A SignalLogger "log" passes the
+/// columns of column_names() to its observers every log_period (RunExperiment attaches a
+/// CSV writer and a RunSummaryAccumulator).
 class ExperimentDiagram {
  public:
   explicit ExperimentDiagram(const ExperimentConfig& config);

@@ -23,8 +23,14 @@ struct ExperimentRun {
 /// stops cleanly with diverged = true and its time, when the tracking error passes
 /// divergence_error, a torque passes divergence_torque, any value becomes NaN or infinite,
 /// or the numerics fail (std::runtime_error from a block or the integrator); its CSV and
-/// summary are still written. `progress`, if given, is called with
-/// the simulated time about every 0.5 s.
+/// summary are still written. `progress`, if given, is called with the simulated time
+/// about every 0.5 s.
+///
+/// Nothing of the log is kept in memory: the CSV is streamed while the run goes
+/// (CsvLogWriter) and the summary accumulated (RunSummaryAccumulator). Both files appear
+/// under their names only complete (AtomicFileWriter), the CSV before the JSON; a killed
+/// run leaves only NAME.csv.partial-<pid>-<k>. A write error (disk full) stops the run at
+/// the next step and throws std::runtime_error naming the file, leaving neither file.
 ExperimentRun RunExperiment(const ExperimentConfig& config, const std::string& out_dir,
                             const std::function<void(double)>& progress = {});
 

@@ -8,7 +8,8 @@
 
 namespace iac {
 
-/// The figures of merit of one run, computed from its log (so from its CSV too):
+/// The figures of merit of one run, computed from its log row by row (RunSummaryAccumulator,
+/// while the run goes) or from its CSV (FromLog):
 ///   rms_error_m, max_error_m, final_error_m: |ee - ee_des| over the logged samples, m;
 ///   obstacle_clearance_m: min over samples of |ee - C| - r (negative: collision), m;
 ///   peak_torque_Nm: max |u_i|;
@@ -30,7 +31,8 @@ struct RunSummary {
   long long steps = 0;
   double wall_time_s = 0;
 
-  /// The log-derived figures of a run of `config`: its adaptation selects
+  /// The log-derived figures of a run of `config` from its table ("t" first), by feeding
+  /// its rows to a RunSummaryAccumulator: `config`'s adaptation selects
   /// param_error_final; its true robot's total mass (kg) and reach (sum of link lengths,
   /// m) set the momentum scale.
   static RunSummary FromLog(const LogTable& log, const ExperimentConfig& config);

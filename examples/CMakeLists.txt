@@ -3,7 +3,8 @@
 add_executable(custom_diagram custom_diagram.cc)
 target_link_libraries(custom_diagram PRIVATE iac_blocks iac_plant iac_framework iac_warnings)
 add_test(NAME example_custom_diagram
-         COMMAND custom_diagram ${CMAKE_CURRENT_BINARY_DIR}/custom_diagram.dot)
+         COMMAND custom_diagram ${CMAKE_CURRENT_BINARY_DIR}/custom_diagram.dot
+                 ${CMAKE_CURRENT_BINARY_DIR}/custom_diagram.csv)
 set_tests_properties(example_custom_diagram PROPERTIES
   TIMEOUT 300 PASS_REGULAR_EXPRESSION "rms error .* block graph in")
 

@@ -10,10 +10,12 @@
 //                  ^               |
 //                  +--- estimator <+ (hold.u, plant.ee_velocity)
 //
-// It flies 0.2 m along a straight line in 3 s, holds the end point to t = 5 s, prints
-// the tracking error and the peak torque, and writes the block graph as DOT.
+// It flies 0.2 m along a straight line in 3 s, holds the end point to t = 5 s, streams
+// the logged signals to a CSV file, prints the tracking error and the peak torque
+// (computed from the rows as they are logged), and writes the block graph as DOT.
 //
-// Usage: custom_diagram [DOT_FILE]   (default custom_diagram.dot; render: dot -Tsvg)
+// Usage: custom_diagram [DOT_FILE [CSV_FILE]]
+//        (defaults custom_diagram.dot and custom_diagram.csv; render: dot -Tsvg)
 
 #include <cmath>
 #include <fstream>
@@ -26,6 +28,7 @@
 #include "blocks/nominal_model.h"
 #include "blocks/operational_pd_law.h"
 #include "blocks/trapezoidal_line.h"
+#include "framework/csv_log_writer.h"
 #include "framework/diagram_builder.h"
 #include "framework/dot_export.h"
 #include "framework/primitives/mux.h"
@@ -34,8 +37,30 @@
 #include "framework/simulator.h"
 #include "plant/free_floating_plant.h"
 
+/// Tracking error |X - X_d| (m) and peak torque (N m) over the rows of the logger below
+/// (ee_x, ee_y, ee_x_des, ee_y_des, u_1, u_2), accumulated as they are logged.
+class TrackingStatistics : public iac::LogObserver {
+ public:
+  void OnRow(double, const Eigen::Ref<const Eigen::VectorXd>& row) override {
+    const double error = std::hypot(row[0] - row[2], row[1] - row[3]);
+    sum_squares_ += error * error;
+    max_error_ = std::max(max_error_, error);
+    peak_torque_ = std::max({peak_torque_, std::abs(row[4]), std::abs(row[5])});
+    ++rows_;
+  }
+  int rows() const { return rows_; }
+  double rms_error() const { return std::sqrt(sum_squares_ / std::max(1, rows_)); }
+  double max_error() const { return max_error_; }
+  double peak_torque() const { return peak_torque_; }
+
+ private:
+  int rows_ = 0;
+  double sum_squares_ = 0.0, max_error_ = 0.0, peak_torque_ = 0.0;
+};
+
 int main(int argc, char** argv) {
   const std::string dot_path = argc > 1 ? argv[1] : "custom_diagram.dot";
+  const std::string csv_path = argc > 2 ? argv[2] : "custom_diagram.csv";
   constexpr double kSamplePeriod = 1e-3;  // s, controller sample-and-hold
   constexpr double kEndTime = 5.0;        // s
 
@@ -88,34 +113,29 @@ int main(int argc, char** argv) {
   builder.Connect(plant.output("ee_position"), signals.input("u0"));
   builder.Connect(trajectory.output("X_d"), signals.input("u1"));
   builder.Connect(hold.output("y"), signals.input("u2"));
-  auto& logger = builder.Add<iac::SignalLogger>(
-      "log", std::vector<std::string>{"ee_x", "ee_y", "ee_x_des", "ee_y_des", "u_1", "u_2"}, 0.01,
-      1000);
+  const std::vector<std::string> columns{"ee_x", "ee_y", "ee_x_des", "ee_y_des", "u_1", "u_2"};
+  auto& logger = builder.Add<iac::SignalLogger>("log", columns, 0.01);
   builder.Connect(signals.output("y"), logger.input("u"));
 
+  // The logger keeps no rows: it hands each one to its observers (declared before the
+  // simulator, so they outlive its context). The CSV appears, complete, at Commit().
   const std::unique_ptr<iac::Diagram> diagram = builder.Build();
+  iac::CsvLogWriter csv(csv_path, columns);
+  TrackingStatistics statistics;
   iac::Simulator simulator(*diagram);
+  logger.AddObserver(simulator.mutable_context(), csv);
+  logger.AddObserver(simulator.mutable_context(), statistics);
   const iac::SimulationResult result = simulator.AdvanceTo(kEndTime);
   if (!result.reached_end()) {
     std::cerr << "custom_diagram: stopped at t = " << result.time << " s: " << result.message
               << "\n";
     return 1;
   }
-
-  // Tracking error |X - X_d| (m) and peak torque (N m) over the logged samples.
-  const iac::SignalLog& log = logger.log(simulator.context());
-  double sum_squares = 0.0, max_error = 0.0, peak_torque = 0.0;
-  for (int k = 0; k < log.num_samples(); ++k) {
-    const double error =
-        std::hypot(log.value(k, 0) - log.value(k, 2), log.value(k, 1) - log.value(k, 3));
-    sum_squares += error * error;
-    max_error = std::max(max_error, error);
-    peak_torque = std::max({peak_torque, std::abs(log.value(k, 4)), std::abs(log.value(k, 5))});
-  }
-  const double rms_error = std::sqrt(sum_squares / std::max(1, log.num_samples()));
-  std::cout << "custom_diagram: 100 kg unknown payload, " << log.num_samples()
-            << " samples to t = " << result.time << " s: rms error " << rms_error
-            << " m, max error " << max_error << " m, peak torque " << peak_torque << " N m\n";
+  csv.Commit();  // throws naming the file if any write failed
+  std::cout << "custom_diagram: 100 kg unknown payload, " << statistics.rows()
+            << " samples to t = " << result.time << " s in " << csv_path << ": rms error "
+            << statistics.rms_error() << " m, max error " << statistics.max_error()
+            << " m, peak torque " << statistics.peak_torque() << " N m\n";
 
   std::ofstream dot(dot_path);
   iac::WriteDot(*diagram, dot);

@@ -1,33 +1,37 @@
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "framework/context.h"
 #include "framework/leaf_block.h"
-#include "framework/signal_log.h"
+#include "framework/log_observer.h"
 
 namespace iac {
 
-/// Records its input "u" into a SignalLog kept in the context: periodically (at
-/// t_k = k * period; the value just before any event at t_k, like every event handler)
-/// or, with period <= 0, after every integration step and at the initial time.
+/// Logs its input "u": periodically (at t_k = k * period; the value just before any event
+/// at t_k, like every event handler) or, with period <= 0, after every integration step
+/// and at the initial time. It keeps no rows: each row (t, u) goes to the observers
+/// attached to the context (a CsvLogWriter, a running summary), so memory stays flat in
+/// the length of the run. With no observer, logging costs nothing (u is not evaluated).
 class SignalLogger : public LeafBlock {
  public:
-  /// One column per name; `reserve_samples` rows are allocated up front.
-  SignalLogger(std::string name, std::vector<std::string> column_names, double period,
-               int reserve_samples = 0);
+  /// One column per name (the size of "u").
+  SignalLogger(std::string name, std::vector<std::string> column_names, double period);
 
   const std::vector<std::string>& column_names() const { return column_names_; }
-  const SignalLog& log(const Context& context) const { return context.scratch<SignalLog>(*this); }
-  /// Writes the context's log as CSV to `path`; throws naming the file if it cannot.
-  void WriteCsv(const Context& context, const std::string& path) const;
+  /// `observer` sees every row `context` logs from now on, after the observers added
+  /// before it. Not owned: it must outlive the context's simulations.
+  void AddObserver(Context& context, LogObserver& observer) const;
 
   std::unique_ptr<BlockScratch> AllocateScratch() const override;
 
  private:
+  void Record(const BlockContext& context, StateUpdate& next) const;
+
   std::vector<std::string> column_names_;
-  int reserve_samples_;
+  const InputPort* u_;
 };
 
 }  // namespace iac

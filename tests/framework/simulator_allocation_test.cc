@@ -2,13 +2,19 @@
 // operator new is replaced by the counting one of tests/allocation_counter.h (this is the
 // one file of framework_tests that includes it).
 
+#include <unistd.h>
+
+#include <filesystem>
+
 #include <gtest/gtest.h>
 
+#include "framework/csv_log_writer.h"
 #include "framework/diagram_builder.h"
 #include "framework/primitives/adder.h"
 #include "framework/primitives/gain.h"
 #include "framework/primitives/integrator.h"
 #include "framework/primitives/zero_order_hold.h"
+#include "framework/signal_logger.h"
 #include "framework/simulator.h"
 #include "tests/allocation_counter.h"
 #include "tests/framework/test_blocks.h"
@@ -55,6 +61,28 @@ TEST(SimulatorAllocationTest, Rk4StepsDoNotAllocate) {
 
 TEST(SimulatorAllocationTest, AdaptiveStepsDoNotAllocate) {
   ExpectNoAllocationPerStep(IntegrationScheme::kDormandPrince54);
+}
+
+TEST(SimulatorAllocationTest, LoggingToACsvFileDoesNotAllocate) {
+  DiagramBuilder builder("logged");
+  auto& osc = builder.Add<testing::HarmonicOscillator>("osc", 3.0, 1.0, 0.0);
+  auto& logger = builder.Add<SignalLogger>("log", std::vector<std::string>{"x", "v"}, 1e-3);
+  builder.Connect(osc.output("x"), logger.input("u"));
+  auto diagram = builder.Build();
+  const std::string path =
+      ::testing::TempDir() + "/allocation_" + std::to_string(getpid()) + ".csv";
+  CsvLogWriter csv(path, logger.column_names(), 4096);  // about ten writes in the second
+  SimulatorConfig config;
+  config.fixed_step = 2.5e-4;
+  Simulator sim(*diagram, nullptr, config);
+  logger.AddObserver(sim.mutable_context(), csv);
+  ASSERT_TRUE(sim.AdvanceTo(0.01).reached_end());
+  const long before = testing::allocation_count().load();
+  ASSERT_TRUE(sim.AdvanceTo(1.0).reached_end());
+  EXPECT_EQ(testing::allocation_count().load() - before, 0) << "heap allocations in 990 rows";
+  csv.Commit();
+  EXPECT_GT(std::filesystem::file_size(path), 990u * 10u);
+  std::filesystem::remove(path);
 }
 
 TEST(SimulatorAllocationTest, TheCounterSeesAllocations) {

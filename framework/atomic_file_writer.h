@@ -1,0 +1,61 @@
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace iac {
+
+/// A file written under a temporary name and given its final name only by Commit(), so
+/// that a file under its final name is always complete.
+///
+/// The temporary is PATH.partial-<pid>-<k>, in PATH's directory (so that the final
+/// rename(2) is atomic): a process killed while writing leaves only that file, never a
+/// half-written PATH. Commit() writes what is buffered, syncs the data to disk
+/// (fdatasync), closes, and renames the temporary over PATH. Destroyed without a Commit()
+/// (an exception, an abandoned run), it removes its temporary.
+///
+/// Text goes through a buffer of `buffer_bytes`; each full buffer is written with one
+/// write(2) call. Append() never throws: the first I/O error (disk full, file too large)
+/// is kept, later text is dropped, and Commit() throws it naming the file and the errno
+/// text, after removing the temporary. failed() lets a caller stop early.
+class AtomicFileWriter {
+ public:
+  static constexpr std::size_t kDefaultBufferBytes = 64 * 1024;
+
+  /// Creates the temporary; throws std::runtime_error naming PATH and the errno text if it
+  /// cannot (a missing or unwritable directory).
+  explicit AtomicFileWriter(std::string path, std::size_t buffer_bytes = kDefaultBufferBytes);
+  ~AtomicFileWriter();
+  AtomicFileWriter(const AtomicFileWriter&) = delete;
+  AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+
+  /// Appends `text`; writes the buffer whenever it is full. Allocates nothing.
+  void Append(std::string_view text);
+  /// Writes the rest, syncs, closes and renames the temporary to path(); throws
+  /// std::runtime_error ("cannot write 'PATH': ...") for the first I/O error of the file's
+  /// life, or for the final steps. Call once.
+  void Commit();
+
+  const std::string& path() const { return path_; }
+  const std::string& temporary_path() const { return temporary_path_; }
+  bool failed() const { return !error_.empty(); }
+  /// The first I/O error, e.g. "write: No space left on device"; empty if none.
+  const std::string& error() const { return error_; }
+
+ private:
+  /// Writes the buffer's contents (one write call unless the kernel takes less).
+  void WriteBuffer();
+  /// Keeps the first error: `operation` and the text of errno.
+  void Fail(const char* operation);
+
+  std::string path_;
+  std::string temporary_path_;
+  int fd_ = -1;
+  std::vector<char> buffer_;
+  std::size_t used_ = 0;
+  std::string error_;
+};
+
+}  // namespace iac

@@ -1,0 +1,151 @@
+#include "framework/atomic_file_writer.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "tests/file_size_limit.h"
+
+namespace iac {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+/// A fresh directory of this test's own.
+fs::path TestDir() {
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::path(::testing::TempDir()) /
+                       ("atomic_file_writer_" + std::to_string(getpid())) / test->name();
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string Contents(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(AtomicFileWriterTest, TheFileHasItsNameOnlyAfterCommit) {
+  const fs::path path = TestDir() / "run.csv";
+  AtomicFileWriter file(path.string());
+  EXPECT_THAT(file.temporary_path(), StartsWith(path.string() + ".partial-"));
+  EXPECT_EQ(fs::path(file.temporary_path()).parent_path(), path.parent_path());
+  file.Append("a,b\n");
+  file.Append("1,2\n");
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_TRUE(fs::exists(file.temporary_path()));
+  file.Commit();
+  EXPECT_EQ(Contents(path), "a,b\n1,2\n");
+  EXPECT_FALSE(fs::exists(file.temporary_path()));
+  EXPECT_FALSE(file.failed());
+}
+
+TEST(AtomicFileWriterTest, EachFullBufferIsWrittenAsItFills) {
+  const fs::path path = TestDir() / "blocks.txt";
+  AtomicFileWriter file(path.string(), 8);
+  file.Append("abc");
+  file.Append("defgh");  // fills the buffer exactly
+  EXPECT_EQ(Contents(file.temporary_path()), "abcdefgh");
+  file.Append("ijklmnopqrstu");  // crosses one more boundary, 5 bytes stay buffered
+  EXPECT_EQ(Contents(file.temporary_path()), "abcdefghijklmnop");
+  file.Commit();
+  EXPECT_EQ(Contents(path), "abcdefghijklmnopqrstu");
+}
+
+TEST(AtomicFileWriterTest, CommitReplacesAnOldFileOnlyWhenComplete) {
+  const fs::path path = TestDir() / "summary.json";
+  std::ofstream(path) << "old\n";
+  AtomicFileWriter file(path.string(), 2);
+  file.Append("new contents\n");
+  EXPECT_EQ(Contents(path), "old\n");
+  file.Commit();
+  EXPECT_EQ(Contents(path), "new contents\n");
+}
+
+TEST(AtomicFileWriterTest, AnAbandonedWriterLeavesNoFile) {
+  const fs::path dir = TestDir();
+  std::string temporary;
+  {
+    AtomicFileWriter file((dir / "run.csv").string(), 4);
+    file.Append("partial rows\n");
+    temporary = file.temporary_path();
+    EXPECT_TRUE(fs::exists(temporary));
+  }
+  EXPECT_FALSE(fs::exists(temporary));
+  EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(AtomicFileWriterTest, WritersOfOnePathHaveTheirOwnTemporaries) {
+  const fs::path path = TestDir() / "run.csv";
+  AtomicFileWriter a(path.string()), b(path.string());
+  EXPECT_NE(a.temporary_path(), b.temporary_path());
+  a.Append("a\n");
+  b.Append("b\n");
+  a.Commit();
+  b.Commit();
+  EXPECT_EQ(Contents(path), "b\n");
+}
+
+TEST(AtomicFileWriterTest, AnUncreatableFileIsNamedWithTheReason) {
+  try {
+    AtomicFileWriter file("/nonexistent/dir/run.csv");
+    FAIL() << "created " << file.temporary_path();
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), HasSubstr("cannot write '/nonexistent/dir/run.csv'"));
+    EXPECT_THAT(e.what(), HasSubstr("No such file or directory"));
+  }
+}
+
+TEST(AtomicFileWriterTest, AWriteErrorIsKeptAndReportedAtCommit) {
+  const fs::path path = TestDir() / "big.csv";
+  AtomicFileWriter file(path.string(), 1024);
+  {
+    const testing::FileSizeLimit limit(4096);
+    for (int k = 0; k < 100; ++k) file.Append(std::string(100, 'x'));  // never throws
+  }
+  EXPECT_TRUE(file.failed());
+  EXPECT_EQ(file.error(), "write: File too large");
+  EXPECT_LE(fs::file_size(file.temporary_path()), 4096u);
+  try {
+    file.Commit();
+    FAIL() << "a failed file was committed";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot write '" + path.string() + "': write: File too large");
+  }
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_FALSE(fs::exists(file.temporary_path()));
+}
+
+TEST(AtomicFileWriterTest, AFailedRenameIsReportedAndCleansUp) {
+  const fs::path path = TestDir() / "taken";
+  fs::create_directories(path / "child");  // a non-empty directory cannot be replaced
+  AtomicFileWriter file(path.string());
+  file.Append("text\n");
+  EXPECT_THROW(
+      {
+        try {
+          file.Commit();
+        } catch (const std::runtime_error& e) {
+          EXPECT_THAT(e.what(), HasSubstr("cannot write '" + path.string() + "': rename: "));
+          throw;
+        }
+      },
+      std::runtime_error);
+  EXPECT_FALSE(fs::exists(file.temporary_path()));
+  EXPECT_THROW(file.Commit(), std::logic_error);  // once only
+}
+
+}  // namespace
+}  // namespace iac
