@@ -54,6 +54,7 @@ LogTable LogTable::ReadCsv(const std::string& path) {
   if (!in) throw std::runtime_error("cannot read '" + path + "'");
   std::string line;
   std::getline(in, line);
+  if (!line.empty() && line.back() == '\r') line.pop_back();
   std::vector<std::string> names = SplitNames(line);
   std::vector<double> values;
   const int columns = static_cast<int>(names.size());

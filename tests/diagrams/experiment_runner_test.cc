@@ -5,14 +5,20 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <map>
+#include <vector>
 
 #include <unistd.h>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "diagrams/experiment_catalog.h"
+#include "diagrams/experiment_diagram.h"
 #include "diagrams/log_table.h"
+#include "framework/simulator.h"
+#include "tests/file_size_limit.h"
 
 namespace iac {
 namespace {
@@ -119,20 +125,73 @@ TEST(ExperimentRunnerTest, EveryExperimentRunsAndWritesItsFiles) {
   }
 }
 
-TEST(ExperimentRunnerTest, SummaryIsRecomputedFromTheCsv) {
+TEST(ExperimentRunnerTest, SummaryIsRecomputedExactlyFromTheCsv) {
+  // The CSV's numbers read back as exactly the logged doubles, so the summary from the
+  // CSV equals the one accumulated while the run went, bit for bit.
   for (const std::string name : {"fig3", "fig4", "fig8-ext"}) {
     const ExperimentRun& run = Cached(name);
     const RunSummary again = RunSummary::FromLog(LogTable::ReadCsv(run.csv_path), run.config);
-    EXPECT_NEAR(again.rms_error_m, run.summary.rms_error_m, 1e-12) << name;
-    EXPECT_NEAR(again.max_error_m, run.summary.max_error_m, 1e-12) << name;
-    EXPECT_NEAR(again.final_error_m, run.summary.final_error_m, 1e-12) << name;
-    EXPECT_NEAR(again.obstacle_clearance_m, run.summary.obstacle_clearance_m, 1e-12) << name;
-    EXPECT_NEAR(again.peak_torque_Nm, run.summary.peak_torque_Nm, 1e-9) << name;
-    EXPECT_NEAR(again.momentum_drift_rel, run.summary.momentum_drift_rel, 1e-12) << name;
+    EXPECT_EQ(again.rms_error_m, run.summary.rms_error_m) << name;
+    EXPECT_EQ(again.max_error_m, run.summary.max_error_m) << name;
+    EXPECT_EQ(again.final_error_m, run.summary.final_error_m) << name;
+    EXPECT_EQ(again.obstacle_clearance_m, run.summary.obstacle_clearance_m) << name;
+    EXPECT_EQ(again.peak_torque_Nm, run.summary.peak_torque_Nm) << name;
+    EXPECT_EQ(again.momentum_drift_rel, run.summary.momentum_drift_rel) << name;
+    EXPECT_EQ(again.max_rho_G, run.summary.max_rho_G) << name;
     if (std::isfinite(run.summary.param_error_final)) {
-      EXPECT_NEAR(again.param_error_final, run.summary.param_error_final, 1e-9) << name;
+      EXPECT_EQ(again.param_error_final, run.summary.param_error_final) << name;
     }
   }
+}
+
+/// Keeps every row, as the in-memory log did before the logger streamed.
+struct RowRecorder : LogObserver {
+  void OnRow(double t, const Eigen::Ref<const Eigen::VectorXd>& values) override {
+    Eigen::VectorXd row(values.size() + 1);
+    row << t, values;
+    rows.push_back(row);
+  }
+  std::vector<Eigen::VectorXd> rows;
+};
+
+TEST(ExperimentRunnerTest, TheStreamedCsvHoldsExactlyTheLoggedValues) {
+  const ExperimentRun& run = Cached("fig2");
+  const ExperimentDiagram experiment(run.config);
+  Simulator simulator(experiment.diagram(), nullptr, run.config.simulator);
+  RowRecorder memory;
+  experiment.logger().AddObserver(simulator.mutable_context(), memory);
+  ASSERT_TRUE(simulator.AdvanceTo(run.config.t_end).reached_end());
+  const LogTable csv = LogTable::ReadCsv(run.csv_path);
+  ASSERT_EQ(csv.num_rows(), static_cast<int>(memory.rows.size()));
+  ASSERT_EQ(csv.num_columns(), memory.rows[0].size());
+  int different = 0;
+  for (int k = 0; k < csv.num_rows(); ++k) {
+    for (int c = 0; c < csv.num_columns(); ++c) different += csv.at(k, c) != memory.rows[k][c];
+  }
+  EXPECT_EQ(different, 0) << "of " << csv.num_rows() * csv.num_columns() << " values";
+}
+
+TEST(ExperimentRunnerTest, NoTemporaryFileIsLeft) {
+  Cached("fig2");
+  for (const auto& entry : std::filesystem::directory_iterator(OutDir())) {
+    EXPECT_EQ(entry.path().string().find(".partial-"), std::string::npos) << entry.path();
+  }
+}
+
+TEST(ExperimentRunnerTest, AWriteErrorStopsTheRunAndNamesTheFile) {
+  ExperimentConfig c = FindExperiment("fig2");
+  c.name = "fig2-disk-full";
+  const std::string dir = OutDir() + "/full";
+  std::filesystem::create_directories(dir);
+  try {
+    const testing::FileSizeLimit limit(256 * 1024);  // about 0.3 s of rows
+    RunExperiment(c, dir);
+    FAIL() << "a run whose CSV could not be written succeeded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("cannot write '" + dir + "/fig2-disk-full.csv'"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("File too large"));
+  }
+  EXPECT_TRUE(std::filesystem::is_empty(dir));  // neither file, no temporary
 }
 
 TEST(ExperimentRunnerTest, DivergenceStopsCleanlyWithAReport) {
