@@ -5,6 +5,18 @@
 // (log_period = t_end), both check divergence after every step as RunExperiment does.
 // Target: BM_Fig4ExtDiagram / BM_Fig4ExtFused <= 1.15.
 //
+// The cost of logging, on fig2 (10 s, 1 ms sampling) through RunExperiment, which
+// streams the CSV to a temporary directory and accumulates the summary:
+//   BM_Fig2LoggingOff       log_period = t_end (two rows)
+//   BM_Fig2Logging100ms     a row every 100 ms
+//   BM_Fig2Logging1ms       a row every 1 ms, the default (10001 rows, 7.3 MB of CSV)
+//   BM_Fig2Logging1msNoCsv  a row every 1 ms to the summary only, no file
+// 1ms - 1msNoCsv is the CSV's cost (formatting, buffer, write); 1msNoCsv - Off is the
+// cost of evaluating the logged signals that nothing else needs (rho_G, x_true, ...)
+// plus the Mux, the logger and the summary. Target: the logger's own part (the CSV, the
+// Mux, the summary) at most 5% of BM_Fig2Logging1ms. BM_LogTableReadCsv reads that CSV
+// back (iac plot's and the tests' path).
+//
 // `bench_experiments --check` runs each once and fails unless both end in the same state
 // (it is a ctest test, so the fused loop cannot drift from what the diagram computes).
 
@@ -12,11 +24,15 @@
 
 #include <Simbody.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -26,6 +42,8 @@
 #include "blocks/nominal_model.h"
 #include "diagrams/experiment_catalog.h"
 #include "diagrams/experiment_diagram.h"
+#include "diagrams/experiment_runner.h"
+#include "diagrams/log_table.h"
 #include "diagrams/paper_path.h"
 #include "framework/simulator.h"
 #include "plant/end_effector_kinematics.h"
@@ -240,6 +258,51 @@ void BM_Fig4ExtFused(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(run.Run().ee.data());
 }
 BENCHMARK(BM_Fig4ExtFused)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+/// fig2 through RunExperiment with rows every `log_period` s, the CSV written to a
+/// temporary directory (removed afterwards) unless `csv` is false.
+void Fig2Logging(benchmark::State& state, double log_period, bool csv) {
+  ExperimentConfig config = FindExperiment("fig2");
+  config.log_period = log_period;
+  const std::string dir = std::filesystem::temp_directory_path().string() + "/bench_experiments_" +
+                          std::to_string(getpid());
+  double bytes = 0.0;
+  for (auto _ : state) {
+    const ExperimentRun run = RunExperiment(config, csv ? dir : "");
+    if (csv) bytes = static_cast<double>(std::filesystem::file_size(run.csv_path));
+  }
+  state.counters["csv_MB"] = bytes / 1e6;
+  std::filesystem::remove_all(dir);
+}
+
+void BM_Fig2LoggingOff(benchmark::State& state) { Fig2Logging(state, 10.0, true); }
+void BM_Fig2Logging100ms(benchmark::State& state) { Fig2Logging(state, 0.1, true); }
+void BM_Fig2Logging1ms(benchmark::State& state) { Fig2Logging(state, 1e-3, true); }
+void BM_Fig2Logging1msNoCsv(benchmark::State& state) { Fig2Logging(state, 1e-3, false); }
+/// One run per repetition, ten repetitions, reported with their minimum (the machine's
+/// other load only adds time): compare the _min rows, or run with
+/// --benchmark_enable_random_interleaving=true to spread the load over all four.
+void LoggingRuns(benchmark::internal::Benchmark* b) {
+  b->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(10);
+  b->ComputeStatistics(
+      "min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); });
+}
+BENCHMARK(BM_Fig2LoggingOff)->Apply(LoggingRuns);
+BENCHMARK(BM_Fig2Logging100ms)->Apply(LoggingRuns);
+BENCHMARK(BM_Fig2Logging1ms)->Apply(LoggingRuns);
+BENCHMARK(BM_Fig2Logging1msNoCsv)->Apply(LoggingRuns);
+
+/// LogTable::ReadCsv on fig2's CSV (10001 rows x 37 columns, 7.3 MB), written once.
+void BM_LogTableReadCsv(benchmark::State& state) {
+  const std::string dir =
+      std::filesystem::temp_directory_path().string() + "/bench_read_" + std::to_string(getpid());
+  const std::string path = RunExperiment(FindExperiment("fig2"), dir).csv_path;
+  for (auto _ : state) benchmark::DoNotOptimize(LogTable::ReadCsv(path).num_rows());
+  state.SetBytesProcessed(state.iterations() *
+                          static_cast<int64_t>(std::filesystem::file_size(path)));
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK(BM_LogTableReadCsv)->Unit(benchmark::kMillisecond);
 
 /// Both sides once: same end time, end-effector positions within 1e-9 m.
 int Check() {

@@ -1,9 +1,18 @@
 // Framework overhead. BM_PassThrough3 mirrors Drake's framework benchmark of the same name
 // (three cascaded pass-throughs of 7 elements: change the input, evaluate the output);
 // Drake publishes about 492 ns on its machine; our target is at most 100 ns.
+// BM_CsvLogWriterRow is the CSV side of logging: one row of 36 full-precision doubles
+// (fig2's width) formatted and buffered, its share of the 64 KiB writes included.
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <random>
+#include <string>
 
 #include <benchmark/benchmark.h>
 
+#include "framework/csv_log_writer.h"
 #include "framework/diagram_builder.h"
 #include "framework/primitives/integrator.h"
 #include "framework/primitives/pass_through.h"
@@ -55,6 +64,29 @@ void BM_SampledIntegratorStep(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_SampledIntegratorStep);
+
+void BM_CsvLogWriterRow(benchmark::State& state) {
+  const int columns = 36;
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> value(-2.0, 2.0);
+  Eigen::VectorXd row(columns);
+  for (int c = 0; c < columns; ++c) row[c] = value(random);
+  const std::string path = std::filesystem::temp_directory_path().string() + "/bench_csv_" +
+                           std::to_string(getpid()) + ".csv";
+  {
+    CsvLogWriter csv(path, std::vector<std::string>(columns, "x"));
+    double t = 0.0;
+    for (auto _ : state) {
+      t += 1e-3;
+      row[0] = t;
+      csv.OnRow(t, row);
+    }
+    state.SetBytesProcessed(
+        static_cast<int64_t>(std::filesystem::file_size(csv.file().temporary_path())));
+  }  // not committed: the temporary is removed
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_CsvLogWriterRow);
 
 }  // namespace
 }  // namespace iac

@@ -14,8 +14,9 @@ namespace iac {
 
 /// The log-derived figures of a RunSummary, accumulated row by row: a LogObserver of an
 /// ExperimentDiagram's logger, so a run's summary needs none of its rows kept. It holds
-/// the running sums and extremes, the first momentum and the last row; summary() gives
-/// exactly (bit for bit) what RunSummary::FromLog gives from the whole table.
+/// the running sums and extremes, the first momentum and the last row. Fed the rows of
+/// the run or of its CSV read back (RunSummary::FromLog), it gives the same figures bit
+/// for bit, since the CSV's numbers read back exactly.
 class RunSummaryAccumulator : public LogObserver {
  public:
   /// For rows with `column_names` (ExperimentDiagram::column_names(), without "t") of a
