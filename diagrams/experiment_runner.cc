@@ -91,10 +91,12 @@ ExperimentRun RunExperiment(const ExperimentConfig& config, const std::string& o
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (csv) {
-    // The CSV first: a summary JSON on disk means its CSV is complete too.
+    // An old summary goes first and the new one comes last: a summary JSON on disk always
+    // belongs to the complete CSV beside it.
+    run.summary_path = out_dir + "/" + config.name + ".summary.json";
+    std::filesystem::remove(run.summary_path);
     csv->Commit();
     run.csv_path = csv->file().path();
-    run.summary_path = out_dir + "/" + config.name + ".summary.json";
     WriteSummary(run.summary, config.name, run.summary_path);
   }
   return run;

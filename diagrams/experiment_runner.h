@@ -28,9 +28,10 @@ struct ExperimentRun {
 ///
 /// Nothing of the log is kept in memory: the CSV is streamed while the run goes
 /// (CsvLogWriter) and the summary accumulated (RunSummaryAccumulator). Both files appear
-/// under their names only complete (AtomicFileWriter), the CSV before the JSON; a killed
-/// run leaves only NAME.csv.partial-<pid>-<k>. A write error (disk full) stops the run at
-/// the next step and throws std::runtime_error naming the file, leaving neither file.
+/// under their names only complete (AtomicFileWriter), the CSV before the JSON (an old
+/// JSON is removed first, so a JSON always belongs to the CSV beside it); a killed run
+/// leaves only NAME.csv.partial-<pid>-<k>. A write error (disk full) stops the run at
+/// the next step and throws std::runtime_error naming the file; neither new file appears.
 ExperimentRun RunExperiment(const ExperimentConfig& config, const std::string& out_dir,
                             const std::function<void(double)>& progress = {});
 

@@ -1,5 +1,7 @@
 #include "framework/atomic_file_writer.h"
 
+#include <signal.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -7,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -85,6 +88,25 @@ TEST(AtomicFileWriterTest, AnAbandonedWriterLeavesNoFile) {
   }
   EXPECT_FALSE(fs::exists(temporary));
   EXPECT_TRUE(fs::is_empty(dir));
+}
+
+TEST(AtomicFileWriterTest, AKilledWriterLeavesOnlyItsTemporary) {
+  const fs::path dir = TestDir();
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {  // writes 100 full buffers, then dies without a chance to clean up
+    AtomicFileWriter file((dir / "run.csv").string(), 1024);
+    for (int k = 0; k < 100; ++k) file.Append(std::string(1024, 'x'));
+    ::kill(::getpid(), SIGKILL);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(dir)) names.push_back(entry.path().filename());
+  ASSERT_EQ(names.size(), 1u);
+  EXPECT_THAT(names[0], StartsWith("run.csv.partial-" + std::to_string(child) + "-"));
+  EXPECT_EQ(fs::file_size(dir / names[0]), 100u * 1024u);
 }
 
 TEST(AtomicFileWriterTest, WritersOfOnePathHaveTheirOwnTemporaries) {
