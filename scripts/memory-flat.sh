@@ -24,13 +24,18 @@ for t_end in $times; do
   out="$work/t$t_end"
   /usr/bin/time -v -o "$work/time.txt" "$iac" run fig2 --set "t_end=$t_end" \
     --set "log_period=$period" --out "$out" > /dev/null 2> "$work/stderr.txt" ||
-    { echo "memory-flat: iac failed for t_end=$t_end: $(tail -n 3 "$work/stderr.txt")" >&2; exit 1; }
+    { echo "memory-flat: iac failed for t_end=$t_end: $(tail -n 3 "$work/stderr.txt")" >&2
+      exit 1; }
   rss=$(awk -F': ' '/Maximum resident set size/ { print $2 }' "$work/time.txt")
   wall=$(awk -F': ' '/Elapsed \(wall clock\)/ { print $2 }' "$work/time.txt")
   bytes=$(stat -c %s "$out/fig2.csv")
   awk -v t="$t_end" -v p="$period" -v rss="$rss" -v wall="$wall" -v b="$bytes" 'BEGIN {
-    printf "| %s | %s | %.1f | %s | %.1f | %.0f |\n", t, p, rss / 1024, wall, b / 1e6, b / 1e6 * 3600 / t }'
-  [ "$rss" -lt "$limit_kib" ] || { echo "FAIL: t_end=$t_end peaks at $rss KiB >= 64 MiB" >&2; status=1; }
+    printf "| %s | %s | %.1f | %s | %.1f | %.0f |\n",
+      t, p, rss / 1024, wall, b / 1e6, b / 1e6 * 3600 / t }'
+  if [ "$rss" -ge "$limit_kib" ]; then
+    echo "FAIL: t_end=$t_end peaks at $rss KiB >= 64 MiB" >&2
+    status=1
+  fi
   first=${first:-$rss}
   last=$rss
   [ "${KEEP:-0}" = 1 ] || rm -rf "$out"
