@@ -9,8 +9,6 @@
 #include <map>
 #include <vector>
 
-#include <unistd.h>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -19,12 +17,16 @@
 #include "diagrams/log_table.h"
 #include "framework/simulator.h"
 #include "tests/file_size_limit.h"
+#include "tests/scratch_dir.h"
 
 namespace iac {
 namespace {
 
 /// A directory of this test process's own (ctest runs the tests in parallel processes).
-std::string OutDir() { return ::testing::TempDir() + "/iac_runs_" + std::to_string(getpid()); }
+std::string OutDir() {
+  static const testing::ScratchDir dir("iac_runs");
+  return dir.path().string();
+}
 
 /// Runs each experiment once per test program and keeps its result.
 const ExperimentRun& Cached(const std::string& name) {

@@ -1,7 +1,5 @@
 #include "diagrams/log_table.h"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
@@ -9,13 +7,15 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/scratch_dir.h"
+
 namespace iac {
 namespace {
 
 /// Writes `text` to a file of this test process and returns its path.
 std::string CsvFile(const std::string& name, const std::string& text) {
-  const std::string path =
-      ::testing::TempDir() + "/log_table_" + std::to_string(getpid()) + "_" + name;
+  static const testing::ScratchDir dir("log_table");
+  const std::string path = (dir.path() / name).string();
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }

@@ -1,7 +1,5 @@
 #include "diagrams/run_summary_accumulator.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -14,6 +12,7 @@
 #include "diagrams/experiment_runner.h"
 #include "diagrams/log_table.h"
 #include "diagrams/paper_path.h"
+#include "tests/scratch_dir.h"
 
 namespace iac {
 namespace {
@@ -86,7 +85,8 @@ void ExpectSameFigures(const RunSummary& a, const RunSummary& b) {
 }
 
 TEST(RunSummaryAccumulatorTest, EqualsTheComputationFromTheWholeTable) {
-  const std::string dir = ::testing::TempDir() + "/accumulator_" + std::to_string(getpid());
+  static const testing::ScratchDir dir_scratch("accumulator");
+  const std::string dir = dir_scratch.path().string();
   for (const std::string name : {"fig3", "fig4b", "fig8"}) {  // fixed, adaptive, release
     ExperimentConfig config = FindExperiment(name);
     config.Set("t_end", "1");

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/file_size_limit.h"
+#include "tests/scratch_dir.h"
 
 namespace iac {
 namespace {
@@ -26,8 +27,8 @@ using ::testing::StartsWith;
 /// A fresh directory of this test's own.
 fs::path TestDir() {
   const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(::testing::TempDir()) /
-                       ("atomic_file_writer_" + std::to_string(getpid())) / test->name();
+  static const testing::ScratchDir scratch("atomic_file_writer");
+  const fs::path dir = scratch.path() / test->name();
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;

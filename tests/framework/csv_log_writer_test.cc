@@ -1,7 +1,5 @@
 #include "framework/csv_log_writer.h"
 
-#include <unistd.h>
-
 #include <cfloat>
 #include <cmath>
 #include <cstdint>
@@ -22,6 +20,7 @@
 #include "framework/signal_logger.h"
 #include "framework/simulator.h"
 #include "tests/file_size_limit.h"
+#include "tests/scratch_dir.h"
 
 namespace iac {
 namespace {
@@ -29,10 +28,8 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string TestPath(const std::string& name) {
-  const fs::path dir =
-      fs::path(::testing::TempDir()) / ("csv_log_writer_" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  return (dir / name).string();
+  static const testing::ScratchDir dir("csv_log_writer");
+  return (dir.path() / name).string();
 }
 
 std::string Contents(const std::string& path) {
