@@ -88,6 +88,18 @@ inline Eigen::Vector4d WxyzFromQuaternion(const Eigen::Quaterniond& quaternion) 
   return Eigen::Vector4d(quaternion.w(), quaternion.x(), quaternion.y(), quaternion.z());
 }
 
+/// d/dt of the quaternion (w, x, y, z) of R_WB turning at w_WB (expressed in W, rad/s):
+/// 0.5 [0; w_WB] * quaternion, with the quaternion as given, normalized or not (Simbody's
+/// N(q) w of its Free mobilizer, so both plants integrate the same q).
+inline Eigen::Vector4d QuaternionRate(const Eigen::Ref<const Eigen::Vector4d>& wxyz,
+                                      const Eigen::Ref<const Eigen::Vector3d>& w_WB) {
+  const Eigen::Vector4d e = 0.5 * wxyz;
+  return Eigen::Vector4d(-e[1] * w_WB[0] - e[2] * w_WB[1] - e[3] * w_WB[2],
+                         e[0] * w_WB[0] + e[3] * w_WB[1] - e[2] * w_WB[2],
+                         -e[3] * w_WB[0] + e[0] * w_WB[1] + e[1] * w_WB[2],
+                         e[2] * w_WB[0] - e[1] * w_WB[1] + e[0] * w_WB[2]);
+}
+
 /// The same rotation as a unit quaternion with w >= 0 (the sign every report uses).
 inline Eigen::Quaterniond CanonicalQuaternion(const Eigen::Quaterniond& quaternion) {
   const Eigen::Quaterniond unit = quaternion.normalized();

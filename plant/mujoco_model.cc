@@ -1,59 +1,18 @@
 #include "plant/mujoco_model.h"
 
-#include <cstring>
 #include <stdexcept>
 
-#include <mujoco/mujoco.h>
-
 #include "plant/mujoco_coordinates.h"
+#include "plant/mujoco_load.h"
 #include "plant/mujoco_mjcf.h"
 
 namespace iac {
-namespace {
-
-struct ModelDeleter {
-  void operator()(mjModel* model) const { mj_deleteModel(model); }
-};
-struct DataDeleter {
-  void operator()(mjData* data) const { mj_deleteData(data); }
-};
-using ModelPointer = std::unique_ptr<mjModel, ModelDeleter>;
-using DataPointer = std::unique_ptr<mjData, DataDeleter>;
-
-// Loads MJCF text through MuJoCo's virtual file system (mjVFS is ~2 MB: on the heap).
-ModelPointer LoadMjcf(const std::string& mjcf) {
-  constexpr const char* kFile = "iac_model.xml";
-  const auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  if (mj_makeEmptyFileVFS(vfs.get(), kFile, static_cast<int>(mjcf.size())) != 0) {
-    throw std::runtime_error("MujocoModel: cannot make a MuJoCo VFS file for the MJCF");
-  }
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), kFile)], mjcf.data(), mjcf.size());
-  char error[1000] = "";
-  ModelPointer model(mj_loadXML(kFile, vfs.get(), error, sizeof error));
-  mj_deleteVFS(vfs.get());
-  if (!model) {
-    std::string message;  // MuJoCo's lines, joined by "; "
-    for (const char* c = error; *c != '\0'; ++c) {
-      if (*c != '\n') {
-        message += *c;
-      } else if (c[1] != '\0') {
-        message += "; ";
-      }
-    }
-    throw RobotModelError("MujocoModel: MuJoCo rejected the MJCF written for the robot: " +
-                          message);
-  }
-  return model;
-}
-
-}  // namespace
 
 struct MujocoModel::Impl {
   Impl(const RobotModel& robot, const std::vector<Payload>& held_payloads,
        const std::vector<Payload>& free_bodies)
       : mjcf(WriteMujocoMjcf(robot, held_payloads, free_bodies)),
-        model(LoadMjcf(mjcf)),
+        model(LoadMujocoMjcf(mjcf)),
         data(mj_makeData(model.get())),
         coordinates(robot.base_kind(), robot.num_joints(), static_cast<int>(free_bodies.size())),
         num_joints(robot.num_joints()),
@@ -101,8 +60,8 @@ struct MujocoModel::Impl {
   }
 
   std::string mjcf;
-  ModelPointer model;
-  DataPointer data;
+  MujocoModelPointer model;
+  MujocoDataPointer data;
   MujocoCoordinates coordinates;
   int num_joints;
   int first_joint_v;        // the first arm joint in v (and qvel)
