@@ -1,0 +1,271 @@
+#include "plant/mujoco_plant.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <random>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "framework/context.h"
+#include "framework/diagram_builder.h"
+#include "framework/numerical_failure.h"
+#include "framework/primitives/time_function_source.h"
+#include "framework/simulator.h"
+#include "plant/free_floating_plant.h"
+#include "plant/plant_engine.h"
+#include "plant/urdf_loader.h"
+#include "tests/allocation_count.h"
+
+namespace iac {
+namespace {
+
+using ::testing::HasSubstr;
+using Vector7d = Eigen::Matrix<double, 7, 1>;
+
+std::string RobotPath(const std::string& name) {
+  return std::string(IAC_SOURCE_DIR) + "/robots/" + name + ".urdf";
+}
+
+double RelativeError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).norm() / std::max(b.norm(), 1e-300);
+}
+
+Eigen::VectorXd Uniform(int size, double bound, std::mt19937& rng) {
+  std::uniform_real_distribution<double> uniform(-bound, bound);
+  Eigen::VectorXd x(size);
+  for (int i = 0; i < size; ++i) x[i] = uniform(rng);
+  return x;
+}
+
+Eigen::Vector4d RandomQuaternion(std::mt19937& rng) {
+  std::normal_distribution<double> normal;
+  return Eigen::Vector4d(normal(rng), normal(rng), normal(rng), normal(rng)).normalized();
+}
+
+Eigen::Isometry3d Pose(const Eigen::Vector3d& axis_angle, const Eigen::Vector3d& position) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  if (axis_angle.norm() > 0.0) {
+    X.linear() = Eigen::AngleAxisd(axis_angle.norm(), axis_angle.normalized()).toRotationMatrix();
+  }
+  X.translation() = position;
+  return X;
+}
+
+Vector7d PoseVector(const Eigen::Isometry3d& X) {
+  Vector7d pose;
+  pose << WxyzFromQuaternion(CanonicalQuaternion(Eigen::Quaterniond(X.linear()))), X.translation();
+  return pose;
+}
+
+Eigen::Isometry3d PoseFromVector(const Eigen::Ref<const Eigen::VectorXd>& pose) {
+  return Pose(Eigen::Vector3d::Zero(), pose.tail<3>()) *
+         Eigen::Isometry3d(QuaternionFromWxyz(pose.head<4>()).normalized());
+}
+
+// Prints the worst error of each named quantity when it goes out of scope.
+class WorstErrors {
+ public:
+  explicit WorstErrors(std::string what) : what_(std::move(what)) {}
+  ~WorstErrors() {
+    std::cout << "[ measured ] " << what_ << ":";
+    for (const auto& [name, error] : worst_) std::cout << " " << name << " " << error << ";";
+    std::cout << "\n";
+  }
+  double operator()(const std::string& name, double error) {
+    worst_[name] = std::max(worst_[name], error);
+    return error;
+  }
+
+ private:
+  std::string what_;
+  std::map<std::string, double> worst_;
+};
+
+// ---------------------------------------------------------------- the setups
+
+/// What the robot carries: nothing, a payload held at a general pose, or one flying free
+/// (scheduled for a grasp at 100 s).
+enum class Load { kNone, kHeld, kFree };
+
+struct Case {
+  std::string robot;
+  TaskKind task;
+  Load load;
+};
+
+void PrintTo(const Case& c, std::ostream* os) {
+  *os << c.robot << " " << TaskKindName(c.task)
+      << (c.load == Load::kNone   ? ""
+          : c.load == Load::kHeld ? " held"
+                                  : " free");
+}
+
+/// A 40 kg box off its frame's origin, turned, with an offset centre of mass and a full
+/// inertia; on a planar base turned only about the plane normal (z).
+Payload Box(bool planar) {
+  Payload box;
+  box.name = "box";
+  box.frame = "tool";
+  box.pose = planar ? Pose(Eigen::Vector3d(0, 0, 0.3), Eigen::Vector3d(0.1, -0.05, 0.02))
+                    : Pose(Eigen::Vector3d(0.2, -0.4, 0.3), Eigen::Vector3d(0.05, 0.1, -0.2));
+  box.mass_properties.mass = 40.0;
+  box.mass_properties.center_of_mass = Eigen::Vector3d(0.05, -0.02, 0.01);
+  const Eigen::Matrix3d R = Pose(Eigen::Vector3d(0.3, -0.7, 1.1), Eigen::Vector3d::Zero()).linear();
+  const Eigen::Matrix3d inertia = R * Eigen::Vector3d(1.0, 2.0, 2.5).asDiagonal() * R.transpose();
+  box.mass_properties.inertia = 0.5 * (inertia + inertia.transpose());
+  return box;
+}
+
+RobotSetup MakeSetup(const Case& c) {
+  RobotSetup setup{LoadUrdfFile(RobotPath(c.robot)), {}, {}};
+  setup.task.kind = c.task;
+  setup.task.offset = Pose(Eigen::Vector3d(0.1, 0.2, -0.3), Eigen::Vector3d(0.05, -0.1, 0.0));
+  if (c.task == TaskKind::kPlanarPosition) setup.task.offset = Eigen::Isometry3d::Identity();
+  if (c.load != Load::kNone) {
+    Payload box = Box(setup.robot.base_kind() == BaseKind::kPlanar);
+    if (c.load == Load::kFree) box.grasp_time = 100.0;
+    setup.payloads.push_back(box);
+  }
+  return setup;
+}
+
+/// Both plants of one setup, with a context each.
+struct Plants {
+  explicit Plants(const RobotSetup& setup)
+      : simbody("plant", setup),
+        mujoco("plant", setup),
+        simbody_context(simbody.CreateDefaultContext()),
+        mujoco_context(mujoco.CreateDefaultContext()) {}
+  FreeFloatingPlant simbody;
+  MujocoPlant mujoco;
+  std::unique_ptr<Context> simbody_context;
+  std::unique_ptr<Context> mujoco_context;
+};
+
+const DiscreteValue<bool>& HeldFlag(const LeafBlock& plant, const std::string& payload) {
+  return static_cast<const DiscreteValue<bool>&>(plant.state_group("held_" + payload));
+}
+
+/// A random state of the Simbody plant (robot and each payload's relative coordinates, held
+/// or free as `load` says) and torques, copied into the MuJoCo plant: the robot's q and v,
+/// each payload's flag, pose and twist in W, and a held payload's hold pose X_FP.
+void SetRandomState(Plants& p, Load load, std::mt19937& rng) {
+  const RobotModel& robot = p.simbody.setup().robot;
+  Eigen::VectorXd q = Uniform(robot.num_q(), 2.0, rng), v = Uniform(robot.num_v(), 1.0, rng);
+  if (robot.base_kind() == BaseKind::kFree) q.head<4>() = RandomQuaternion(rng);
+  Eigen::VectorXd x = p.simbody.MakeContinuousState(q, v);
+  const int nq = robot.num_q(), nq_all = p.simbody.num_state_q(), nv = robot.num_v();
+  if (p.simbody.num_payloads() > 0) {  // relative coordinates: a held payload is locked there
+    const int payload_q = nq_all - nq, payload_u = p.simbody.num_state_u() - nv;
+    x.segment(nq, payload_q) = Uniform(payload_q, 0.3, rng);
+    if (payload_q == 7) x.segment<4>(nq) = RandomQuaternion(rng);
+    if (load == Load::kFree) x.segment(nq_all + nv, payload_u) = Uniform(payload_u, 0.5, rng);
+    HeldFlag(p.simbody, "box").Set(*p.simbody_context, load == Load::kHeld);
+  }
+  p.simbody_context->mutable_continuous_state() = x;
+  const Eigen::VectorXd u = Uniform(robot.num_joints(), 20.0, rng);
+  p.simbody_context->FixInput(0, u);
+  p.mujoco_context->FixInput(0, u);
+  p.mujoco_context->mutable_continuous_state() = p.mujoco.MakeContinuousState(q, v);
+  if (p.mujoco.num_payloads() == 0) return;
+  const Eigen::VectorXd pose = p.simbody_context->Eval(p.simbody.output("payload_poses"));
+  const Eigen::VectorXd twist = p.simbody_context->Eval(p.simbody.output("payload_velocities"));
+  HeldFlag(p.mujoco, "box").Set(*p.mujoco_context, load == Load::kHeld);
+  p.mujoco.state_group("pose_box").Mutable(*p.mujoco_context) = pose;
+  p.mujoco.state_group("twist_box").Mutable(*p.mujoco_context) = twist;
+  const Eigen::Isometry3d X_WF = robot.FramePose("tool", q);
+  p.mujoco.state_group("hold_box").Mutable(*p.mujoco_context) =
+      PoseVector(X_WF.inverse() * PoseFromVector(pose));
+}
+
+bool IsAcceleration(const std::string& output) {
+  return output == "qdd_m" || output == "xdd_s" || output == "ee_acceleration";
+}
+
+// ---------------------------------------------------------------- the block's interface
+
+class MujocoPlantCases : public ::testing::TestWithParam<Case> {};
+
+TEST_P(MujocoPlantCases, PortsFlagsAndEventsAreTheSimbodyPlants) {
+  const Plants p(MakeSetup(GetParam()));
+  ASSERT_EQ(p.mujoco.num_inputs(), 1);
+  EXPECT_EQ(p.mujoco.input(0).name(), "u");
+  EXPECT_EQ(p.mujoco.input(0).size(), p.simbody.input(0).size());
+  ASSERT_EQ(p.mujoco.num_outputs(), p.simbody.num_outputs());
+  for (int i = 0; i < p.simbody.num_outputs(); ++i) {
+    const OutputPort& expected = p.simbody.output(i);
+    const OutputPort& actual = p.mujoco.output(i);
+    EXPECT_EQ(actual.name(), expected.name());
+    EXPECT_EQ(actual.rows(), expected.rows()) << expected.name();
+    EXPECT_EQ(actual.cols(), expected.cols()) << expected.name();
+    EXPECT_EQ(p.mujoco.HasDirectFeedthrough(0, i), p.simbody.HasDirectFeedthrough(0, i))
+        << expected.name();
+  }
+  std::set<std::string> simbody_events, mujoco_events;
+  for (const Event& e : p.simbody.events()) simbody_events.insert(e.name);
+  for (const Event& e : p.mujoco.events()) mujoco_events.insert(e.name);
+  EXPECT_EQ(mujoco_events, simbody_events);
+  for (const Payload& payload : p.simbody.setup().payloads) {
+    const BlockContext& c = p.mujoco_context->block_context(p.mujoco);
+    EXPECT_EQ(HeldFlag(p.mujoco, payload.name).Get(c),
+              HeldFlag(p.simbody, payload.name).Get(p.simbody_context->block_context(p.simbody)));
+  }
+  EXPECT_EQ(p.mujoco.num_q(), p.simbody.num_q());
+  EXPECT_EQ(p.mujoco.num_v(), p.simbody.num_v());
+}
+
+TEST_P(MujocoPlantCases, EveryOutputEqualsTheSimbodyPlantsAtRandomStates) {
+  Plants p(MakeSetup(GetParam()));
+  std::ostringstream name;
+  PrintTo(GetParam(), &name);
+  WorstErrors worst("MujocoPlant vs FreeFloatingPlant, " + name.str() + ", relative");
+  std::mt19937 rng(31);
+  for (int trial = 0; trial < 8; ++trial) {
+    SetRandomState(p, GetParam().load, rng);
+    for (int i = 0; i < p.simbody.num_outputs(); ++i) {
+      const std::string& output = p.simbody.output(i).name();
+      // x_true holds H_m^-1 (ETS-VII's is ill-conditioned); the rest is kinematics, M or c.
+      const double tolerance = IsAcceleration(output) ? 1e-8 : output == "x_true" ? 1e-10 : 1e-12;
+      const Eigen::VectorXd expected = p.simbody_context->Eval(p.simbody.output(i));
+      const Eigen::VectorXd actual = p.mujoco_context->Eval(p.mujoco.output(i));
+      ASSERT_EQ(actual.size(), expected.size()) << output;
+      if (expected.size() == 0) continue;
+      EXPECT_LT(worst(output, RelativeError(actual, expected)), tolerance)
+          << output << " trial " << trial << "\n  mujoco  " << actual.transpose() << "\n  simbody "
+          << expected.transpose();
+    }
+    // The robot's part of the derivative: [qdot; vdot].
+    Eigen::VectorXd simbody_xdot(p.simbody_context->continuous_state().size());
+    Eigen::VectorXd mujoco_xdot(p.mujoco_context->continuous_state().size());
+    p.simbody_context->CalcTimeDerivatives(simbody_xdot);
+    p.mujoco_context->CalcTimeDerivatives(mujoco_xdot);
+    const int nq = p.mujoco.num_q(), nv = p.mujoco.num_v();
+    EXPECT_LT(worst("qdot", RelativeError(mujoco_xdot.head(nq), simbody_xdot.head(nq))), 1e-14);
+    EXPECT_LT(worst("vdot", RelativeError(mujoco_xdot.segment(nq, nv),
+                                          simbody_xdot.segment(p.simbody.num_state_q(), nv))),
+              1e-8);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(ShippedRobots, MujocoPlantCases,
+                         ::testing::Values(Case{"paper", TaskKind::kPlanarPosition, Load::kNone},
+                                           Case{"paper", TaskKind::kPlanarPosition, Load::kHeld},
+                                           Case{"paper", TaskKind::kPlanarPosition, Load::kFree},
+                                           Case{"planar3", TaskKind::kPlanarPosition, Load::kNone},
+                                           Case{"planar3", TaskKind::kPosition, Load::kHeld},
+                                           Case{"planar3", TaskKind::kPose, Load::kFree},
+                                           Case{"ets7", TaskKind::kPose, Load::kNone},
+                                           Case{"ets7", TaskKind::kPose, Load::kHeld},
+                                           Case{"ets7", TaskKind::kPosition, Load::kFree},
+                                           Case{"ets7", TaskKind::kPlanarPosition, Load::kHeld}));
+
+}  // namespace
+}  // namespace iac
