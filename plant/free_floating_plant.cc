@@ -373,7 +373,9 @@ void FreeFloatingPlant::CalcTimeDerivatives(const BlockContext& context,
 void FreeFloatingPlant::Grasp(int k, const BlockContext& pre, StateUpdate& next) const {
   // A rigid capture: the impulse on the payload's mobility makes its relative velocity zero
   // and, being internal to the system, conserves the total momentum. With G selecting the
-  // payload's u: u+ = u- - M^-1 G^T (G M^-1 G^T)^-1 G u-.
+  // payload's u and those of the payloads already held (M is of every mobility, locked or
+  // not: a held payload must stay rigid through the impulse too):
+  // u+ = u- - M^-1 G^T (G M^-1 G^T)^-1 G u-.
   const Impl& m = *impl_;
   Scratch& s = pre.scratch<Scratch>();
   const SimTK::State& state = RealizeVelocity(pre);
@@ -383,21 +385,25 @@ void FreeFloatingPlant::Grasp(int k, const BlockContext& pre, StateUpdate& next)
     for (int i = 0; i < m.nu_all; ++i) M(i, j) = s.M_simbody(i, j);
   }
   const Eigen::LLT<Eigen::MatrixXd> llt(M);
-  const int first = m.payload_u[k], size = m.payload_nu[k];
+  std::vector<int> rows;  // G's: the payload's u, then every held payload's
+  for (int j = 0; j < num_payloads(); ++j) {
+    if (j != k && !held_[j]->Get(pre)) continue;
+    for (int i = 0; i < m.payload_nu[j]; ++i) rows.push_back(m.payload_u[j] + i);
+  }
+  const int size = static_cast<int>(rows.size());
   Eigen::MatrixXd Gt = Eigen::MatrixXd::Zero(m.nu_all, size);
-  Gt.middleRows(first, size).setIdentity();
+  for (int i = 0; i < size; ++i) Gt(rows[i], i) = 1.0;
   const Eigen::MatrixXd MinvGt = llt.solve(Gt);
-  const Eigen::LLT<Eigen::MatrixXd> schur(MinvGt.middleRows(first, size));
+  const Eigen::LLT<Eigen::MatrixXd> schur(MinvGt(rows, Eigen::all));
   if (llt.info() != Eigen::Success || schur.info() != Eigen::Success) {
     throw NumericalFailure("the mass matrix is not positive definite at the grasp of '" +
                            m.setup.payloads[k].name + "'");
   }
   const Eigen::VectorXd u_minus = v_->Get(pre);
-  const Eigen::VectorXd u_plus =
-      u_minus - MinvGt * schur.solve(u_minus.segment(first, size));
+  const Eigen::VectorXd u_plus = u_minus - MinvGt * schur.solve(u_minus(rows));
   auto u = v_->Mutable(next);
   u = u_plus;
-  u.segment(first, size).setZero();  // exactly, not to round-off
+  u(rows).setZero();  // exactly, not to round-off
   held_[k]->Set(next, true);
 }
 

@@ -497,6 +497,25 @@ TEST(FreeFloatingPlantSpatial, AGraspedPayloadMovesWithItsFrameAtItsCapturePose)
   EXPECT_LT((later.matrix() - at_grasp.matrix()).norm(), 1e-9);
 }
 
+TEST(FreeFloatingPlantSpatial, AGraspLeavesThePayloadsAlreadyHeldRigid) {
+  RobotSetup setup = Ets7WithPayloads();
+  setup.payloads[0].release_time.reset();  // the target is held through the box's grasp
+  Eigen::VectorXd q0 = setup.robot.DefaultQ(), v0 = Eigen::VectorXd::Zero(12);
+  q0.tail(6) << 0.1, -0.4, 0.6, 0.2, -0.3, 0.5;
+  v0.tail(6) << 0.05, -0.04, 0.03, 0.06, -0.05, 0.04;
+  Rig rig = MakeRig(setup, q0, v0, 0.002);
+  Simulator simulator(*rig.diagram);
+  const FreeFloatingPlant& plant = *rig.plant;
+  const Eigen::VectorXd h0 = simulator.context().Eval(plant.output("momentum"));
+  ASSERT_TRUE(simulator.AdvanceTo(3.0).reached_end());  // just after the grasp
+  const Context& c = simulator.context();
+  ASSERT_TRUE(HeldFlag(plant, "box").Get(c.block_context(plant)));
+  // The u of both payloads' mobilizers (relative to their frames) are zero, exactly.
+  const auto x = c.continuous_state(plant);
+  EXPECT_EQ(x.segment(plant.num_state_q() + plant.num_v(), 12), Eigen::VectorXd::Zero(12));
+  EXPECT_LE((c.Eval(plant.output("momentum")) - h0).norm(), 1e-9 * h0.norm());
+}
+
 TEST(FreeFloatingPlantSpatial, TheTrueModelLeavesAFreePayloadOut) {
   RobotSetup setup = Ets7WithPayloads();
   Eigen::VectorXd q = setup.robot.DefaultQ(), v = Eigen::VectorXd::Zero(setup.robot.num_v());
