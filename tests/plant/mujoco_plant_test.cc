@@ -20,6 +20,7 @@
 #include "framework/primitives/time_function_source.h"
 #include "framework/simulator.h"
 #include "plant/free_floating_plant.h"
+#include "plant/planar_setup.h"
 #include "plant/plant_engine.h"
 #include "plant/urdf_loader.h"
 #include "tests/allocation_count.h"
@@ -266,6 +267,142 @@ INSTANTIATE_TEST_SUITE_P(ShippedRobots, MujocoPlantCases,
                                            Case{"ets7", TaskKind::kPose, Load::kHeld},
                                            Case{"ets7", TaskKind::kPosition, Load::kFree},
                                            Case{"ets7", TaskKind::kPlanarPosition, Load::kHeld}));
+
+// ---------------------------------------------------------------- simulated with both engines
+
+// Arbitrary, smooth, non-zero-mean joint torques (N m; those of free_floating_plant_test.cc).
+void Torques(double t, Eigen::Ref<Eigen::VectorXd> u) {
+  for (int i = 0; i < u.size(); ++i) {
+    u[i] = (20.0 - 7.0 * i) * std::sin((1.3 + 0.8 * i) * t + 0.4 * i) + 5.0 +
+           8.0 * std::cos(2.9 * t) * (i % 2 ? -1.0 : 1.0);
+  }
+}
+
+/// What the monitor saw after every step.
+struct Trajectory {
+  std::vector<double> t;
+  std::vector<Eigen::VectorXd> q, payload_poses, momentum;
+};
+
+/// Torques() * `torque_scale` -> the plant of `engine`, RK4 at 1 ms from (q0, v0) to t_end.
+Trajectory Simulate(PlantEngine engine, const RobotSetup& setup, const Eigen::VectorXd& q0,
+                    const Eigen::VectorXd& v0, double torque_scale, double t_end) {
+  DiagramBuilder builder("rig");
+  auto& torque = builder.Add<TimeFunctionSource>(
+      "torque", setup.robot.num_joints(), [torque_scale](double t, Eigen::Ref<Eigen::VectorXd> u) {
+        Torques(t, u);
+        u *= torque_scale;
+      });
+  LeafBlock& plant = builder.AddBlock(MakePlant(engine, "plant", setup, q0, v0));
+  builder.Connect(torque.output("y"), plant.input("u"));
+  const std::unique_ptr<Diagram> diagram = builder.Build();
+  Simulator simulator(*diagram);
+  Trajectory run;
+  simulator.set_monitor([&](const Context& c) {
+    run.t.push_back(c.time());
+    run.q.push_back(c.Eval(plant.output("q")));
+    run.payload_poses.push_back(c.Eval(plant.output("payload_poses")));
+    run.momentum.push_back(c.Eval(plant.output("momentum")));
+    return MonitorVerdict{};
+  });
+  const SimulationResult result = simulator.AdvanceTo(t_end);
+  EXPECT_TRUE(result.reached_end()) << PlantEngineName(engine) << ": " << result.message;
+  return run;
+}
+
+/// The largest differences between two runs over time, and each one's momentum drift.
+struct Comparison {
+  double q = 0.0;                                  // rad or m, max norm
+  double payload_pose = 0.0;                       // max norm of [quaternion; position]
+  double simbody_drift = 0.0, mujoco_drift = 0.0;  // max |h - h(0)| / |h(0)|
+};
+
+Comparison Compare(const Trajectory& simbody, const Trajectory& mujoco) {
+  Comparison c;
+  EXPECT_EQ(mujoco.t, simbody.t);
+  const std::size_t steps = std::min(mujoco.t.size(), simbody.t.size());
+  for (std::size_t i = 0; i < steps; ++i) {
+    c.q = std::max(c.q, (mujoco.q[i] - simbody.q[i]).lpNorm<Eigen::Infinity>());
+    c.payload_pose =
+        std::max(c.payload_pose,
+                 (mujoco.payload_poses[i] - simbody.payload_poses[i]).lpNorm<Eigen::Infinity>());
+    const auto drift = [i](const Trajectory& run) {
+      return (run.momentum[i] - run.momentum[0]).norm() / run.momentum[0].norm();
+    };
+    c.simbody_drift = std::max(c.simbody_drift, drift(simbody));
+    c.mujoco_drift = std::max(c.mujoco_drift, drift(mujoco));
+  }
+  std::cout << "[ measured ] max |q diff| " << c.q << ", max |payload pose diff| " << c.payload_pose
+            << ", momentum drift simbody " << c.simbody_drift << " mujoco " << c.mujoco_drift
+            << " over " << steps << " steps\n";
+  return c;
+}
+
+TEST(MujocoPlant, PaperRobotReleasingItsPayloadFollowsTheSimbodyTrajectory) {
+  RobotParameters truth = RobotParameters::Paper();
+  truth.payload_mass = 505.0;  // the paper's second experiment, released at 0.5 s
+  const RobotSetup setup = PlanarSetup(truth, 0.5);
+  Eigen::VectorXd q0(5), v0(5);  // moving, so that the momentum is not zero
+  q0 << 0.1, 0.3, -0.2, 0.0, 2 * M_PI / 3;
+  v0 << 0.05, 0.02, -0.03, 0.2, -0.3;
+  const Trajectory simbody = Simulate(PlantEngine::kSimbody, setup, q0, v0, 1.0, 10.0);
+  const Trajectory mujoco = Simulate(PlantEngine::kMujoco, setup, q0, v0, 1.0, 10.0);
+  ASSERT_GE(mujoco.t.size(), 10000u);
+  const Comparison c = Compare(simbody, mujoco);
+  EXPECT_LT(c.q, 1e-9);
+  EXPECT_LT(c.payload_pose, 1e-9);  // held, then flying straight
+  EXPECT_LT(c.mujoco_drift, 1e-9);
+}
+
+RobotSetup Ets7WithPayloads() {
+  RobotSetup setup{LoadUrdfFile(RobotPath("ets7")), {}, {}};
+  setup.task.kind = TaskKind::kPose;
+  // The target satellite: a 1 m cube of 410 kg held 0.5 m beyond the tool point, released.
+  Payload target;
+  target.name = "target";
+  target.frame = "tool";
+  target.pose.translation() = Eigen::Vector3d(0.0, 0.0, 0.5);
+  target.mass_properties.mass = 410.0;
+  target.mass_properties.inertia = Eigen::Matrix3d::Identity() * 410.0 * 2.0 / 12.0;
+  target.release_time = 1.5;
+  // A 40 kg box floating by link 6, grasped at 3 s (it drifts until then), released at 6 s.
+  Payload box = Box(false);
+  box.frame = "link6";
+  box.grasp_time = 3.0;
+  box.release_time = 6.0;
+  setup.payloads = {target, box};
+  return setup;
+}
+
+TEST(MujocoPlant, Ets7ReleasingGraspingAndReleasingFollowsTheSimbodyTrajectory) {
+  const RobotSetup setup = Ets7WithPayloads();
+  Eigen::VectorXd q0 = setup.robot.DefaultQ(), v0(12);
+  q0.tail(6) << 0.1, -0.4, 0.6, 0.2, -0.3, 0.5;
+  v0 << 0.01, -0.02, 0.015, 0.02, 0.01, -0.01, 0.05, -0.04, 0.03, 0.06, -0.05, 0.04;
+  // ~0.05 N m: ETS-VII's unloaded wrist spins up under the paper robot's torques.
+  const Trajectory simbody = Simulate(PlantEngine::kSimbody, setup, q0, v0, 0.002, 10.0);
+  const Trajectory mujoco = Simulate(PlantEngine::kMujoco, setup, q0, v0, 0.002, 10.0);
+  ASSERT_GE(mujoco.t.size(), 10000u);
+  const Comparison c = Compare(simbody, mujoco);
+  EXPECT_LT(c.q, 1e-9);
+  EXPECT_LT(c.payload_pose, 1e-9);
+  EXPECT_LT(c.mujoco_drift, 1e-9);
+}
+
+TEST(MujocoPlant, AGraspWhileAnotherPayloadIsHeldFollowsTheSimbodyTrajectory) {
+  RobotSetup setup = Ets7WithPayloads();
+  setup.payloads[0].release_time.reset();  // the target stays held through the box's grasp
+  setup.payloads[1].release_time.reset();
+  Eigen::VectorXd q0 = setup.robot.DefaultQ(), v0(12);
+  q0.tail(6) << 0.1, -0.4, 0.6, 0.2, -0.3, 0.5;
+  v0 << 0.01, -0.02, 0.015, 0.02, 0.01, -0.01, 0.05, -0.04, 0.03, 0.06, -0.05, 0.04;
+  const Trajectory simbody = Simulate(PlantEngine::kSimbody, setup, q0, v0, 0.002, 4.0);
+  const Trajectory mujoco = Simulate(PlantEngine::kMujoco, setup, q0, v0, 0.002, 4.0);
+  const Comparison c = Compare(simbody, mujoco);
+  EXPECT_LT(c.q, 1e-9);  // the held target stays rigid through the impulse in both
+  EXPECT_LT(c.payload_pose, 1e-9);
+  EXPECT_LT(c.mujoco_drift, 1e-9);
+}
 
 }  // namespace
 }  // namespace iac
