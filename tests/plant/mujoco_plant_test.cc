@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -18,6 +19,7 @@
 #include "framework/diagram_builder.h"
 #include "framework/numerical_failure.h"
 #include "framework/primitives/time_function_source.h"
+#include "framework/simulation_failure.h"
 #include "framework/simulator.h"
 #include "plant/free_floating_plant.h"
 #include "plant/planar_setup.h"
@@ -402,6 +404,124 @@ TEST(MujocoPlant, AGraspWhileAnotherPayloadIsHeldFollowsTheSimbodyTrajectory) {
   EXPECT_LT(c.q, 1e-9);  // the held target stays rigid through the impulse in both
   EXPECT_LT(c.payload_pose, 1e-9);
   EXPECT_LT(c.mujoco_drift, 1e-9);
+}
+
+// ---------------------------------------------------------------- contexts, allocation, errors
+
+TEST(MujocoPlant, DerivativesAndOutputsDoNotAllocateAfterTheFirstEvaluation) {
+  for (const RobotSetup& setup : {Ets7WithPayloads(), PlanarSetup(RobotParameters::Paper(), 0.5),
+                                  MakeSetup(Case{"planar3", TaskKind::kPose, Load::kFree})}) {
+    const MujocoPlant plant("plant", setup);
+    auto context = plant.CreateDefaultContext();
+    context->FixInput(0, Eigen::VectorXd::Constant(plant.num_joints(), 0.3));
+    Eigen::VectorXd x = context->continuous_state(), xdot(x.size());
+    const auto evaluate_everything = [&] {
+      context->CalcTimeDerivatives(xdot);
+      for (int i = 0; i < plant.num_outputs(); ++i) context->Eval(plant.output(i));
+    };
+    evaluate_everything();
+    const long before = testing::allocation_count();
+    for (int step = 1; step <= 20; ++step) {
+      x.segment(plant.num_q(), plant.num_v()).array() += 1e-3;  // moving
+      context->SetTimeAndContinuousState(1e-3 * step, x.data());
+      evaluate_everything();
+    }
+    EXPECT_EQ(testing::allocation_count() - before, 0) << setup.robot.bodies()[0].name;
+    EXPECT_TRUE(xdot.allFinite());
+  }
+}
+
+TEST(MujocoPlant, ContextsAreIndependent) {
+  const RobotSetup setup = MakeSetup(Case{"ets7", TaskKind::kPose, Load::kHeld});
+  const MujocoPlant plant("plant", setup);
+  auto a = plant.CreateDefaultContext();
+  auto b = plant.CreateDefaultContext();
+  std::mt19937 rng(5);
+  Eigen::VectorXd q = setup.robot.DefaultQ(), v = Uniform(12, 0.5, rng);
+  q.tail(6) = Uniform(6, 1.0, rng);
+  const Eigen::VectorXd u = Uniform(6, 5.0, rng);
+  for (Context* c : {a.get(), b.get()}) {
+    c->mutable_continuous_state() = plant.MakeContinuousState(q, v);
+    c->FixInput(0, u);
+  }
+  HeldFlag(plant, "box").Set(*b, false);  // b: let go (it flies with its frame's twist)
+  const Eigen::VectorXd qdd_a = a->Eval(plant.output("qdd_m"));
+  const Eigen::VectorXd qdd_b = b->Eval(plant.output("qdd_m"));
+  EXPECT_GT((qdd_a - qdd_b).norm(), 1e-3);  // the held box loads the arm
+  a->SetTime(0.25);
+  EXPECT_EQ(a->Eval(plant.output("qdd_m")), qdd_a);
+  // Held again at another pose: other dynamics; back at its pose: the same numbers.
+  const StateGroup& hold = plant.state_group("hold_box");
+  const Eigen::VectorXd at = hold.Get(b->block_context(plant));
+  HeldFlag(plant, "box").Set(*b, true);
+  hold.Mutable(*b) = PoseVector(Pose(Eigen::Vector3d(0.5, 0, 0), Eigen::Vector3d(0, 0, 0.4)));
+  EXPECT_GT((b->Eval(plant.output("qdd_m")) - qdd_a).norm(), 1e-3);
+  hold.Mutable(*b) = at;
+  EXPECT_LT(RelativeError(b->Eval(plant.output("qdd_m")), qdd_a), 1e-14);
+}
+
+TEST(MujocoPlant, BadConstructionIsNamed) {
+  const RobotSetup paper = PlanarSetup(RobotParameters::Paper());
+  EXPECT_THAT([&] { MujocoPlant plant("plant", paper, Eigen::VectorXd::Zero(4)); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::StrEq(
+                  "MujocoPlant 'plant': the initial q must be finite of size 5, got 4 entries")));
+  RobotSetup bad_payload = paper;
+  bad_payload.payloads.push_back(Payload::PointMass("rock", "tool", -3.0));
+  EXPECT_THAT([&] { MujocoPlant plant("plant", bad_payload); },
+              ::testing::ThrowsMessage<RobotModelError>(
+                  ::testing::StrEq("payload 'rock': mass must be > 0, got -3")));
+  // On a planar base, a payload that will fly free must turn about the plane normal.
+  RobotSetup tilted = paper;
+  Payload box = Box(true);
+  box.pose = Pose(Eigen::Vector3d(0.2, 0, 0), Eigen::Vector3d::Zero());
+  box.release_time = 1.0;
+  tilted.payloads.push_back(box);
+  EXPECT_THAT([&] { MujocoPlant plant("plant", tilted); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::StrEq(
+                  "MujocoPlant 'plant': on a planar base, payload 'box': its z axis must be along "
+                  "the plane normal (it may fly free)")));
+  box.release_time.reset();  // held for ever: fine
+  tilted.payloads = {box};
+  EXPECT_NO_THROW(MujocoPlant("plant", tilted));
+  const MujocoPlant plant("plant", paper);
+  EXPECT_THAT([&] { plant.MakeContinuousState(Eigen::VectorXd(4), Eigen::VectorXd(5)); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  HasSubstr("MakeContinuousState needs q and v of sizes 5 and 5, got 4 and 5")));
+}
+
+/// Throws a SimulationFailure of outcome kNumericalFailure whose message has `text`.
+::testing::Matcher<std::function<void()>> FailsNumerically(const std::string& text) {
+  return ::testing::Throws<SimulationFailure>(::testing::AllOf(
+      ::testing::Property(&SimulationFailure::outcome, SimulationOutcome::kNumericalFailure),
+      ::testing::Property(&SimulationFailure::what, HasSubstr(text))));
+}
+
+TEST(MujocoPlant, NumericalTroubleIsANumericalFailure) {
+  RobotSetup setup = MakeSetup(Case{"ets7", TaskKind::kPose, Load::kNone});
+  {
+    const MujocoPlant plant("plant", setup);
+    auto context = plant.CreateDefaultContext();
+    Eigen::VectorXd x = context->continuous_state();
+    x.head<4>().setZero();  // no attitude
+    context->mutable_continuous_state() = x;
+    EXPECT_THAT([&] { context->Eval(plant.output("ee_pose")); },
+                FailsNumerically("output 'plant.ee_pose' failed: the base quaternion is zero"));
+  }
+  // A last link of 1e-20 kg that only carries a payload: once it lets go, MuJoCo's
+  // factorization of the mass matrix meets a pivot below mjMINVAL and warns.
+  const int last = static_cast<int>(setup.robot.bodies().size()) - 1;
+  MassProperties feather = setup.robot.bodies()[last].mass_properties;
+  feather.mass = 1e-20;
+  feather.inertia = Eigen::Matrix3d::Identity() * 1e-20;
+  setup.robot.SetMassProperties(last, feather);
+  setup.payloads = {Payload::PointMass("rock", "tool", 10.0, 0.1)};
+  const MujocoPlant plant("plant", setup);
+  auto context = plant.CreateDefaultContext();
+  context->FixInput(0, Eigen::VectorXd::Constant(6, 1.0));
+  EXPECT_TRUE(context->Eval(plant.output("qdd_m")).allFinite());  // held: fine
+  HeldFlag(plant, "rock").Set(*context, false);
+  EXPECT_THAT([&] { context->Eval(plant.output("qdd_m")); },
+              FailsNumerically("MuJoCo: Inertia matrix is too close to singular"));
 }
 
 }  // namespace
