@@ -1,0 +1,47 @@
+#include "plant/plant_engine.h"
+
+#include <stdexcept>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "framework/context.h"
+#include "plant/free_floating_plant.h"
+#include "plant/mujoco_plant.h"
+#include "plant/planar_setup.h"
+
+namespace iac {
+namespace {
+
+TEST(PlantEngine, NamesRoundTrip) {
+  EXPECT_EQ(PlantEngineNames(), (std::vector<std::string>{"simbody", "mujoco"}));
+  for (const PlantEngine engine : {PlantEngine::kSimbody, PlantEngine::kMujoco}) {
+    EXPECT_EQ(ParsePlantEngine(PlantEngineName(engine)), engine);
+  }
+  EXPECT_THAT([] { ParsePlantEngine("bullet"); },
+              ::testing::ThrowsMessage<std::invalid_argument>(
+                  ::testing::StrEq("plant engine 'bullet' is none of 'simbody', 'mujoco'")));
+}
+
+TEST(PlantEngine, MakePlantBuildsEitherPlantAtTheSameInitialState) {
+  RobotParameters parameters = RobotParameters::Paper();
+  parameters.payload_mass = 200.0;
+  const RobotSetup setup = PlanarSetup(parameters, 0.5);
+  Eigen::VectorXd q0(5), v0(5);
+  q0 << 0.1, 0.2, -0.3, 0.4, 1.9;
+  v0 << 0.05, -0.1, 0.02, 0.3, -0.2;
+  const auto simbody = MakePlant(PlantEngine::kSimbody, "truth", setup, q0, v0);
+  const auto mujoco = MakePlant(PlantEngine::kMujoco, "truth", setup, q0, v0);
+  EXPECT_NE(dynamic_cast<const FreeFloatingPlant*>(simbody.get()), nullptr);
+  EXPECT_NE(dynamic_cast<const MujocoPlant*>(mujoco.get()), nullptr);
+  EXPECT_EQ(mujoco->name(), "truth");
+  auto a = simbody->CreateDefaultContext();
+  auto b = mujoco->CreateDefaultContext();
+  for (const char* port : {"q", "v", "ee_pose", "momentum"}) {
+    EXPECT_LT((a->Eval(simbody->output(port)) - b->Eval(mujoco->output(port))).norm(), 1e-12)
+        << port;
+  }
+}
+
+}  // namespace
+}  // namespace iac
