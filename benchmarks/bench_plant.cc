@@ -2,7 +2,9 @@
 // system and state (target: BM_PlantDerivatives / BM_SimbodyForwardDynamics <= 1.3), for the
 // paper's robot with a held 200 kg payload and for ETS-VII holding its 410 kg target (the
 // lockable payload mobilizer included), from Position to Acceleration with joint torques
-// applied; and BM_MujocoForward, MuJoCo's forward dynamics of the same robot and state.
+// applied; BM_MujocoForward, MuJoCo's forward dynamics of the same robot and state; and
+// BM_MujocoPlantDerivatives, the MuJoCo plant block's derivative through a Context like
+// BM_PlantDerivatives (target: at least 4x faster than BM_PlantDerivatives).
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Core>
@@ -10,6 +12,7 @@
 #include "framework/context.h"
 #include "plant/free_floating_plant.h"
 #include "plant/mujoco_model.h"
+#include "plant/mujoco_plant.h"
 #include "plant/planar_setup.h"
 #include "plant/simbody_system.h"
 #include "plant/urdf_loader.h"
@@ -48,11 +51,12 @@ Robot MakeRobot(bool ets7) {
   return r;
 }
 
-// The plant's derivative through a Context: each iteration sets time and state (a new
+// A plant's derivative through a Context: each iteration sets time and state (a new
 // epoch, as an integrator stage does) and evaluates xdot.
-void BM_PlantDerivatives(benchmark::State& bench, bool ets7) {
+template <class Plant>
+void PlantDerivatives(benchmark::State& bench, bool ets7) {
   const Robot robot = MakeRobot(ets7);
-  const iac::FreeFloatingPlant plant("plant", robot.setup);
+  const Plant plant("plant", robot.setup);
   auto context = plant.CreateDefaultContext();
   context->FixInput(0, robot.u);
   Eigen::VectorXd x = plant.MakeContinuousState(robot.q, robot.v);
@@ -65,8 +69,18 @@ void BM_PlantDerivatives(benchmark::State& bench, bool ets7) {
     benchmark::DoNotOptimize(xdot.data());
   }
 }
+void BM_PlantDerivatives(benchmark::State& bench, bool ets7) {
+  PlantDerivatives<iac::FreeFloatingPlant>(bench, ets7);
+}
 BENCHMARK_CAPTURE(BM_PlantDerivatives, paper, false);
 BENCHMARK_CAPTURE(BM_PlantDerivatives, ets7, true);
+
+// The same with MujocoPlant (its own state layout, the same robot state).
+void BM_MujocoPlantDerivatives(benchmark::State& bench, bool ets7) {
+  PlantDerivatives<iac::MujocoPlant>(bench, ets7);
+}
+BENCHMARK_CAPTURE(BM_MujocoPlantDerivatives, paper, false);
+BENCHMARK_CAPTURE(BM_MujocoPlantDerivatives, ets7, true);
 
 // Bare Simbody on the plant's own system (the lockable payload included): set q, u and the
 // torques, realize Acceleration, read qdot and udot.
