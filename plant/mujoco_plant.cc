@@ -395,7 +395,7 @@ void ThrowOnWarning(mjData& data) {
 void MujocoPlant::RunKinematics(Scratch& s, const Eigen::Ref<const Eigen::VectorXd>& q,
                                 const Eigen::Ref<const Eigen::VectorXd>& v) const {
   const Impl& m = *impl_;
-  if (m.setup.robot.base_kind() == BaseKind::kFree && !(q.head<4>().squaredNorm() > 0.0)) {
+  if (m.setup.robot.base_kind() == BaseKind::kFree && q.head<4>().squaredNorm() == 0.0) {
     throw NumericalFailure("the base quaternion is zero");
   }
   const mjModel* model = s.model.get();
@@ -405,7 +405,6 @@ void MujocoPlant::RunKinematics(Scratch& s, const Eigen::Ref<const Eigen::Vector
   mj_kinematics(model, data);
   mj_comPos(model, data);
   mj_comVel(model, data);
-  ThrowOnWarning(*data);
 }
 
 MujocoPlant::Scratch& MujocoPlant::Kinematics(const BlockContext& context) const {
