@@ -18,7 +18,8 @@ class RobotModel;
 ///
 /// Schedule (times in s):
 ///  - no grasp_time: held from the start; with one: it floats free before it, starting at
-///    its hold pose at the initial configuration and at rest in W, and is grasped at
+///    its hold pose at the initial configuration with its frame's initial velocity (at rest
+///    when the robot starts at rest; both plants do so), and is grasped at
 ///    grasp_time wherever it then is (its pose relative to the frame at that instant becomes
 ///    the hold pose), with the impulse a rigid capture needs: the velocities jump so that the
 ///    payload moves with the frame and the total momentum is unchanged;

@@ -127,8 +127,20 @@ Payload Box(bool planar) {
   return box;
 }
 
+/// A shipped robot by name; "ets7-fixed", "ets7-planar": ETS-VII's arm on a welded or a
+/// planar base at a turned pose instead.
+RobotModel LoadRobot(const std::string& name) {
+  const std::size_t dash = name.find('-');
+  const RobotModel shipped = LoadUrdfFile(RobotPath(name.substr(0, dash)));
+  if (dash == std::string::npos) return shipped;
+  const BaseKind kind = name.substr(dash + 1) == "fixed" ? BaseKind::kFixed : BaseKind::kPlanar;
+  return RobotModel(kind, Pose(Eigen::Vector3d(0.4, -0.3, 1.2), Eigen::Vector3d(1, 2, 3)),
+                    shipped.bodies(), shipped.joints(), shipped.frames(),
+                    shipped.end_effector_frame().name);
+}
+
 RobotSetup MakeSetup(const Case& c) {
-  RobotSetup setup{LoadUrdfFile(RobotPath(c.robot)), {}, {}};
+  RobotSetup setup{LoadRobot(c.robot), {}, {}};
   setup.task.kind = c.task;
   setup.task.offset = Pose(Eigen::Vector3d(0.1, 0.2, -0.3), Eigen::Vector3d(0.05, -0.1, 0.0));
   if (c.task == TaskKind::kPlanarPosition) setup.task.offset = Eigen::Isometry3d::Identity();
@@ -163,7 +175,9 @@ const DiscreteValue<bool>& HeldFlag(const LeafBlock& plant, const std::string& p
 void SetRandomState(Plants& p, Load load, std::mt19937& rng) {
   const RobotModel& robot = p.simbody.setup().robot;
   Eigen::VectorXd q = Uniform(robot.num_q(), 2.0, rng), v = Uniform(robot.num_v(), 1.0, rng);
-  if (robot.base_kind() == BaseKind::kFree) q.head<4>() = RandomQuaternion(rng);
+  if (robot.base_kind() == BaseKind::kFree) {  // not of unit length: both plants normalize
+    q.head<4>() = (1.0 + Uniform(1, 0.3, rng)[0]) * RandomQuaternion(rng);
+  }
   Eigen::VectorXd x = p.simbody.MakeContinuousState(q, v);
   const int nq = robot.num_q(), nq_all = p.simbody.num_state_q(), nv = robot.num_v();
   if (p.simbody.num_payloads() > 0) {  // relative coordinates: a held payload is locked there
@@ -268,7 +282,11 @@ INSTANTIATE_TEST_SUITE_P(ShippedRobots, MujocoPlantCases,
                                            Case{"ets7", TaskKind::kPose, Load::kNone},
                                            Case{"ets7", TaskKind::kPose, Load::kHeld},
                                            Case{"ets7", TaskKind::kPosition, Load::kFree},
-                                           Case{"ets7", TaskKind::kPlanarPosition, Load::kHeld}));
+                                           Case{"ets7", TaskKind::kPlanarPosition, Load::kHeld},
+                                           Case{"ets7-fixed", TaskKind::kPose, Load::kHeld},
+                                           Case{"ets7-fixed", TaskKind::kPosition, Load::kFree},
+                                           Case{"ets7-planar", TaskKind::kPlanarPosition,
+                                                Load::kHeld}));
 
 // ---------------------------------------------------------------- simulated with both engines
 
