@@ -449,6 +449,27 @@ TEST(MujocoPlant, DerivativesAndOutputsDoNotAllocateAfterTheFirstEvaluation) {
   }
 }
 
+TEST(MujocoPlant, ASimulationThroughAReleaseAndAGraspDoesNotAllocate) {
+  const RobotSetup setup = Ets7WithPayloads();
+  DiagramBuilder builder("rig");
+  auto& torque =
+      builder.Add<TimeFunctionSource>("torque", 6, [](double t, Eigen::Ref<Eigen::VectorXd> u) {
+        Torques(t, u);
+        u *= 0.002;
+      });
+  auto& plant = builder.Add<MujocoPlant>("plant", setup);
+  builder.Connect(torque.output("y"), plant.input("u"));
+  const std::unique_ptr<Diagram> diagram = builder.Build();
+  Simulator simulator(*diagram);
+  ASSERT_TRUE(simulator.AdvanceTo(0.1).reached_end());  // warm-up
+  const long before = testing::allocation_count();
+  ASSERT_TRUE(simulator.AdvanceTo(3.5).reached_end());  // target released, box grasped
+  EXPECT_EQ(testing::allocation_count() - before, 0);
+  const BlockContext& c = simulator.context().block_context(plant);
+  EXPECT_FALSE(HeldFlag(plant, "target").Get(c));
+  EXPECT_TRUE(HeldFlag(plant, "box").Get(c));
+}
+
 TEST(MujocoPlant, ContextsAreIndependent) {
   const RobotSetup setup = MakeSetup(Case{"ets7", TaskKind::kPose, Load::kHeld});
   const MujocoPlant plant("plant", setup);
