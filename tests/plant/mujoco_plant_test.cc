@@ -8,6 +8,7 @@
 #include <memory>
 #include <random>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,7 +18,6 @@
 
 #include "framework/context.h"
 #include "framework/diagram_builder.h"
-#include "framework/numerical_failure.h"
 #include "framework/primitives/time_function_source.h"
 #include "framework/simulation_failure.h"
 #include "framework/simulator.h"
