@@ -1,17 +1,24 @@
 #include "framework/dot_export.h"
 
-#include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iterator>
 
 #include <gtest/gtest.h>
 
 #include "framework/diagram_builder.h"
 #include "framework/primitives/gain.h"
 #include "framework/primitives/integrator.h"
+#include "tests/framework/fig1_diagram.h"
+#include "tests/framework/parsed_dot.h"
 
 namespace iac {
 namespace {
+
+using testing::Fig1Diagram;
+using testing::ParsedDot;
+using testing::ParseDot;
+using Strings = std::set<std::string>;
 
 std::unique_ptr<Diagram> NestedDiagram() {
   DiagramBuilder inner_builder("controller");
@@ -27,9 +34,39 @@ std::unique_ptr<Diagram> NestedDiagram() {
   return builder.Build();
 }
 
+/// The block at `path` ("controller/hold") below `root`.
+const Block& At(const Diagram& root, const std::string& path) {
+  const Block* block = &root;
+  for (size_t begin = 0; begin <= path.size();) {
+    const size_t end = std::min(path.find('/', begin), path.size());
+    block = &dynamic_cast<const Diagram&>(*block).child(path.substr(begin, end - begin));
+    begin = end + 1;
+  }
+  return *block;
+}
+
+/// An edge key of ParsedDot: "plant:o0 -> controller:i1", ports looked up by name.
+std::string Edge(const Diagram& root, const std::string& from, const std::string& out,
+                 const std::string& to, const std::string& in) {
+  return from + ":o" + std::to_string(At(root, from).output(out).index()) + " -> " + to + ":i" +
+         std::to_string(At(root, to).input(in).index());
+}
+
+DotOptions Options(int depth, Strings hidden = {}) {
+  DotOptions options;
+  options.depth = depth;
+  options.hidden = std::move(hidden);
+  return options;
+}
+
+ParsedDot Parse(const Block& root, const DotOptions& options) {
+  return ParseDot(ToDot(root, options));
+}
+
 TEST(DotExportTest, NodesEdgesAndClusters) {
   const std::string dot = ToDot(*NestedDiagram());
   EXPECT_NE(dot.find("digraph G {"), std::string::npos);
+  EXPECT_NE(dot.find("rankdir=LR"), std::string::npos);
   EXPECT_NE(dot.find("subgraph cluster0"), std::string::npos);
   EXPECT_NE(dot.find("label=controller"), std::string::npos) << dot;
   EXPECT_NE(dot.find("<i0> u}|plant|{<o0> y}"), std::string::npos) << dot;
@@ -38,14 +75,194 @@ TEST(DotExportTest, NodesEdgesAndClusters) {
   EXPECT_NE(dot.find("y -> state [2]"), std::string::npos) << dot;
 }
 
-TEST(DotExportTest, GraphvizAcceptsIt) {
+TEST(DotExportTest, DepthZeroDrawsTheTopLevelBoxesAndTheEdgesBetweenThem) {
+  const auto root = Fig1Diagram();
+  const ParsedDot dot = Parse(*root, Options(0));
+  EXPECT_EQ(dot.node_ids(), (Strings{"trajectory", "controller", "plant", "instrumentation"}));
+  EXPECT_TRUE(dot.clusters.empty());
+  EXPECT_EQ(dot.edge_keys(), (Strings{
+                                 Edge(*root, "trajectory", "X_d", "controller", "X_d"),
+                                 Edge(*root, "controller", "u", "plant", "u"),
+                                 Edge(*root, "plant", "q", "controller", "q"),
+                                 Edge(*root, "plant", "qdot", "controller", "qdot"),
+                                 Edge(*root, "trajectory", "X_d", "instrumentation", "X_d"),
+                                 Edge(*root, "plant", "q", "instrumentation", "q"),
+                                 Edge(*root, "controller", "u", "instrumentation", "u"),
+                             }));
+  // A closed diagram is one bold record with its exported ports.
+  EXPECT_EQ(dot.nodes.at("controller").at("style"), "bold");
+  EXPECT_EQ(dot.nodes.at("controller").at("label"),
+            R"({{<i0> X_d|<i1> q|<i2> qdot}|controller|{<o0> u}})");
+  EXPECT_EQ(dot.nodes.at("plant").count("style"), 0u);
+}
+
+TEST(DotExportTest, DepthOneOpensTheChildDiagramsAsClusters) {
+  const auto root = Fig1Diagram();
+  const ParsedDot dot = Parse(*root, Options(1));
+  EXPECT_EQ(dot.clusters, (Strings{"controller", "instrumentation"}));
+  EXPECT_EQ(dot.node_ids(), (Strings{"trajectory", "plant", "controller/measure", "controller/pd",
+                                     "controller/estimator", "controller/inverse", "controller/law",
+                                     "controller/hold", "instrumentation/diagnostics",
+                                     "instrumentation/mux", "instrumentation/logger"}));
+  for (const char* leaf : {"controller/pd", "controller/law", "controller/hold"}) {
+    EXPECT_EQ(dot.cluster_of.at(leaf), "controller") << leaf;
+  }
+  EXPECT_EQ(dot.cluster_of.at("instrumentation/mux"), "instrumentation");
+  EXPECT_EQ(dot.cluster_of.at("plant"), "");
+  EXPECT_EQ(dot.nodes.at("instrumentation/diagnostics").at("style"), "bold");
+  // 8 edges of the top level's connections (instrumentation's q fans out), 9 inside the
+  // controller, 2 inside the instrumentation.
+  EXPECT_EQ(dot.edges.size(), 19u);
+  EXPECT_TRUE(dot.edge_keys().count(Edge(*root, "controller/pd", "a", "controller/law", "a")));
+  EXPECT_TRUE(dot.edge_keys().count(Edge(*root, "controller/hold", "u", "plant", "u")));
+}
+
+TEST(DotExportTest, NestedExportedPortsResolveToTheDrawnPortAtEveryDepth) {
+  const auto root = Fig1Diagram();
+  const auto edges = [&](int depth) { return Parse(*root, Options(depth)).edge_keys(); };
+  const Strings all = edges(-1), one = edges(1), zero = edges(0);
+  // An input exported two levels deep: instrumentation.X_d -> diagnostics.X_d -> error.X_d.
+  const std::string leaf =
+      Edge(*root, "trajectory", "X_d", "instrumentation/diagnostics/error", "X_d");
+  const std::string middle = Edge(*root, "trajectory", "X_d", "instrumentation/diagnostics", "X_d");
+  const std::string box = Edge(*root, "trajectory", "X_d", "instrumentation", "X_d");
+  EXPECT_TRUE(all.count(leaf) && !all.count(middle) && !all.count(box));
+  EXPECT_TRUE(!one.count(leaf) && one.count(middle) && !one.count(box));
+  EXPECT_TRUE(!zero.count(leaf) && !zero.count(middle) && zero.count(box));
+  // A fanned-out input reaches both leaves; a nested exported output leaves its leaf.
+  EXPECT_TRUE(all.count(Edge(*root, "plant", "q", "instrumentation/diagnostics/error", "q")));
+  EXPECT_TRUE(all.count(Edge(*root, "plant", "q", "instrumentation/mux", "q")));
+  EXPECT_TRUE(
+      all.count(Edge(*root, "instrumentation/diagnostics/error", "e", "instrumentation/mux", "e")));
+  EXPECT_TRUE(
+      one.count(Edge(*root, "instrumentation/diagnostics", "e", "instrumentation/mux", "e")));
+  // The controller's exported output u: its leaf at full depth, the box's port at depth 0.
+  EXPECT_TRUE(all.count(Edge(*root, "controller/hold", "u", "plant", "u")));
+  EXPECT_TRUE(zero.count(Edge(*root, "controller", "u", "plant", "u")));
+  EXPECT_EQ(Parse(*root, Options(-1)).cluster_of.at("instrumentation/diagnostics"),
+            "instrumentation");
+}
+
+TEST(DotExportTest, HidingLeavesOutTheBlockAndEveryEdgeToOrFromIt) {
+  const auto root = Fig1Diagram();
+  const auto mentions = [](const std::string& s) {
+    return s.find("instrumentation") != std::string::npos;
+  };
+  for (int depth : {-1, 0, 1}) {
+    const ParsedDot full = Parse(*root, Options(depth));
+    const ParsedDot hidden = Parse(*root, Options(depth, {"instrumentation"}));
+    Strings nodes, edges;
+    for (const std::string& n : full.node_ids()) {
+      if (!mentions(n)) nodes.insert(n);
+    }
+    for (const std::string& e : full.edge_keys()) {
+      if (!mentions(e)) edges.insert(e);
+    }
+    EXPECT_EQ(hidden.node_ids(), nodes) << depth;
+    EXPECT_EQ(hidden.edge_keys(), edges) << depth;
+    EXPECT_LT(edges.size(), full.edges.size()) << depth;
+    EXPECT_FALSE(hidden.clusters.count("instrumentation")) << depth;
+  }
+  // A hidden leaf inside a cluster takes its edges in and out along.
+  const ParsedDot dot = Parse(*root, Options(-1, {"controller/estimator"}));
+  EXPECT_FALSE(dot.nodes.count("controller/estimator"));
+  for (const std::string& e : dot.edge_keys())
+    EXPECT_EQ(e.find("estimator"), std::string::npos) << e;
+  EXPECT_TRUE(dot.edge_keys().count(Edge(*root, "controller/inverse", "H", "controller/law", "H")));
+  // A root output fed by a hidden block: no terminal node, no edge.
+  const ParsedDot loop = Parse(*NestedDiagram(), Options(-1, {"plant"}));
+  EXPECT_EQ(loop.node_ids(), Strings{"controller/k"});
+  EXPECT_TRUE(loop.edges.empty());
+}
+
+TEST(DotExportTest, EdgeLabelsComeFromTheMapThroughExportedPorts) {
+  const auto root = Fig1Diagram();
+  DotOptions options;
+  options.edge_labels = {{"trajectory.X_d", "X_d"}, {"controller.u", "u"}, {"plant.q", "q"}};
+  const auto label = [&](const std::string& edge) {
+    return ParseDot(ToDot(*root, options)).edges.at(edge).at("label");
+  };
+  options.depth = 0;
+  EXPECT_EQ(label(Edge(*root, "controller", "u", "plant", "u")), "u [2]");
+  EXPECT_EQ(label(Edge(*root, "plant", "q", "controller", "q")), "q [5]");
+  EXPECT_EQ(label(Edge(*root, "plant", "qdot", "controller", "qdot")), "qdot -> qdot [5]");
+  options.depth = -1;
+  // hold.u is exported as controller.u: the edge leaving it takes "u", inside and out.
+  EXPECT_EQ(label(Edge(*root, "controller/hold", "u", "plant", "u")), "u [2]");
+  EXPECT_EQ(label(Edge(*root, "controller/hold", "u", "controller/estimator", "u")), "u [2]");
+  EXPECT_EQ(label(Edge(*root, "controller/pd", "a", "controller/law", "a")), "a -> a [2]");
+  options.compact_labels = true;
+  EXPECT_EQ(label(Edge(*root, "controller/hold", "u", "plant", "u")), "u");
+  EXPECT_EQ(label(Edge(*root, "controller/measure", "x", "controller/pd", "x")), "x");
+  // A leaf's own entry wins over its diagram's; a closed diagram finds its leaf's entry.
+  options.edge_labels["controller/hold.u"] = "u_k";
+  EXPECT_EQ(label(Edge(*root, "controller/hold", "u", "plant", "u")), "u_k");
+  options.edge_labels.erase("controller.u");
+  options.depth = 0;
+  EXPECT_EQ(label(Edge(*root, "controller", "u", "plant", "u")), "u_k");
+}
+
+TEST(DotExportTest, FeedbackEdgesDoNotConstrainTheRanks) {
+  const auto root = Fig1Diagram();
+  const auto feedback = [&](int depth) {
+    Strings keys;
+    for (const auto& [key, a] : Parse(*root, Options(depth)).edges) {
+      if (a.count("constraint") && a.at("constraint") == "false") keys.insert(key);
+    }
+    return keys;
+  };
+  EXPECT_EQ(feedback(0), (Strings{Edge(*root, "plant", "q", "controller", "q"),
+                                  Edge(*root, "plant", "qdot", "controller", "qdot")}));
+  // Inside the controller the loop hold -> estimator -> inverse -> law -> hold is closed by
+  // hold -> estimator (the estimator was added before the hold).
+  EXPECT_EQ(feedback(-1),
+            (Strings{Edge(*root, "plant", "q", "controller/measure", "q"),
+                     Edge(*root, "plant", "qdot", "controller/measure", "qdot"),
+                     Edge(*root, "controller/hold", "u", "controller/estimator", "u")}));
+}
+
+TEST(DotExportTest, BlockLabelsReplaceCaptions) {
+  const auto root = Fig1Diagram();
+  DotOptions options = Options(1);
+  options.block_labels = {{"controller/pd", "PD law"}, {"controller", "IAC"}};
+  const std::string text = ToDot(*root, options);
+  EXPECT_EQ(ParseDot(text).nodes.at("controller/pd").at("label"),
+            R"({{<i0> X_d|<i1> x}|PD\ law|{<o0> a}})");
+  EXPECT_NE(text.find("label=IAC"), std::string::npos);
+}
+
+/// Runs `dot -Tsvg` on `text`; returns its stderr (warnings: an unknown record port, ...)
+/// and checks it made an SVG.
+std::string RenderSvg(const std::string& text, const std::string& name) {
+  const std::string path = ::testing::TempDir() + "/iac_dot_test_" + name;
+  std::ofstream(path + ".dot") << text;
+  const int rc =
+      std::system(("dot -Tsvg " + path + ".dot -o " + path + ".svg 2> " + path + ".err").c_str());
+  EXPECT_EQ(rc, 0) << name;
+  std::ifstream svg(path + ".svg"), err(path + ".err");
+  const std::string image((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  EXPECT_NE(image.find("<svg"), std::string::npos) << name;
+  return std::string((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+}
+
+TEST(DotExportTest, GraphvizAcceptsEveryVariantWithoutWarnings) {
   if (std::system("command -v dot > /dev/null 2>&1") != 0) GTEST_SKIP() << "graphviz not installed";
-  const std::string path = ::testing::TempDir() + "/iac_dot_test.dot";
-  std::ofstream(path) << ToDot(*NestedDiagram());
-  EXPECT_EQ(std::system(("dot -Tsvg " + path + " -o " + path + ".svg").c_str()), 0);
-  std::ifstream svg(path + ".svg");
-  std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("<svg"), std::string::npos);
+  EXPECT_EQ(RenderSvg(ToDot(*NestedDiagram()), "loop"), "");
+  const auto root = Fig1Diagram();
+  EXPECT_EQ(RenderSvg(ToDot(At(*root, "plant")), "leaf"), "");
+  for (int depth : {-1, 0, 1}) {
+    for (bool hide : {false, true}) {
+      for (bool compact : {false, true}) {
+        DotOptions options = Options(depth, hide ? Strings{"instrumentation"} : Strings{});
+        options.edge_labels = {{"plant.q", "q"}, {"controller.u", "u"}};
+        options.block_labels = {{"controller/pd", "PD operational law"}};
+        options.compact_labels = compact;
+        const std::string name =
+            std::to_string(depth) + (hide ? "_hidden" : "") + (compact ? "_compact" : "");
+        EXPECT_EQ(RenderSvg(ToDot(*root, options), name), "") << name;
+      }
+    }
+  }
 }
 
 }  // namespace
