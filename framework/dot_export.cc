@@ -143,13 +143,24 @@ class DotWriter {
     }
   }
 
+  /// A record node; a top-level block without inputs goes on the leftmost rank.
   void AddNode(const Block& block, Subgraph& parent, bool closed_diagram) {
     const Vertex v = boost::add_vertex(graph_);
     if (&parent != &graph_) boost::add_vertex(v, parent);
+    if (&parent == &graph_ && block.num_inputs() == 0) boost::add_vertex(v, Sources());
     Attributes a{{"label", RecordLabel(block, Caption(block))}, {"id", block.path()}};
     if (closed_diagram) a["style"] = "bold";
     boost::put(boost::get(boost::vertex_attribute, graph_), v, a);
     drawn_[&block] = v;
+  }
+
+  Subgraph& Sources() {
+    if (sources_ == nullptr) {
+      sources_ = &graph_.create_subgraph();
+      boost::get_property(*sources_, boost::graph_name) = "sources";
+      boost::get_property(*sources_, boost::graph_graph_attribute)["rank"] = "source";
+    }
+    return *sources_;
   }
 
   /// A plain node for a root port, made when its first edge is drawn.
@@ -230,12 +241,16 @@ class DotWriter {
     return from.name() + " -> " + to_name + width;
   }
 
+  /// An edge from an output to an input; a feedback edge is written reversed with dir=back
+  /// (same arrow), so that it ranks its input's block before its output's.
   void Edge(const End& from, const End& to, const std::string& label, bool feedback) {
-    auto e = boost::add_edge(from.vertex, to.vertex, graph_).first;
+    const End& tail = feedback ? to : from;
+    const End& head = feedback ? from : to;
+    auto e = boost::add_edge(tail.vertex, head.vertex, graph_).first;
     Attributes a{{"label", label}};
-    if (!from.port.empty()) a["tailport"] = from.port;
-    if (!to.port.empty()) a["headport"] = to.port;
-    if (feedback) a["constraint"] = "false";
+    if (!tail.port.empty()) a["tailport"] = tail.port;
+    if (!head.port.empty()) a["headport"] = head.port;
+    if (feedback) a["dir"] = "back";
     boost::put(boost::get(boost::edge_attribute, graph_), e, a);
   }
 
@@ -286,6 +301,7 @@ class DotWriter {
   std::unordered_map<const Block*, Vertex> drawn_;  // leaves and closed diagrams
   std::unordered_set<const Block*> expanded_;       // the root and the clusters
   std::unordered_map<const Port*, Vertex> terminals_;
+  Subgraph* sources_ = nullptr;  // rank=source: the top-level blocks without inputs
   int clusters_ = 0;
 };
 

@@ -17,8 +17,11 @@ class Block;
 ///    drawn ports, leaving an output's east side and entering an input's west side;
 ///  - a feedback connection, one in a loop of its diagram's children that goes to a child
 ///    added no later than its source (plant -> controller when the controller was added
-///    first), is drawn with constraint=false, so the forward path sets the left-to-right
-///    order; every loop has one, an acyclic diagram none;
+///    first), is written reversed with dir=back: the arrow still points at the input, and
+///    it ranks the input's block before the output's, so loops keep the order the blocks
+///    were added in and dot has no cycle of its own to break; every loop has one such
+///    connection, an acyclic diagram none;
+///  - top-level blocks without inputs (the trajectory) on the leftmost rank (rank=source);
 ///  - the root's own inputs and outputs as plain nodes.
 /// Every node and cluster has id = its block path (SVG element ids). Render with `dot -Tsvg`.
 void WriteDot(const Block& root, std::ostream& out, const DotOptions& options = {});

@@ -202,12 +202,12 @@ TEST(DotExportTest, EdgeLabelsComeFromTheMapThroughExportedPorts) {
   EXPECT_EQ(label(Edge(*root, "controller", "u", "plant", "u")), "u_k");
 }
 
-TEST(DotExportTest, FeedbackEdgesDoNotConstrainTheRanks) {
+TEST(DotExportTest, FeedbackEdgesAreWrittenReversedSoTheForwardPathSetsTheOrder) {
   const auto root = Fig1Diagram();
   const auto feedback = [&](int depth) {
     Strings keys;
     for (const auto& [key, a] : Parse(*root, Options(depth)).edges) {
-      if (a.count("constraint") && a.at("constraint") == "false") keys.insert(key);
+      if (a.count("dir") && a.at("dir") == "back") keys.insert(key);
     }
     return keys;
   };
@@ -219,6 +219,23 @@ TEST(DotExportTest, FeedbackEdgesDoNotConstrainTheRanks) {
             (Strings{Edge(*root, "plant", "q", "controller/measure", "q"),
                      Edge(*root, "plant", "qdot", "controller/measure", "qdot"),
                      Edge(*root, "controller/hold", "u", "controller/estimator", "u")}));
+  // Written input first: "controller":i1 -> "plant":o0 with dir=back.
+  const std::string dot = ToDot(*root, Options(0));
+  EXPECT_NE(dot.find("dir=back, headport=\"o0:e\", label=\"q -> q [5]\", tailport=\"i1:w\""),
+            std::string::npos)
+      << dot;
+  EXPECT_EQ(dot.find("constraint"), std::string::npos);
+}
+
+TEST(DotExportTest, TopLevelBlocksWithoutInputsGoOnTheFirstRank) {
+  const std::string dot = ToDot(*Fig1Diagram(), Options(1));
+  const size_t sources = dot.find("subgraph sources {\ngraph [\nrank=source];\n");
+  ASSERT_NE(sources, std::string::npos) << dot;
+  const std::string body = dot.substr(sources, dot.find('}', sources) - sources);
+  EXPECT_NE(body.find("id=trajectory"), std::string::npos) << body;
+  EXPECT_EQ(body.find("id=plant"), std::string::npos) << body;
+  // Inputless blocks inside a cluster stay in it.
+  EXPECT_EQ(ToDot(*NestedDiagram()).find("sources"), std::string::npos);
 }
 
 TEST(DotExportTest, BlockLabelsReplaceCaptions) {

@@ -14,8 +14,9 @@ namespace iac::testing {
 
 using DotAttributes = std::map<std::string, std::string>;
 
-/// Nodes and clusters by their `id` attribute (block paths), edges as "a:o0 -> b:i1" (node
-/// ids and record ports without the compass point; a plain node has no port).
+/// Nodes and clusters by their `id` attribute (block paths), edges as "a:o0 -> b:i1" from
+/// output to input (node ids and record ports without the compass point; a plain node has
+/// no port), an edge written reversed with dir=back turned round.
 struct ParsedDot {
   std::set<std::string> clusters;
   std::map<std::string, std::string> cluster_of;  // node or cluster id -> enclosing cluster, or ""
@@ -64,25 +65,33 @@ inline std::string PortOf(const DotAttributes& a, const std::string& key) {
   return it == a.end() ? "" : ":" + it->second.substr(0, it->second.find(':'));
 }
 
+/// The innermost cluster read of `open`, or "".
+inline std::string Enclosing(const std::vector<std::string>& open) {
+  for (auto it = open.rbegin(); it != open.rend(); ++it) {
+    if (*it != "-" && *it != "?") return *it;
+  }
+  return "";
+}
+
 inline ParsedDot ParseDot(const std::string& dot) {
   static const std::regex node(R"(^(\d+)\[(.*)\];$)"), edge(R"(^(\d+) -> (\d+)\[(.*)\];$)");
   ParsedDot parsed;
   std::map<std::string, std::string> id_of;  // Boost's vertex number -> id attribute
   std::vector<std::tuple<std::string, std::string, DotAttributes>> edges;
-  std::vector<std::string> open;  // enclosing clusters; "" until its attributes are read
+  std::vector<std::string> open;  // enclosing subgraphs: cluster ids ("?" until read), or "-"
   std::string line, previous;
   std::istringstream in(dot);
   for (; std::getline(in, line); previous = line) {
     std::smatch m;
-    const std::string parent = open.empty() ? "" : open.back();
+    const std::string parent = Enclosing(open);
     if (line.rfind("subgraph", 0) == 0) {
-      open.push_back("");
+      open.push_back(line.rfind("subgraph cluster", 0) == 0 ? "?" : "-");
     } else if (line == "}" && !open.empty()) {
       open.pop_back();
-    } else if (previous == "graph [" && !open.empty() && open.back().empty()) {
-      open.back() = ParseDotAttributes(line.substr(0, line.size() - 2)).at("id");
-      parsed.clusters.insert(open.back());
-      parsed.cluster_of[open.back()] = open.size() > 1 ? open[open.size() - 2] : "";
+    } else if (previous == "graph [" && !open.empty() && open.back() == "?") {
+      const std::string id = ParseDotAttributes(line.substr(0, line.size() - 2)).at("id");
+      parsed.cluster_of[id] = parent;
+      parsed.clusters.insert(open.back() = id);
     } else if (std::regex_match(line, m, edge)) {
       edges.emplace_back(m[1], m[2], ParseDotAttributes(m[3]));
     } else if (std::regex_match(line, m, node)) {
@@ -92,9 +101,11 @@ inline ParsedDot ParseDot(const std::string& dot) {
       parsed.cluster_of[a.at("id")] = parent;
     }
   }
-  for (const auto& [from, to, a] : edges) {
-    parsed.edges[id_of.at(from) + PortOf(a, "tailport") + " -> " + id_of.at(to) +
-                 PortOf(a, "headport")] = a;
+  for (const auto& [tail, head, a] : edges) {
+    const bool back = a.count("dir") && a.at("dir") == "back";
+    const std::string from = id_of.at(tail) + PortOf(a, "tailport");
+    const std::string to = id_of.at(head) + PortOf(a, "headport");
+    parsed.edges[back ? to + " -> " + from : from + " -> " + to] = a;
   }
   return parsed;
 }
