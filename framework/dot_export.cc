@@ -112,7 +112,8 @@ class DotWriter {
  private:
   void SetGraphAttributes() {
     boost::get_property(graph_, boost::graph_name) = "G";
-    boost::get_property(graph_, boost::graph_graph_attribute)["rankdir"] = "LR";
+    boost::get_property(graph_, boost::graph_graph_attribute) = {{"rankdir", "LR"},
+                                                                 {"fontname", "Helvetica"}};
     Attributes& node = boost::get_property(graph_, boost::graph_vertex_attribute);
     node = {{"shape", "record"}, {"fontname", "Helvetica"}, {"fontsize", "11"}};
     Attributes& edge = boost::get_property(graph_, boost::graph_edge_attribute);

@@ -11,6 +11,7 @@
 #include "framework/primitives/integrator.h"
 #include "tests/framework/fig1_diagram.h"
 #include "tests/framework/parsed_dot.h"
+#include "tests/scratch_dir.h"
 
 namespace iac {
 namespace {
@@ -251,7 +252,8 @@ TEST(DotExportTest, BlockLabelsReplaceCaptions) {
 /// Runs `dot -Tsvg` on `text`; returns its stderr (warnings: an unknown record port, ...)
 /// and checks it made an SVG.
 std::string RenderSvg(const std::string& text, const std::string& name) {
-  const std::string path = ::testing::TempDir() + "/iac_dot_test_" + name;
+  static const testing::ScratchDir dir("dot_export");
+  const std::string path = (dir.path() / name).string();
   std::ofstream(path + ".dot") << text;
   const int rc =
       std::system(("dot -Tsvg " + path + ".dot -o " + path + ".svg 2> " + path + ".err").c_str());
