@@ -104,6 +104,9 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/plot/ DESTINATION ${IAC_INSTALL_
         FILES_MATCHING PATTERN "*.gp")
 # AnimationPage::DefaultPlayerDir looks in <prefix>/share/iac/animate.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/animate/ DESTINATION ${CMAKE_INSTALL_DATADIR}/iac/animate)
+# diagrams/shipped_scenarios.h looks in <prefix>/share/iac/scenarios.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/iac/scenarios
+        FILES_MATCHING PATTERN "*.yaml")
 # plant/shipped_robots.h's RobotFile looks in <prefix>/share/iac/robots.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/iac/robots
         FILES_MATCHING PATTERN "*.urdf")

@@ -38,25 +38,31 @@
 
 #include "blocks/damped_least_squares.h"
 #include "blocks/nominal_model.h"
-#include "diagrams/experiment_catalog.h"
 #include "diagrams/experiment_diagram.h"
 #include "diagrams/experiment_runner.h"
 #include "diagrams/log_table.h"
-#include "diagrams/paper_path.h"
+#include "diagrams/scenario_path.h"
+#include "diagrams/scenario_reader.h"
+#include "diagrams/scenario_setup.h"
+#include "diagrams/shipped_scenarios.h"
 #include "framework/simulator.h"
 #include "plant/free_floating_model.h"
-#include "plant/planar_setup.h"
 #include "plant/simbody_system.h"
 #include "plant/task_kinematics.h"
 
 namespace iac {
 namespace {
 
-ExperimentConfig Fig4Ext() {
-  ExperimentConfig config = FindExperiment("fig4-ext");
-  config.extended_form = ExtendedForm::kComposed;  // the form the fused loop writes out
-  config.log_period = config.t_end;                // no logging cost on either side
-  return config;
+/// The shipped scenario `name` with `sets` applied (key paths, as `--set`).
+Scenario Shipped(const std::string& name, const std::vector<std::string>& sets = {}) {
+  YamlOverrides overrides;
+  for (const std::string& set : sets) overrides.Add(set);
+  return ScenarioReader::ReadFile(ScenarioFile(name), overrides);
+}
+
+Scenario Fig4Ext() {
+  // The composed form is what the fused loop writes out; no logging cost on either side.
+  return Shipped("fig4-ext", {"controller.extended_form=composed", "logging.period=10"});
 }
 
 /// The end-effector position of a simulation, the figure both sides must agree on.
@@ -69,26 +75,26 @@ struct RunEnd {
 /// RunExperiment's divergence monitor.
 class DiagramRun {
  public:
-  explicit DiagramRun(const ExperimentConfig& config) : config_(config), experiment_(config) {}
+  explicit DiagramRun(const Scenario& config) : config_(config), experiment_(config) {}
 
   RunEnd Run() const {
     const Diagram& diagram = experiment_.diagram();
-    Simulator simulator(diagram, nullptr, config_.simulator);
-    const OutputPort& ee = diagram.child("plant").output("ee_pose");
-    const OutputPort& ee_des = diagram.child("trajectory").output("X_d");
-    const OutputPort& torque = diagram.child("hold").output("y");
+    Simulator simulator(diagram, nullptr, config_.integrator);
+    const OutputPort& ee = experiment_.task_pose();
+    const OutputPort& ee_des = experiment_.desired_pose();
+    const OutputPort& torque = experiment_.torques();
     simulator.set_monitor([&](const Context& context) {
       MonitorVerdict verdict;
-      verdict.stop = (context.Eval(ee) - context.Eval(ee_des)).norm() > config_.divergence_error ||
-                     context.Eval(torque).cwiseAbs().maxCoeff() > config_.divergence_torque;
+      verdict.stop = (context.Eval(ee) - context.Eval(ee_des)).norm() > config_.divergence.error ||
+                     context.Eval(torque).cwiseAbs().maxCoeff() > config_.divergence.torque;
       return verdict;
     });
-    simulator.AdvanceTo(config_.t_end);
+    simulator.AdvanceTo(config_.duration);
     return {simulator.context().Eval(ee), simulator.context().time()};
   }
 
  private:
-  ExperimentConfig config_;
+  Scenario config_;
   ExperimentDiagram experiment_;
 };
 
@@ -97,12 +103,13 @@ class DiagramRun {
 /// estimator (eqs. 12-22 with z = [qdd_m; xdd_s]) and the extended law written out.
 class FusedRun {
  public:
-  explicit FusedRun(const ExperimentConfig& config)
+  explicit FusedRun(const Scenario& config)
       : config_(config),
-        robot_(PlanarSetup(config.TrueRobot()).robot, PlanarSetup(config.TrueRobot()).payloads,
+        model_(LoadScenarioRobot(config)),
+        robot_(TrueSetup(config, model_).robot, TrueSetup(config, model_).payloads,
                SimbodySystem::PayloadMode::kLockable),
-        nominal_(PlanarSetup(config.NominalRobot())),
-        trajectory_(PaperPath::MakeTrajectory("trajectory")),
+        nominal_(NominalSetup(config, model_)),
+        trajectory_(MakeScenarioTrajectory(config, "trajectory")),
         n_(robot_.num_joints()),
         r_(n_ + 1),
         m_(n_ + 3),
@@ -110,15 +117,15 @@ class FusedRun {
         nu_(robot_.default_state().getNU()),
         kinematics_(TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, n_)) {
     // xbar(0) from the nominal model at the initial state, as the diagram does.
-    const Eigen::VectorXd q0 = PlanarInitialQ(config.NominalRobot());
+    const Eigen::VectorXd q0 = InitialQ(config, model_);
     const Eigen::VectorXd v0 = Eigen::VectorXd::Zero(3 + n_);
-    xbar0_ = NominalModel("model", PlanarSetup(config.NominalRobot())).JointAndBaseEstimate(q0, v0);
+    xbar0_ = NominalModel("model", NominalSetup(config, model_)).JointAndBaseEstimate(q0, v0);
   }
 
   RunEnd Run() const {
     using State = std::vector<double>;
     SimTK::State state = robot_.default_state();
-    const Eigen::VectorXd q_true0 = PlanarInitialQ(config_.TrueRobot());
+    const Eigen::VectorXd q_true0 = InitialQ(config_, model_);
     for (int i = 0; i < q_true0.size(); ++i) state.updQ()[i] = q_true0[i];
     SimTK::Vector torques(nu_, 0.0);
     const int e = nq_ + nu_;  // the estimator's [Omega, Xi] follow the plant's [q; u]
@@ -126,7 +133,7 @@ class FusedRun {
     State x(size, 0.0);
     for (int i = 0; i < nq_; ++i) x[i] = state.getQ()[i];
     for (int i = 0; i < nu_; ++i) x[nq_ + i] = state.getU()[i];
-    const Eigen::MatrixXd Omega0 = Eigen::MatrixXd::Identity(r_, r_) / config_.k0;
+    const Eigen::MatrixXd Omega0 = Eigen::MatrixXd::Identity(r_, r_) / config_.adaptation.k0;
     Map(x, e, r_, r_) = Omega0;
     Map(x, e + r_ * r_, r_, m_) = Omega0 * Eigen::Map<const Eigen::MatrixXd>(xbar0_.data(), r_, m_);
 
@@ -171,8 +178,10 @@ class FusedRun {
     };
 
     boost::numeric::odeint::runge_kutta4<State> rk4;
-    const double sample = config_.sample_period, reset = config_.reset_period;
-    const double h = config_.simulator.fixed_step;
+    const double sample = config_.controller.sample_period;
+    const double reset = config_.adaptation.reset_period;
+    const double h = config_.integrator.fixed_step;
+    const double kp = config_.controller.kp[0], kv = config_.controller.kv[0];
     const std::vector<double>& breakpoints = trajectory_->boundary_times();
     long long k_sample = 0, k_reset = 0;
     size_t k_break = 0;
@@ -189,8 +198,7 @@ class FusedRun {
           // Eq. (50) and the extended law u = A^-1 (Xdd_c - d).
           end_effector(x, &ee, &ee_velocity);
           trajectory_->Evaluate(t, X, Xd, Xdd);
-          const Eigen::Vector2d Xdd_c =
-              Xdd - config_.kv * (ee_velocity - Xd) - config_.kp * (ee - X);
+          const Eigen::Vector2d Xdd_c = Xdd - kv * (ee_velocity - Xd) - kp * (ee - X);
           for (int i = 0; i < 3 + n_; ++i) {
             q[i] = x[i];
             v[i] = x[nq_ + i];
@@ -206,7 +214,7 @@ class FusedRun {
         }
         if (reset_due) {  // eq. (18): P = k0 I, xbar kept
           Map(x, e, r_, r_) = Omega0;
-          Map(x, e + r_ * r_, r_, m_) = Xbar / config_.k0;
+          Map(x, e + r_ * r_, r_, m_) = Xbar / config_.adaptation.k0;
           ++k_reset;
         }
         if (sample_due) {
@@ -217,11 +225,11 @@ class FusedRun {
       // The divergence monitor.
       end_effector(x, &ee, nullptr);
       trajectory_->Evaluate(t, X, Xd, Xdd);
-      if ((ee - X).norm() > config_.divergence_error ||
-          u_held.cwiseAbs().maxCoeff() > config_.divergence_torque || t >= config_.t_end) {
+      if ((ee - X).norm() > config_.divergence.error ||
+          u_held.cwiseAbs().maxCoeff() > config_.divergence.torque || t >= config_.duration) {
         break;
       }
-      double t_stop = std::min({k_sample * sample, k_reset * reset, config_.t_end});
+      double t_stop = std::min({k_sample * sample, k_reset * reset, config_.duration});
       if (k_break < breakpoints.size()) t_stop = std::min(t_stop, breakpoints[k_break]);
       double step = h;
       if (t + step >= t_stop - 1e-9 * step) step = t_stop - t;
@@ -240,7 +248,8 @@ class FusedRun {
     return Eigen::Map<const Eigen::MatrixXd>(s.data() + offset, rows, cols);
   }
 
-  ExperimentConfig config_;
+  Scenario config_;
+  RobotModel model_;
   SimbodySystem robot_;
   FreeFloatingModel nominal_;
   std::unique_ptr<EndEffectorTrajectory> trajectory_;
@@ -264,13 +273,12 @@ BENCHMARK(BM_Fig4ExtFused)->Unit(benchmark::kMillisecond)->Iterations(3);
 /// fig2 through RunExperiment with rows every `log_period` s, the CSV written to a
 /// temporary directory (removed afterwards) unless `csv` is false.
 void Fig2Logging(benchmark::State& state, double log_period, bool csv) {
-  ExperimentConfig config = FindExperiment("fig2");
-  config.log_period = log_period;
+  const Scenario config = Shipped("fig2", {"logging.period=" + std::to_string(log_period)});
   const std::string dir = std::filesystem::temp_directory_path().string() + "/bench_experiments_" +
                           std::to_string(getpid());
   double bytes = 0.0;
   for (auto _ : state) {
-    const ExperimentRun run = RunExperiment(config, csv ? dir : "");
+    const ExperimentRun run = RunExperiment(config, RunOptions::WritingTo(csv ? dir : ""));
     if (csv) bytes = static_cast<double>(std::filesystem::file_size(run.csv_path));
   }
   state.counters["csv_MB"] = bytes / 1e6;
@@ -298,7 +306,7 @@ BENCHMARK(BM_Fig2Logging1msNoCsv)->Apply(LoggingRuns);
 void BM_LogTableReadCsv(benchmark::State& state) {
   const std::string dir =
       std::filesystem::temp_directory_path().string() + "/bench_read_" + std::to_string(getpid());
-  const std::string path = RunExperiment(FindExperiment("fig2"), dir).csv_path;
+  const std::string path = RunExperiment(Shipped("fig2"), RunOptions::WritingTo(dir)).csv_path;
   for (auto _ : state) benchmark::DoNotOptimize(LogTable::ReadCsv(path).num_rows());
   state.SetBytesProcessed(state.iterations() *
                           static_cast<int64_t>(std::filesystem::file_size(path)));

@@ -20,19 +20,21 @@ class ExtendedOperationalSpaceComputedTorque::Scratch : public BlockScratch {
 };
 
 ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
-    std::string name, const RobotSetup& nominal, DampedLeastSquares dls)
+    std::string name, const RobotSetup& nominal, DampedLeastSquares dls,
+    const NullSpacePosture::Defaults& posture)
     : ExtendedOperationalSpaceComputedTorque(std::move(name), FreeFloatingModel(nominal),
                                              nominal.robot.num_joints(), nominal.task.dimension(),
-                                             dls) {}
+                                             dls, posture) {}
 
 ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
-    std::string name, int num_joints, int task_dimension, DampedLeastSquares dls)
+    std::string name, int num_joints, int task_dimension, DampedLeastSquares dls,
+    const NullSpacePosture::Defaults& posture)
     : ExtendedOperationalSpaceComputedTorque(std::move(name), std::nullopt, num_joints,
-                                             task_dimension, dls) {}
+                                             task_dimension, dls, posture) {}
 
 ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
     std::string name, std::optional<FreeFloatingModel> model, int num_joints, int task_dimension,
-    DampedLeastSquares dls)
+    DampedLeastSquares dls, const NullSpacePosture::Defaults& posture)
     : LeafBlock(std::move(name)),
       model_(std::move(model)),
       n_(num_joints),
@@ -58,12 +60,11 @@ ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
         return DeclareScalarParameter(std::move(parameter), value, ParameterSign::kPositive);
       });
   if (n_ > k_) {
-    posture_ = NullSpacePosture(
-        0.0, 0.0, Eigen::VectorXd::Zero(n_),
-        [this](std::string parameter, const Eigen::VectorXd& value,
-               ParameterSign sign) -> const Parameter& {
-          return DeclareParameter(std::move(parameter), value, sign);
-        });
+    posture_ = NullSpacePosture(posture, n_,
+                                [this](std::string parameter, const Eigen::VectorXd& value,
+                                       ParameterSign sign) -> const Parameter& {
+                                  return DeclareParameter(std::move(parameter), value, sign);
+                                });
   }
   DeclareOutput("u", n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> u) {
     u = Update(context).u;

@@ -41,10 +41,12 @@ class ExtendedOperationalSpaceComputedTorque : public LeafBlock {
  public:
   /// The composed form. Throws std::invalid_argument if n < k.
   ExtendedOperationalSpaceComputedTorque(std::string name, const RobotSetup& nominal,
-                                         DampedLeastSquares dls = DampedLeastSquares::Relative());
+                                         DampedLeastSquares dls = DampedLeastSquares::Relative(),
+                                         const NullSpacePosture::Defaults& posture = {});
   /// The direct form, for `num_joints` joints and a task of `task_dimension` rows.
   ExtendedOperationalSpaceComputedTorque(std::string name, int num_joints, int task_dimension,
-                                         DampedLeastSquares dls = DampedLeastSquares::Relative());
+                                         DampedLeastSquares dls = DampedLeastSquares::Relative(),
+                                         const NullSpacePosture::Defaults& posture = {});
 
   int num_joints() const { return n_; }
   int task_dimension() const { return k_; }
@@ -58,8 +60,8 @@ class ExtendedOperationalSpaceComputedTorque : public LeafBlock {
  private:
   class Scratch;
   ExtendedOperationalSpaceComputedTorque(std::string name, std::optional<FreeFloatingModel> model,
-                                         int num_joints, int task_dimension,
-                                         DampedLeastSquares dls);
+                                         int num_joints, int task_dimension, DampedLeastSquares dls,
+                                         const NullSpacePosture::Defaults& posture);
   std::unique_ptr<BlockScratch> AllocateScratch() const override;
   const Scratch& Update(const BlockContext& context) const;
   void TaskModel(const Eigen::VectorXd& xbar, const Eigen::VectorXd* q, const Eigen::VectorXd* v,

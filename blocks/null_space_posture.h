@@ -20,13 +20,20 @@ namespace iac {
 /// extended law's torques) per rad and per rad/s.
 class NullSpacePosture {
  public:
+  /// The parameters' defaults: gains 0 (off) and q_rest empty (zeros).
+  struct Defaults {
+    double kp = 0.0, kv = 0.0;
+    Eigen::VectorXd q_rest;
+  };
+
   /// The block's LeafBlock::DeclareParameter (protected there: pass a lambda).
   using Declare = std::function<const Parameter&(std::string name, const Eigen::VectorXd& value,
                                                  ParameterSign sign)>;
 
   NullSpacePosture() = default;
-  /// Declares the three parameters with these defaults.
-  NullSpacePosture(double kp, double kv, const Eigen::VectorXd& q_rest, const Declare& declare);
+  /// Declares the three parameters with these defaults, for `num_joints` joints (a q_rest
+  /// of another size is rejected: std::invalid_argument).
+  NullSpacePosture(const Defaults& defaults, int num_joints, const Declare& declare);
 
   /// False while both gains are zero in `context`.
   bool Active(const BlockContext& context) const;

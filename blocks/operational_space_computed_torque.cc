@@ -20,9 +20,9 @@ class OperationalSpaceComputedTorque::Scratch : public BlockScratch {
   bool singular = false;
 };
 
-OperationalSpaceComputedTorque::OperationalSpaceComputedTorque(std::string name,
-                                                               const RobotSetup& nominal,
-                                                               DampedLeastSquares dls)
+OperationalSpaceComputedTorque::OperationalSpaceComputedTorque(
+    std::string name, const RobotSetup& nominal, DampedLeastSquares dls,
+    const NullSpacePosture::Defaults& posture)
     : LeafBlock(std::move(name)),
       model_(nominal),
       n_(model_.num_joints()),
@@ -39,12 +39,11 @@ OperationalSpaceComputedTorque::OperationalSpaceComputedTorque(std::string name,
         return DeclareScalarParameter(std::move(parameter), value, ParameterSign::kPositive);
       });
   if (n_ > k_) {
-    posture_ = NullSpacePosture(
-        0.0, 0.0, Eigen::VectorXd::Zero(n_),
-        [this](std::string parameter, const Eigen::VectorXd& value,
-               ParameterSign sign) -> const Parameter& {
-          return DeclareParameter(std::move(parameter), value, sign);
-        });
+    posture_ = NullSpacePosture(posture, n_,
+                                [this](std::string parameter, const Eigen::VectorXd& value,
+                                       ParameterSign sign) -> const Parameter& {
+                                  return DeclareParameter(std::move(parameter), value, sign);
+                                });
   }
   DeclareOutput("u", n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> u) {
     u = Update(context).u;

@@ -40,7 +40,8 @@ class OperationalSpaceComputedTorque : public LeafBlock {
   /// Throws std::invalid_argument naming the block, n and k if the arm has fewer joints
   /// than the task has rows.
   OperationalSpaceComputedTorque(std::string name, const RobotSetup& nominal,
-                                 DampedLeastSquares dls = DampedLeastSquares::Absolute());
+                                 DampedLeastSquares dls = DampedLeastSquares::Absolute(),
+                                 const NullSpacePosture::Defaults& posture = {});
 
   int num_joints() const { return n_; }
   const FreeFloatingModel& model() const { return model_; }

@@ -1,8 +1,10 @@
-# The `iac` command line: list, keys, run, dot and plot the paper's experiments.
+# The `iac` command line: list, keys, show, run, dot and plot scenarios; summarize robots.
 find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
 
-add_executable(iac iac.cc)
-target_link_libraries(iac PRIVATE iac_diagrams CLI11::CLI11 iac_warnings)
+add_executable(iac iac.cc scenario_arguments.cc run_command.cc plot_command.cc robot_command.cc)
+target_include_directories(iac PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(iac PRIVATE iac_diagrams CLI11::CLI11 Threads::Threads iac_warnings)
 # `iac plot` finds its gnuplot scripts in $IAC_PLOT_DIR, else <exe>/../share/iac/plot (the
 # installed copy), else this source tree's scripts/plot.
 target_compile_definitions(iac PRIVATE IAC_PLOT_DIR="${PROJECT_SOURCE_DIR}/scripts/plot")

@@ -7,6 +7,7 @@
 
 #include "diagrams/experiment_diagram.h"
 #include "diagrams/run_summary_accumulator.h"
+#include "diagrams/scenario_writer.h"
 #include "framework/atomic_file_writer.h"
 #include "framework/csv_log_writer.h"
 #include "framework/number_text.h"
@@ -16,26 +17,28 @@ namespace iac {
 
 namespace {
 
-/// Stops the run when the tracking error passes divergence_error or a torque passes
-/// divergence_torque, or as soon as the CSV (if any) has failed to write, and reports
+/// Stops the run when the task's position error passes divergence.error or a torque passes
+/// divergence.torque, or as soon as the CSV (if any) has failed to write, and reports
 /// progress about every 0.5 s of simulated time.
 Monitor RunMonitor(const ExperimentDiagram& experiment, const CsvLogWriter* csv,
                    const std::function<void(double)>& progress) {
-  const Diagram& diagram = experiment.diagram();
-  const OutputPort* ee = &diagram.child("plant").output("ee_pose");
-  const OutputPort* ee_des = &diagram.child("trajectory").output("X_d");
-  const OutputPort* torque = &diagram.child("hold").output("y");
-  const ExperimentConfig& config = experiment.config();
+  const OutputPort* pose = &experiment.task_pose();
+  const OutputPort* desired = &experiment.desired_pose();
+  const OutputPort* torque = &experiment.torques();
+  const Scenario::Divergence divergence = experiment.scenario().divergence;
+  const int position = experiment.scenario().task.kind == TaskKind::kPose ? 4 : 0;
   return [=, next_progress = 0.5](const Context& context) mutable {
     MonitorVerdict verdict;
-    const double error = (context.Eval(*ee) - context.Eval(*ee_des)).norm();
+    const Eigen::VectorXd& p = context.Eval(*pose);
+    const Eigen::VectorXd& p_d = context.Eval(*desired);
+    const double error = (p.tail(p.size() - position) - p_d.tail(p_d.size() - position)).norm();
     const double peak = context.Eval(*torque).cwiseAbs().maxCoeff();
-    if (error > config.divergence_error) {
+    if (error > divergence.error) {
       verdict.stop = true;
-      verdict.reason = "tracking error " + NumberText(error) + " m passed divergence_error";
-    } else if (peak > config.divergence_torque) {
+      verdict.reason = "tracking error " + NumberText(error) + " m passed divergence.error";
+    } else if (peak > divergence.torque) {
       verdict.stop = true;
-      verdict.reason = "joint torque " + NumberText(peak) + " N m passed divergence_torque";
+      verdict.reason = "joint torque " + NumberText(peak) + " N m passed divergence.torque";
     } else if (csv != nullptr && csv->file().failed()) {
       verdict.stop = true;
       verdict.reason = "writing '" + csv->file().path() + "' failed: " + csv->file().error();
@@ -48,56 +51,65 @@ Monitor RunMonitor(const ExperimentDiagram& experiment, const CsvLogWriter* csv,
   };
 }
 
-/// Writes `summary` as JSON to `path`, which appears only complete (AtomicFileWriter).
-void WriteSummary(const RunSummary& summary, const std::string& name, const std::string& path) {
-  std::ostringstream json;
-  summary.WriteJson(json, name);
+/// Writes `text` to `path`, which appears only complete (AtomicFileWriter).
+void WriteFile(const std::string& text, const std::string& path) {
   AtomicFileWriter file(path);
-  file.Append(json.str());
+  file.Append(text);
   file.Commit();
+}
+
+void Finish(const SimulationResult& simulation, const Simulator& simulator, RunSummary* s) {
+  s->interrupted = simulation.outcome == SimulationOutcome::kInterrupted;
+  s->diverged = !simulation.reached_end() && !s->interrupted;
+  s->diverged_at_s = simulation.time;
+  s->end_time_s = simulation.time;
+  s->stop_reason = simulation.message;
+  s->steps = simulator.statistics().steps_taken;
 }
 
 }  // namespace
 
-ExperimentRun RunExperiment(const ExperimentConfig& config, const std::string& out_dir,
-                            const std::function<void(double)>& progress) {
+ExperimentRun RunExperiment(const Scenario& scenario, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  ExperimentDiagram experiment(config);
+  ExperimentDiagram experiment(scenario, options.paths);
   ExperimentRun run;
-  run.config = config;
+  run.scenario = scenario;
+  const std::string stem = options.out_dir + "/" + scenario.name;
   // The observers outlive the simulator, whose context points to them.
   std::unique_ptr<CsvLogWriter> csv;
-  if (!out_dir.empty()) {
-    std::filesystem::create_directories(out_dir);
-    csv = std::make_unique<CsvLogWriter>(out_dir + "/" + config.name + ".csv",
-                                         experiment.column_names());
+  if (!options.out_dir.empty()) {
+    std::filesystem::create_directories(options.out_dir);
+    csv = std::make_unique<CsvLogWriter>(stem + ".csv", experiment.column_names());
   }
-  RunSummaryAccumulator accumulator(experiment.column_names(), config);
-  Simulator simulator(experiment.diagram(), nullptr, config.simulator);
+  RunSummaryAccumulator accumulator(
+      experiment.column_names(),
+      SummarySpec::Of(scenario, TrueSetup(scenario, experiment.robot())));
+  Simulator simulator(experiment.diagram(), nullptr, scenario.integrator);
   experiment.logger().AddObserver(simulator.mutable_context(), accumulator);
   if (csv) experiment.logger().AddObserver(simulator.mutable_context(), *csv);
-  simulator.set_monitor(RunMonitor(experiment, csv.get(), progress));
+  simulator.set_monitor(RunMonitor(experiment, csv.get(), options.progress));
+  simulator.set_interrupt_flag(options.interrupt);
 
   // Every numerical failure (non-finite values, the adaptive step below min_step, a
   // factorization that fails) ends the run with its outcome; what was logged is kept.
-  run.simulation = simulator.AdvanceTo(config.t_end);
-
+  run.simulation = simulator.AdvanceTo(scenario.duration);
   run.summary = accumulator.summary();
-  run.summary.diverged = !run.simulation.reached_end();
-  run.summary.diverged_at_s = run.simulation.time;
-  run.summary.stop_reason = run.simulation.message;
-  run.summary.steps = simulator.statistics().steps_taken;
+  Finish(run.simulation, simulator, &run.summary);
   run.summary.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (csv) {
     // An old summary goes first and the new one comes last: a summary JSON on disk always
     // belongs to the complete CSV beside it.
-    run.summary_path = out_dir + "/" + config.name + ".summary.json";
+    run.summary_path = stem + ".summary.json";
+    run.scenario_path = stem + ".scenario.yaml";
     std::filesystem::remove(run.summary_path);
     csv->Commit();
+    WriteFile(WriteScenarioYaml(scenario), run.scenario_path);
     run.csv_path = csv->file().path();
-    WriteSummary(run.summary, config.name, run.summary_path);
+    std::ostringstream json;
+    run.summary.WriteJson(json, scenario.name);
+    WriteFile(json.str(), run.summary_path);
   }
   return run;
 }

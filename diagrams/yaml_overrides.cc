@@ -48,21 +48,23 @@ void YamlOverrides::Add(const std::string& assignment) {
                      "expected a value after '=' (write \"\" for an empty string)");
   }
   try {
-    entry.value = YamlNode::ParseText(text, kSource);
+    const std::string value = Trimmed(text);
+    entry.value = value == "~" || value == "null" ? YAML::Node(YAML::NodeType::Null)
+                                                  : YamlNode::ParseText(text, kSource);
   } catch (const InputError& e) {
     throw InputError(kSource, 0, 0, entry.path, "invalid value '" + text + "': " + e.message());
   }
   overrides_.push_back(std::move(entry));
 }
 
-/// The path with its longest matching alias replaced.
+/// The path with its longest matching alias replaced: an old key alone or indexed.
 std::string YamlOverrides::Resolve(const std::string& path) const {
   const std::pair<const std::string, std::string>* best = nullptr;
   for (const auto& alias : aliases_) {
     const std::string& old_key = alias.first;
     const bool prefix = path.compare(0, old_key.size(), old_key) == 0;
-    const char next = path.size() > old_key.size() ? path[old_key.size()] : '.';
-    if (prefix && (next == '.' || next == '[') && (!best || old_key.size() > best->first.size())) {
+    const char next = path.size() > old_key.size() ? path[old_key.size()] : '[';
+    if (prefix && next == '[' && (!best || old_key.size() > best->first.size())) {
       best = &alias;
     }
   }
@@ -101,17 +103,37 @@ std::vector<YamlOverrides::Step> YamlOverrides::ParsePath(const std::string& pat
   return steps;
 }
 
-void YamlOverrides::ApplyTo(YAML::Node& root) const {
+void YamlOverrides::ApplyTo(YAML::Node& root, const YAML::Node& defaults) const {
   if (!overrides_.empty() && root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   for (const Override& entry : overrides_) {
     YAML::Node node = root;
+    YAML::Node fallback = defaults;
     std::string parent;
     for (const Step& step : entry.steps) {
+      if (step.index >= 0 && (!node.IsDefined() || node.IsNull()) && fallback.IsSequence()) {
+        node = Unmarked(fallback);  // assigns in place: the tree now holds the default
+      }
       node.reset(Descend(node, step, parent, entry.path));  // reset rebinds; = would assign
+      fallback.reset(Lookup(fallback, step));
       parent = step.path;
     }
     node = Unmarked(entry.value);  // assigns in place, so the tree holds the value
   }
+}
+
+YAML::Node YamlOverrides::Find(const YAML::Node& root, const std::string& path) const {
+  YAML::Node node = root;
+  for (const Step& step : ParsePath(Resolve(Trimmed(path)))) node.reset(Lookup(node, step));
+  return node;
+}
+
+/// The child `step` names, or an undefined node; never inserts.
+YAML::Node YamlOverrides::Lookup(const YAML::Node& node, const Step& step) {
+  const bool in_map = step.index < 0 && node.IsMap() && node[step.key].IsDefined();
+  const bool in_sequence =
+      step.index >= 0 && node.IsSequence() && step.index < static_cast<int>(node.size());
+  if (!in_map && !in_sequence) return YAML::Node(YAML::NodeType::Undefined);
+  return in_map ? node[step.key] : node[step.index];
 }
 
 /// The child of `node` that `step` names; a missing or empty map on the way is created.

@@ -17,8 +17,9 @@ namespace iac {
 class YamlOverrides {
  public:
   /// `aliases` maps old flat keys to their new paths, e.g. {"t_end", "duration"},
-  /// {"k0", "adaptation.k0"}: a path that is an old key, or starts with one followed by `.`
-  /// or `[`, is rewritten (`--set k0=100` sets adaptation.k0).
+  /// {"k0", "adaptation.k0"}: a path that is an old key, alone or followed by `[`, is
+  /// rewritten (`--set k0=100` sets adaptation.k0, `--set kp[1]=5` controller.gains.kp[1]);
+  /// a longer path is not (`adaptation.k0` stays itself though `adaptation` is an alias).
   explicit YamlOverrides(std::map<std::string, std::string> aliases = {});
 
   /// Adds `KEY.PATH=VALUE` (the argument of --set); throws InputError if the path or the
@@ -26,9 +27,19 @@ class YamlOverrides {
   void Add(const std::string& assignment);
 
   /// Sets every override in `root`, in the order added: replaces existing values and creates
-  /// missing (or empty) maps on the way. Throws InputError for an index past the end of a
-  /// sequence or into something else, and for a key into a scalar or a sequence.
-  void ApplyTo(YAML::Node& root) const;
+  /// missing (or empty) maps on the way. An index into a sequence that `root` lacks starts
+  /// from the sequence at the same path in `defaults` (the resolved tree, e.g. the default
+  /// gains [4, 4] for `controller.gains.kp[1]=5`), if there is one. Throws InputError for an
+  /// index past the end of a sequence or into something else, and for a key into a scalar or
+  /// a sequence.
+  void ApplyTo(YAML::Node& root,
+               const YAML::Node& defaults = YAML::Node(YAML::NodeType::Undefined)) const;
+
+  bool empty() const { return overrides_.empty(); }
+
+  /// The node at `path` in `root` (aliases resolved, e.g. "k0" -> adaptation.k0), or an
+  /// undefined node if there is none. Throws InputError if the path is malformed.
+  YAML::Node Find(const YAML::Node& root, const std::string& path) const;
 
  private:
   struct Step {
@@ -46,6 +57,7 @@ class YamlOverrides {
   static std::vector<Step> ParsePath(const std::string& path);
   static YAML::Node Descend(const YAML::Node& node, const Step& step, const std::string& parent,
                             const std::string& full_path);
+  static YAML::Node Lookup(const YAML::Node& node, const Step& step);
   static YAML::Node Unmarked(const YAML::Node& node);
 
   std::map<std::string, std::string> aliases_;

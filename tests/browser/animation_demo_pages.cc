@@ -19,7 +19,8 @@
 #include "diagrams/animation_page.h"
 #include "diagrams/animation_scene.h"
 #include "diagrams/animation_still.h"
-#include "diagrams/paper_path.h"
+#include "diagrams/scenario_path.h"
+#include "tests/diagrams/shipped_scenario.h"
 
 namespace {
 
@@ -97,7 +98,8 @@ AnimationScene PlanarScene() {
   scene.bodies = {Box("base", 1.0, 0.3, "#8d99ae"), Link("link 1", {kLink, 0, 0}, 0.06, "#f4a261"),
                   Link("link 2", {kLink, 0, 0}, 0.05, "#e76f51"),
                   Box("payload", 0.16, 0.16, "#2a9d8f")};
-  auto path = iac::PaperPath::MakeTrajectory("path");
+  const iac::Scenario fig8 = iac::testing::ShippedScenario("fig8");
+  auto path = iac::MakeScenarioTrajectory(fig8, "path");
   Eigen::VectorXd X(2), Xd(2), Xdd(2);
   path->Evaluate(kRelease, X, Xd, Xdd);
   const AnimationScene::Pose release = PlanarFrame(kRelease, X, {}).poses[3];
@@ -111,11 +113,10 @@ AnimationScene PlanarScene() {
         Eigen::Vector3d(release.position[0], release.position[1], 0) + flight * velocity;
     scene.frames.push_back(PlanarFrame(t, X, Pose(drift, turn * AboutZ(0.8 * flight))));
   }
-  scene.obstacles = {
-      {Vec({iac::PaperPath::ObstacleCenter().x(), iac::PaperPath::ObstacleCenter().y(), 0}),
-       iac::PaperPath::kObstacleRadius}};
+  const iac::Scenario::Obstacle& obstacle = fig8.path.obstacles.at(0);
+  scene.obstacles = {{Vec({obstacle.center.x(), obstacle.center.y(), 0}), obstacle.radius}};
   scene.markers = {
-      {"release", kRelease}, {"arc", 3.0}, {"line 2", 3.0 + iac::PaperPath::ArcDuration()}};
+      {"release", kRelease}, {"arc", 3.0}, {"line 2", 3.0 + fig8.path.segments.at(1).duration}};
   return scene;
 }
 

@@ -12,15 +12,18 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "diagrams/experiment_catalog.h"
 #include "diagrams/experiment_diagram.h"
 #include "diagrams/log_table.h"
+#include "diagrams/shipped_scenarios.h"
 #include "framework/simulator.h"
+#include "tests/diagrams/shipped_scenario.h"
 #include "tests/file_size_limit.h"
 #include "tests/scratch_dir.h"
 
 namespace iac {
 namespace {
+
+using testing::ShippedScenario;
 
 /// A directory of this test process's own (ctest runs the tests in parallel processes).
 std::string OutDir() {
@@ -33,7 +36,7 @@ const ExperimentRun& Cached(const std::string& name) {
   static std::map<std::string, ExperimentRun> runs;
   auto it = runs.find(name);
   if (it == runs.end()) {
-    ExperimentRun run = RunExperiment(FindExperiment(name), OutDir());
+    ExperimentRun run = RunExperiment(ShippedScenario(name), RunOptions::WritingTo(OutDir()));
     const RunSummary& s = run.summary;
     std::printf(
         "%-10s rms %.4f max %.4f final %.4f clearance %.4f torque %.1f param %.3g rho %.3f %s\n",
@@ -73,10 +76,9 @@ TEST(ExperimentRunnerTest, Fig4ExtendedAdaptiveIsCloseToIdeal) {
   }
   // The composed form (z = [qdd_m; xdd_s]) reaches only 1.44x: with the 200 kg payload
   // J_m M and J_s M_s are each ~20x A and cancel, so its row errors are amplified ~20x.
-  ExperimentConfig composed = FindExperiment("fig4-ext");
+  Scenario composed = ShippedScenario("fig4-ext", {"controller.extended_form=composed"});
   composed.name = "fig4-ext-composed";
-  composed.Set("extended_form", "composed");
-  const RunSummary c = RunExperiment(composed, "").summary;
+  const RunSummary c = RunExperiment(composed).summary;
   EXPECT_FALSE(c.diverged);
   EXPECT_GT(c.rms_error_m, 1.3 * ideal);
   EXPECT_LE(c.rms_error_m, 1.5 * ideal);
@@ -112,18 +114,21 @@ TEST(ExperimentRunnerTest, Fig8ExtendedAdaptiveRecoversTheIdealTrajectory) {
 }
 
 TEST(ExperimentRunnerTest, EveryExperimentRunsAndWritesItsFiles) {
-  for (const auto& e : PaperExperiments()) {
-    const ExperimentRun& run = Cached(e.name);
-    EXPECT_FALSE(run.csv_path.empty()) << e.name;
+  for (const std::string& name : ShippedScenarioNames()) {
+    if (name.rfind("fig", 0) != 0) continue;  // the paper's planar runs
+    const ExperimentRun& run = Cached(name);
+    const Scenario& e = run.scenario;
+    EXPECT_FALSE(run.csv_path.empty()) << name;
+    EXPECT_FALSE(run.scenario_path.empty()) << name;
     const LogTable log = LogTable::ReadCsv(run.csv_path);
-    EXPECT_GT(log.num_rows(), 10) << e.name;
+    EXPECT_GT(log.num_rows(), 10) << name;
     // A diverged run stops early but still writes its log up to the stop.
     EXPECT_NEAR(log.at(log.num_rows() - 1, "t"),
-                run.summary.diverged ? run.summary.diverged_at_s : 10.0, e.log_period)
-        << e.name;
+                run.summary.diverged ? run.summary.diverged_at_s : 10.0, e.logging.period)
+        << name;
     // Total momentum of robot plus payload is conserved, released payload included (a
     // diverging run's huge torques leave RK4 a larger but still small error).
-    EXPECT_LT(run.summary.momentum_drift_rel, run.summary.diverged ? 1e-4 : 1e-8) << e.name;
+    EXPECT_LT(run.summary.momentum_drift_rel, run.summary.diverged ? 1e-4 : 1e-8) << name;
   }
 }
 
@@ -132,7 +137,9 @@ TEST(ExperimentRunnerTest, SummaryIsRecomputedExactlyFromTheCsv) {
   // CSV equals the one accumulated while the run went, bit for bit.
   for (const std::string name : {"fig3", "fig4", "fig8-ext"}) {
     const ExperimentRun& run = Cached(name);
-    const RunSummary again = RunSummary::FromLog(LogTable::ReadCsv(run.csv_path), run.config);
+    const RunSummary again = RunSummary::FromLog(
+        LogTable::ReadCsv(run.csv_path),
+        SummarySpec::Of(run.scenario, TrueSetup(run.scenario, LoadScenarioRobot(run.scenario))));
     EXPECT_EQ(again.rms_error_m, run.summary.rms_error_m) << name;
     EXPECT_EQ(again.max_error_m, run.summary.max_error_m) << name;
     EXPECT_EQ(again.final_error_m, run.summary.final_error_m) << name;
@@ -158,11 +165,11 @@ struct RowRecorder : LogObserver {
 
 TEST(ExperimentRunnerTest, TheStreamedCsvHoldsExactlyTheLoggedValues) {
   const ExperimentRun& run = Cached("fig2");
-  const ExperimentDiagram experiment(run.config);
-  Simulator simulator(experiment.diagram(), nullptr, run.config.simulator);
+  const ExperimentDiagram experiment(run.scenario);
+  Simulator simulator(experiment.diagram(), nullptr, run.scenario.integrator);
   RowRecorder memory;
   experiment.logger().AddObserver(simulator.mutable_context(), memory);
-  ASSERT_TRUE(simulator.AdvanceTo(run.config.t_end).reached_end());
+  ASSERT_TRUE(simulator.AdvanceTo(run.scenario.duration).reached_end());
   const LogTable csv = LogTable::ReadCsv(run.csv_path);
   ASSERT_EQ(csv.num_rows(), static_cast<int>(memory.rows.size()));
   ASSERT_EQ(csv.num_columns(), memory.rows[0].size());
@@ -181,13 +188,13 @@ TEST(ExperimentRunnerTest, NoTemporaryFileIsLeft) {
 }
 
 TEST(ExperimentRunnerTest, AWriteErrorStopsTheRunAndNamesTheFile) {
-  ExperimentConfig c = FindExperiment("fig2");
+  Scenario c = ShippedScenario("fig2");
   c.name = "fig2-disk-full";
   const std::string dir = OutDir() + "/full";
   std::filesystem::create_directories(dir);
   try {
     const testing::FileSizeLimit limit(256 * 1024);  // about 0.3 s of rows
-    RunExperiment(c, dir);
+    RunExperiment(c, RunOptions::WritingTo(dir));
     FAIL() << "a run whose CSV could not be written succeeded";
   } catch (const std::runtime_error& e) {
     EXPECT_THAT(e.what(), ::testing::HasSubstr("cannot write '" + dir + "/fig2-disk-full.csv'"));
@@ -197,26 +204,22 @@ TEST(ExperimentRunnerTest, AWriteErrorStopsTheRunAndNamesTheFile) {
 }
 
 TEST(ExperimentRunnerTest, DivergenceStopsCleanlyWithAReport) {
-  ExperimentConfig c = FindExperiment("fig3");
+  Scenario c = ShippedScenario("fig3", {"divergence_error=0.05"});
   c.name = "fig3-weak-bound";
-  c.Set("divergence_error", "0.05");
-  const ExperimentRun run = RunExperiment(c, OutDir());
+  const ExperimentRun run = RunExperiment(c, RunOptions::WritingTo(OutDir()));
   EXPECT_TRUE(run.summary.diverged);
   EXPECT_LT(run.summary.diverged_at_s, 10.0);
-  EXPECT_NE(run.summary.stop_reason.find("passed divergence_error"), std::string::npos);
+  EXPECT_NE(run.summary.stop_reason.find("passed divergence.error"), std::string::npos);
   EXPECT_NEAR(LogTable::ReadCsv(run.csv_path).at(0, "t"), 0.0, 0.0);
 }
 
 TEST(ExperimentRunnerTest, NumericalFailureStopsCleanlyWithAReport) {
   // The covariance form is stiff right after a reset (time constant ~ 1 / (k0 |c|^2), some
   // microseconds): the adaptive integrator cannot keep a 10 us minimum step there.
-  ExperimentConfig c = FindExperiment("fig4");
+  Scenario c = ShippedScenario("fig4", {"integrator.scheme=dopri5", "adaptation.form=covariance",
+                                        "integrator.min_step=1e-5", "duration=1"});
   c.name = "fig4-stiff-covariance";
-  c.Set("integrator", "dopri5");
-  c.Set("estimator_form", "covariance");
-  c.Set("min_step", "1e-5");
-  c.Set("t_end", "1");
-  const ExperimentRun run = RunExperiment(c, OutDir());
+  const ExperimentRun run = RunExperiment(c, RunOptions::WritingTo(OutDir()));
   EXPECT_TRUE(run.summary.diverged);
   EXPECT_NE(run.summary.stop_reason.find("below min_step"), std::string::npos)
       << run.summary.stop_reason;

@@ -8,27 +8,30 @@
 
 #include <gtest/gtest.h>
 
-#include "diagrams/experiment_catalog.h"
 #include "diagrams/experiment_runner.h"
 #include "diagrams/log_table.h"
-#include "diagrams/paper_path.h"
+#include "diagrams/scenario_setup.h"
+#include "tests/diagrams/shipped_scenario.h"
 #include "tests/scratch_dir.h"
 
 namespace iac {
 namespace {
 
+using testing::ShippedScenario;
+
+/// The summary spec of a shipped scenario.
+SummarySpec SpecOf(const Scenario& scenario) {
+  return SummarySpec::Of(scenario, TrueSetup(scenario, LoadScenarioRobot(scenario)));
+}
+
 /// RunSummary's figures computed directly from a whole table, the way they were before
 /// they were accumulated: the reference the accumulator must equal bit for bit.
-RunSummary ReferenceSummary(const LogTable& log, const ExperimentConfig& config) {
-  const RobotParameters truth = config.TrueRobot();
-  double total_mass = truth.base_mass + truth.payload_mass, reach = 0.0;
-  for (const auto& link : truth.links) {
-    total_mass += link.mass;
-    reach += link.length;
-  }
+RunSummary ReferenceSummary(const LogTable& log, const SummarySpec& spec) {
+  const double total_mass = spec.total_mass, reach = spec.reach;
   RunSummary s;
   const int rows = log.num_rows();
-  const Eigen::Vector2d center = PaperPath::ObstacleCenter();
+  const Eigen::Vector2d center = spec.obstacles.at(0).center;
+  const double radius = spec.obstacles.at(0).radius;
   double sum_squares = 0.0, max_speed = 0.0, drift_p = 0.0, drift_l = 0.0;
   s.obstacle_clearance_m = std::numeric_limits<double>::infinity();
   for (int k = 0; k < rows; ++k) {
@@ -36,8 +39,7 @@ RunSummary ReferenceSummary(const LogTable& log, const ExperimentConfig& config)
     const double e = (ee - Eigen::Vector2d(log.at(k, "ee_x_des"), log.at(k, "ee_y_des"))).norm();
     sum_squares += e * e;
     s.max_error_m = std::max(s.max_error_m, e);
-    s.obstacle_clearance_m =
-        std::min(s.obstacle_clearance_m, (ee - center).norm() - PaperPath::kObstacleRadius);
+    s.obstacle_clearance_m = std::min(s.obstacle_clearance_m, (ee - center).norm() - radius);
     for (int i = 1; log.has("u_" + std::to_string(i)); ++i)
       s.peak_torque_Nm = std::max(s.peak_torque_Nm, std::abs(log.at(k, "u_" + std::to_string(i))));
     max_speed = std::max(max_speed, std::hypot(log.at(k, "ee_vx"), log.at(k, "ee_vy")));
@@ -53,7 +55,7 @@ RunSummary ReferenceSummary(const LogTable& log, const ExperimentConfig& config)
   const double scale = total_mass * std::max(max_speed, 1e-12);
   s.momentum_drift_rel = std::max(drift_p / scale, drift_l / (scale * reach));
   s.param_error_final = std::numeric_limits<double>::quiet_NaN();
-  if (config.adaptation == Adaptation::kIntegrated) {
+  if (spec.adaptive) {
     double err = 0.0, norm = 0.0;
     for (const std::string& name : log.names()) {
       const bool m = name.rfind("M_hat_", 0) == 0, b = name.rfind("b_hat_", 0) == 0;
@@ -88,14 +90,15 @@ TEST(RunSummaryAccumulatorTest, EqualsTheComputationFromTheWholeTable) {
   static const testing::ScratchDir dir_scratch("accumulator");
   const std::string dir = dir_scratch.path().string();
   for (const std::string name : {"fig3", "fig4b", "fig8"}) {  // fixed, adaptive, release
-    ExperimentConfig config = FindExperiment(name);
-    config.Set("t_end", "1");
-    const ExperimentRun run = RunExperiment(config, dir);  // the accumulator, streamed
+    const Scenario scenario = ShippedScenario(name, {"t_end=1"});
+    const ExperimentRun run =
+        RunExperiment(scenario, RunOptions::WritingTo(dir));  // the accumulator, streamed
     const LogTable table = LogTable::ReadCsv(run.csv_path);
+    const SummarySpec spec = SpecOf(scenario);
     SCOPED_TRACE(name);
     EXPECT_TRUE(std::isfinite(run.summary.param_error_final) || name == "fig3");
-    ExpectSameFigures(run.summary, ReferenceSummary(table, config));
-    ExpectSameFigures(RunSummary::FromLog(table, config), ReferenceSummary(table, config));
+    ExpectSameFigures(run.summary, ReferenceSummary(table, spec));
+    ExpectSameFigures(RunSummary::FromLog(table, spec), ReferenceSummary(table, spec));
   }
 }
 
@@ -104,8 +107,8 @@ const std::vector<std::string> kColumns{"ee_x", "ee_y", "ee_x_des", "ee_y_des", 
                                         "p_x",  "p_y",  "L_z",      "ee_vx",    "ee_vy", "rho_G"};
 
 TEST(RunSummaryAccumulatorTest, FiguresOfTwoRowsByHand) {
-  const ExperimentConfig config = FindExperiment("fig3");
-  RunSummaryAccumulator accumulator(kColumns, config);
+  const SummarySpec spec = SpecOf(ShippedScenario("fig3"));
+  RunSummaryAccumulator accumulator(kColumns, spec);
   Eigen::VectorXd row(12);
   row << 1, 2, 1, 2, -3, 1, 1, 1, 1, 3, 4, 0.5;
   accumulator.OnRow(0.0, row);
@@ -117,23 +120,21 @@ TEST(RunSummaryAccumulatorTest, FiguresOfTwoRowsByHand) {
   EXPECT_EQ(s.final_error_m, 5.0);
   EXPECT_EQ(s.peak_torque_Nm, 3.0);
   EXPECT_EQ(s.max_rho_G, 0.5);
-  const Eigen::Vector2d center = PaperPath::ObstacleCenter();
+  const Eigen::Vector2d center = spec.obstacles.at(0).center;
   EXPECT_EQ(s.obstacle_clearance_m, std::min((Eigen::Vector2d(1, 2) - center).norm(),
                                              (Eigen::Vector2d(4, 6) - center).norm()) -
-                                        PaperPath::kObstacleRadius);
-  const RobotParameters truth = config.TrueRobot();
-  double mass = truth.base_mass + truth.payload_mass, reach = 0.0;
-  for (const auto& link : truth.links) {
-    mass += link.mass;
-    reach += link.length;
-  }
+                                        spec.obstacles.at(0).radius);
+  // The paper's robot with the 200 kg payload: 500 + 2 x 25 + 200 kg, two 2 m links.
+  const double mass = 750.0, reach = 4.0;
+  EXPECT_DOUBLE_EQ(spec.total_mass, mass);
+  EXPECT_DOUBLE_EQ(spec.reach, reach);
   // |p - p(0)| = 5, |L_z - L_z(0)| = 2, max speed 5 m/s.
   EXPECT_EQ(s.momentum_drift_rel, std::max(5.0 / (mass * 5.0), 2.0 / (mass * 5.0 * reach)));
   EXPECT_TRUE(std::isnan(s.param_error_final));  // no adaptation
 }
 
 TEST(RunSummaryAccumulatorTest, NoRowsGiveZeros) {
-  const RunSummary s = RunSummaryAccumulator(kColumns, FindExperiment("fig3")).summary();
+  const RunSummary s = RunSummaryAccumulator(kColumns, SpecOf(ShippedScenario("fig3"))).summary();
   EXPECT_EQ(s.rms_error_m, 0.0);
   EXPECT_EQ(s.obstacle_clearance_m, 0.0);
   EXPECT_EQ(s.param_error_final, 0.0);
@@ -141,12 +142,12 @@ TEST(RunSummaryAccumulatorTest, NoRowsGiveZeros) {
 
 TEST(RunSummaryAccumulatorTest, AMissingColumnIsNamed) {
   std::vector<std::string> columns = kColumns;
-  columns.erase(std::find(columns.begin(), columns.end(), "ee_vx"));
+  columns.erase(std::find(columns.begin(), columns.end(), "ee_y_des"));
   try {
-    RunSummaryAccumulator accumulator(columns, FindExperiment("fig3"));
-    FAIL() << "accepted a log without ee_vx";
+    RunSummaryAccumulator accumulator(columns, SpecOf(ShippedScenario("fig3")));
+    FAIL() << "accepted a log without ee_y_des";
   } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "the log has no column 'ee_vx'");
+    EXPECT_STREQ(e.what(), "the log has no column 'ee_y_des'");
   }
 }
 

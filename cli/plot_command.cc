@@ -1,0 +1,272 @@
+#include "cli/plot_command.h"
+
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "cli/usage_error.h"
+#include "diagrams/input_error.h"
+#include "diagrams/yaml_node.h"
+#include "diagrams/yaml_overrides.h"
+
+extern char** environ;
+
+namespace iac::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The number at `path` of DIR/NAME.scenario.yaml (the resolved scenario a run writes),
+/// formatted for gnuplot; `fallback` if the file or the value is missing.
+std::string ScenarioValue(const fs::path& dir, const std::string& name, const std::string& path,
+                          const std::string& fallback) {
+  const fs::path file = dir / (name + ".scenario.yaml");
+  if (!fs::exists(file)) return fallback;
+  try {
+    const YAML::Node value = YamlOverrides().Find(YamlNode::ParseFile(file.string()), path);
+    return value.IsDefined() && value.IsScalar() ? value.Scalar() : fallback;
+  } catch (const InputError& e) {
+    std::cerr << "iac plot: " << e.what() << "\n";
+    return fallback;
+  }
+}
+
+/// gnuplot variables for the obstacle circle (fig4's first obstacle) and the release line
+/// (fig8's first payload's release time), read from the runs' resolved scenarios; without
+/// them the circle has radius 0 and the release line sits at t = -1 (outside the plots).
+std::string ObstacleVariables(const fs::path& dir) {
+  return "cx=" + ScenarioValue(dir, "fig4", "path.obstacles[0].center[0]", "0") +
+         "; cy=" + ScenarioValue(dir, "fig4", "path.obstacles[0].center[1]", "0") +
+         "; r=" + ScenarioValue(dir, "fig4", "path.obstacles[0].radius", "0") +
+         "; release=" + ScenarioValue(dir, "fig8", "payloads[0].release_time", "-1");
+}
+
+/// Runs `argv` (searched on PATH) and returns its exit status; -1 if it could not start.
+int Spawn(const std::vector<std::string>& argv) {
+  std::vector<char*> args;
+  for (const std::string& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  if (posix_spawnp(&pid, args[0], nullptr, nullptr, args.data(), environ) != 0) return -1;
+  int status = 0;
+  if (waitpid(pid, &status, 0) < 0) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/// The folder of the gnuplot scripts: $IAC_PLOT_DIR, else the installed copy next to this
+/// program (<prefix>/share/iac/plot), else the source tree's scripts/plot.
+fs::path PlotScriptDir() {
+  if (const char* env = std::getenv("IAC_PLOT_DIR"); env != nullptr && *env != '\0') return env;
+  std::error_code error;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
+  if (!error) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "iac" / "plot";
+    if (fs::exists(installed / "common.gp", error)) return installed;
+  }
+  return IAC_PLOT_DIR;
+}
+
+/// The header names of a CSV file; empty if it cannot be read.
+std::set<std::string> CsvColumns(const fs::path& csv) {
+  std::ifstream in(csv);
+  std::string header, column;
+  std::set<std::string> columns;
+  if (!std::getline(in, header)) return columns;
+  std::istringstream fields(header);
+  while (std::getline(fields, column, ',')) columns.insert(column);
+  return columns;
+}
+
+/// One figure: a gnuplot script drawing `left` and, where any of them exist, `right`
+/// (the extended-law twins) as a second panel. Each list is a set of run names.
+struct Figure {
+  std::string name;     ///< output file stem in DIR/figures/
+  std::string script;   ///< file in the plot script folder
+  std::string caption;  ///< the figure's title
+  std::vector<std::string> left;
+  std::vector<std::string> right;
+  std::vector<std::string> columns;  ///< CSV columns the script reads
+};
+
+const std::vector<Figure>& Figures() {
+  const std::vector<std::string> path{"t", "ee_x", "ee_y", "ee_x_des", "ee_y_des"};
+  const std::vector<std::string> innovation{"t", "innov_1", "innov_2"};
+  const std::vector<std::string> velocity{"t", "ee_vx", "ee_vy", "ee_vx_des", "ee_vy_des"};
+  static const std::vector<Figure> figures{
+      {"fig2",
+       "path.gp",
+       "Fig. 2: no payload, parameters known (ideal PD response)",
+       {"fig2"},
+       {},
+       path},
+      {"fig3", "path.gp", "Fig. 3: unknown 200 kg payload, no adaptation", {"fig3"}, {}, path},
+      {"fig4",
+       "path.gp",
+       "Fig. 4: unknown 200 kg payload, Integrated Adaptive Control",
+       {"fig4"},
+       {"fig4-ext"},
+       path},
+      {"fig4b",
+       "path.gp",
+       "Fig. 4b: as Fig. 4 from the estimate M = I, b = 0",
+       {"fig4b"},
+       {"fig4b-ext"},
+       path},
+      {"fig5",
+       "driving.gp",
+       "Fig. 5: output-error driving function, no adaptation (fig3)",
+       {"fig3"},
+       {},
+       innovation},
+      {"fig6",
+       "driving.gp",
+       "Fig. 6: output-error driving function, Integrated Adaptive Control",
+       {"fig4"},
+       {"fig4-ext"},
+       innovation},
+      {"fig7",
+       "path.gp",
+       "Fig. 7: 505 kg payload dropped at 0.5 s, no adaptation",
+       {"fig7"},
+       {"fig7-ext"},
+       path},
+      {"fig8",
+       "path.gp",
+       "Fig. 8: payload dropped at 0.5 s, Integrated Adaptive Control",
+       {"fig8"},
+       {"fig8-ext"},
+       path},
+      {"fig9",
+       "velocity.gp",
+       "Fig. 9: end-effector velocity after the payload drop (fig8)",
+       {"fig8"},
+       {"fig8-ext"},
+       velocity},
+      {"rho_G",
+       "rho.gp",
+       "spectral radius of the eq. (51) loop gain G",
+       {"fig4", "fig8"},
+       {},
+       {"t", "rho_G"}},
+      {"error",
+       "error.gp",
+       "tracking error of every run",
+       {"fig2", "fig3", "fig4", "fig4b", "fig7", "fig8"},
+       {"fig2", "fig4-ext", "fig4b-ext", "fig7-ext", "fig8-ext"},
+       path},
+  };
+  return figures;
+}
+
+/// The runs of `runs` whose CSV exists in `dir` with every column of `figure`, space-joined;
+/// notes each one that is missing on stderr.
+std::string AvailableRuns(const fs::path& dir, const Figure& figure,
+                          const std::vector<std::string>& runs) {
+  std::string available;
+  for (const std::string& run : runs) {
+    const fs::path csv = dir / (run + ".csv");
+    if (!fs::exists(csv)) {
+      static std::set<std::string> noted;  // one note per missing CSV
+      if (!noted.insert(run).second) continue;
+      std::cerr << "iac plot: no " << csv.string() << ", skipping " << run << " (run `iac run "
+                << run << " --out " << dir.string() << "`)\n";
+      continue;
+    }
+    const std::set<std::string> columns = CsvColumns(csv);
+    std::string missing;
+    for (const std::string& column : figure.columns) {
+      if (columns.count(column) == 0) missing += " " + column;
+    }
+    if (!missing.empty()) {
+      std::cerr << "iac plot: " << figure.name << ": " << csv.string() << " lacks columns"
+                << missing << ", skipping " << run << "\n";
+      continue;
+    }
+    available += (available.empty() ? "" : " ") + run;
+  }
+  return available;
+}
+
+/// A string literal for gnuplot's -e (single-quoted; single quotes are doubled).
+std::string GnuplotString(const std::string& text) {
+  std::string quoted = "'";
+  for (char c : text) quoted += (c == '\'') ? std::string("''") : std::string(1, c);
+  return quoted + "'";
+}
+
+}  // namespace
+
+int PlotDirectory(const std::string& dir_text) {
+  const fs::path dir(dir_text);
+  if (!fs::is_directory(dir)) {
+    throw UsageError("iac plot: '" + dir_text +
+                     "' is not a directory (write one with `iac run all --out " + dir_text + "`)");
+  }
+  const fs::path scripts = PlotScriptDir();
+  if (!fs::exists(scripts / "common.gp")) {
+    throw std::runtime_error("iac plot: no gnuplot scripts in '" + scripts.string() +
+                             "' (set IAC_PLOT_DIR to the folder holding common.gp)");
+  }
+  if (Spawn({"gnuplot", "-e", "set terminal pngcairo; set terminal svg"}) != 0) {
+    throw std::runtime_error(
+        "iac plot: needs gnuplot with the pngcairo and svg terminals (Debian: gnuplot-nox); "
+        "check with `gnuplot -e \"set terminal\"`");
+  }
+  const fs::path figures_dir = dir / "figures";
+  fs::create_directories(figures_dir);
+
+  const std::string obstacle = ObstacleVariables(dir);
+  int written = 0, failed = 0;
+  for (const Figure& figure : Figures()) {
+    const std::string left = AvailableRuns(dir, figure, figure.left);
+    if (left.empty()) {
+      std::cerr << "iac plot: skipping figure " << figure.name << " (none of its runs)\n";
+      continue;
+    }
+    std::string right = AvailableRuns(dir, figure, figure.right);
+    // A second panel only for runs the first does not show (e.g. no -ext run written).
+    bool new_run = false;
+    std::istringstream words(right);
+    for (std::string word; words >> word;) {
+      new_run =
+          new_run || std::find(figure.left.begin(), figure.left.end(), word) == figure.left.end();
+    }
+    if (!new_run) right.clear();
+    for (const std::string format : {"png", "svg"}) {
+      const fs::path output = figures_dir / (figure.name + "." + format);
+      const std::string variables =
+          "dir=" + GnuplotString(dir.string()) + "; scripts=" + GnuplotString(scripts.string()) +
+          "; output=" + GnuplotString(output.string()) + "; format=" + GnuplotString(format) +
+          "; figure=" + GnuplotString(figure.name) + "; caption=" + GnuplotString(figure.caption) +
+          "; left=" + GnuplotString(left) + "; right=" + GnuplotString(right) + "; " + obstacle;
+      const int status = Spawn({"gnuplot", "-e", variables, (scripts / figure.script).string()});
+      if (status == 0 && fs::exists(output)) {
+        ++written;
+      } else {
+        std::cerr << "iac plot: gnuplot failed on " << (scripts / figure.script).string() << " for "
+                  << output.string() << " (status " << status << ")\n";
+        ++failed;
+      }
+    }
+  }
+  std::cerr << "iac plot: wrote " << written << " files to " << figures_dir.string()
+            << "/ (scripts from " << scripts.string() << ")\n";
+  if (written == 0) {
+    std::cerr << "iac plot: no figure written: no experiment CSV in '" << dir_text << "'\n";
+    return kExitFailure;
+  }
+  return failed == 0 ? 0 : kExitFailure;
+}
+
+}  // namespace iac::cli

@@ -1,0 +1,72 @@
+#include "cli/robot_command.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <vector>
+
+#include "cli/usage_error.h"
+#include "plant/robot_report.h"
+#include "plant/robot_setup.h"
+#include "plant/shipped_robots.h"
+#include "plant/urdf_loader.h"
+
+namespace iac::cli {
+namespace {
+
+/// Numbers separated by commas or spaces, e.g. "0, 2.0944".
+Eigen::VectorXd ParseNumbers(const std::string& option, const std::string& text) {
+  std::vector<double> values;
+  std::string field;
+  std::istringstream fields(text);
+  while (fields >> field) {
+    std::istringstream parts(field);
+    for (std::string part; std::getline(parts, part, ',');) {
+      if (part.empty()) continue;
+      char* end = nullptr;
+      const double value = std::strtod(part.c_str(), &end);
+      if (end == part.c_str() || *end != '\0' || !std::isfinite(value)) {
+        throw UsageError(option + ": expected numbers, got '" + part + "'");
+      }
+      values.push_back(value);
+    }
+  }
+  return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
+}
+
+TaskKind ParseTaskKind(const std::string& text) {
+  for (TaskKind kind : {TaskKind::kPlanarPosition, TaskKind::kPosition, TaskKind::kPose}) {
+    if (text == TaskKindName(kind)) return kind;
+  }
+  throw UsageError("--task: expected planar_position, position or pose, got '" + text + "'");
+}
+
+}  // namespace
+
+int DescribeRobot(const RobotCommandOptions& options) {
+  try {
+    UrdfOptions urdf;
+    urdf.end_effector = options.end_effector;
+    RobotSetup setup{LoadUrdfFile(RobotFile(options.robot), urdf), {}, {}};
+    const bool planar = setup.robot.base_kind() == BaseKind::kPlanar;
+    setup.task.kind = options.task.empty() ? (planar ? TaskKind::kPlanarPosition : TaskKind::kPose)
+                                           : ParseTaskKind(options.task);
+    Eigen::VectorXd q0 = setup.robot.DefaultQ();
+    if (!options.joints.empty()) {
+      const Eigen::VectorXd q_m = ParseNumbers("--q", options.joints);
+      if (q_m.size() != setup.robot.num_joints()) {
+        throw UsageError("--q: expected " + std::to_string(setup.robot.num_joints()) +
+                         " joint values, got " + std::to_string(q_m.size()));
+      }
+      q0.tail(q_m.size()) = q_m;
+    }
+    std::cout << "robot " << RobotFile(options.robot) << "\n";
+    WriteRobotReport(setup, q0, std::cout);
+  } catch (const RobotModelError& e) {
+    throw UsageError(e.what());
+  }
+  return 0;
+}
+
+}  // namespace iac::cli

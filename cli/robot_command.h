@@ -1,0 +1,19 @@
+#pragma once
+
+#include <string>
+
+namespace iac::cli {
+
+/// What `iac robot` summarizes.
+struct RobotCommandOptions {
+  std::string robot;         ///< a shipped robot's name or a URDF file
+  std::string end_effector;  ///< the task link; empty: the URDF's one leaf
+  std::string task;          ///< planar_position, position or pose; empty: by the base
+  std::string joints;        ///< q_m for the report, comma- or space-separated; empty: zeros
+};
+
+/// `iac robot`: loads and validates the model, prints its summary (plant/robot_report.h).
+/// A bad file or option is a UsageError.
+int DescribeRobot(const RobotCommandOptions& options);
+
+}  // namespace iac::cli

@@ -1,0 +1,156 @@
+#include "cli/run_command.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <thread>
+
+#include "cli/usage_error.h"
+#include "diagrams/experiment_runner.h"
+
+namespace iac::cli {
+namespace {
+
+std::atomic<bool> g_interrupt{false};
+volatile std::sig_atomic_t g_signal = 0;
+
+extern "C" void OnSignal(int signal) {
+  g_signal = signal;
+  g_interrupt.store(true);
+}
+
+/// Installs OnSignal for SIGINT and SIGTERM while it lives.
+class SignalGuard {
+ public:
+  SignalGuard() {
+    struct sigaction action {};
+    action.sa_handler = OnSignal;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~SignalGuard() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  SignalGuard(const SignalGuard&) = delete;
+  SignalGuard& operator=(const SignalGuard&) = delete;
+
+ private:
+  struct sigaction old_int_ {};
+  struct sigaction old_term_ {};
+};
+
+/// One line of figures of merit for a finished run (errors in m, torque in N m).
+std::string SummaryLine(const ExperimentRun& run) {
+  const RunSummary& s = run.summary;
+  std::ostringstream line;
+  line << std::setprecision(4) << run.scenario.name << ": rms " << s.rms_error_m << " m, max "
+       << s.max_error_m << " m, final " << s.final_error_m << " m";
+  if (!run.scenario.path.obstacles.empty())
+    line << ", clearance " << s.obstacle_clearance_m << " m";
+  if (run.scenario.task.kind == TaskKind::kPose) {
+    line << ", attitude rms " << s.orientation_rms_deg << " deg";
+  }
+  line << ", peak torque " << s.peak_torque_Nm << " N m, ";
+  if (s.interrupted) {
+    line << "interrupted at " << s.end_time_s << " s";
+  } else if (s.diverged) {
+    line << "diverged at " << s.diverged_at_s << " s (" << s.stop_reason << ")";
+  } else {
+    line << "not diverged";
+  }
+  line << ", " << s.steps << " steps, " << s.wall_time_s << " s wall";
+  return line.str();
+}
+
+/// The runs' results, printed in the order of the scenarios as they become available.
+class OrderedPrinter {
+ public:
+  explicit OrderedPrinter(std::size_t count) : lines_(count) {}
+  void Set(std::size_t index, std::string line, bool to_stderr) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    lines_[index] = Line{std::move(line), to_stderr};
+    for (; next_ < lines_.size() && lines_[next_]; ++next_) Print(*lines_[next_]);
+  }
+  /// Prints the lines still waiting for an earlier one (which an interrupt never ran).
+  void Flush() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (; next_ < lines_.size(); ++next_) {
+      if (lines_[next_]) Print(*lines_[next_]);
+    }
+  }
+
+ private:
+  struct Line {
+    std::string text;
+    bool to_stderr;
+  };
+  static void Print(const Line& line) {
+    (line.to_stderr ? std::cerr : std::cout) << line.text << std::endl;
+  }
+
+  std::mutex mutex_;
+  std::vector<std::optional<Line>> lines_;
+  std::size_t next_ = 0;
+};
+
+}  // namespace
+
+int RunScenarios(const std::vector<Scenario>& scenarios, const RunCommandOptions& options) {
+  const SignalGuard guard;
+  g_interrupt.store(false);
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = std::clamp(options.jobs > 0 ? options.jobs : cores, 1,
+                              std::max<int>(1, static_cast<int>(scenarios.size())));
+  const bool progress_line = jobs == 1 && isatty(fileno(stderr)) != 0;
+
+  OrderedPrinter printer(scenarios.size());
+  std::atomic<std::size_t> next{0};
+  std::atomic<int> failures{0};
+  const auto worker = [&] {
+    for (std::size_t i = next++; i < scenarios.size() && !g_interrupt.load(); i = next++) {
+      const Scenario& scenario = scenarios[i];
+      RunOptions run_options{options.out_dir, nullptr, &g_interrupt, options.paths};
+      if (progress_line) {
+        run_options.progress = [&scenario](double t) {
+          std::cerr << scenario.name << ": t = " << t << " / " << scenario.duration << " s\r"
+                    << std::flush;
+        };
+      }
+      try {
+        const ExperimentRun run = RunExperiment(scenario, run_options);
+        if (progress_line) std::cerr << std::string(60, ' ') << "\r" << std::flush;
+        printer.Set(i, SummaryLine(run), false);
+      } catch (const std::exception& e) {
+        printer.Set(i, "iac run: " + scenario.name + " failed: " + e.what(), true);
+        ++failures;
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (std::thread& thread : threads) thread.join();
+  printer.Flush();
+
+  if (!options.out_dir.empty() && failures < static_cast<int>(scenarios.size())) {
+    std::cerr << "results in " << options.out_dir << "/ (plot them with `iac plot "
+              << options.out_dir << "`)\n";
+  }
+  if (g_interrupt.load()) {
+    std::cerr << "iac run: stopped by signal " << g_signal << "\n";
+    return 128 + g_signal;
+  }
+  return failures == 0 ? 0 : kExitFailure;
+}
+
+}  // namespace iac::cli

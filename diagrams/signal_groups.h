@@ -1,0 +1,26 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace iac {
+
+/// The groups of signals a run's CSV can hold (Scenario::Logging::signals), in column order:
+///   tracking       task pose, desired pose, task velocity, desired velocity: ee_x, ee_y
+///                  (ee_z; ee_qw.. for a pose task), ee_x_des, ..., ee_vx, ..., ee_vx_des, ...
+///   torques        u_i, the held joint torques
+///   accelerations  qdd_i, the joint accelerations
+///   momentum       L_z, p_x, p_y (planar base) or L_x..L_z, p_x..p_z: about the centre of mass
+///   state          q_i, the joint coordinates, and the base's q (theta_s, x_s, y_s; or
+///                  qw_s, qx_s, qy_s, qz_s, x_s, y_s, z_s): what an animation needs
+///   payloads       each payload's pose: <name>_qw, .., <name>_x, <name>_y, <name>_z
+///   loop_gain      rho_G, the spectral radius of the eq. (51) loop (costs a mass matrix)
+///   singular       1 while the law's damped least squares acts
+///   estimate       the controller's estimate: M_hat_ij, b_hat_i (joint rows) or A_hat_ij,
+///                  d_hat_i (the direct extended law)
+///   true_model     M_ij, b_i, the true x of eq. (13) (costs a mass matrix and a factorization)
+///   innovation     innov_i, the estimator's innovation (the residual of the nominal model
+///                  without adaptation), eqs. (24, 29)
+std::vector<std::string> SignalGroupNames();
+
+}  // namespace iac

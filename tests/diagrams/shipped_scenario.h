@@ -1,0 +1,22 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "diagrams/scenario.h"
+#include "diagrams/scenario_reader.h"
+#include "diagrams/shipped_scenarios.h"
+#include "diagrams/yaml_overrides.h"
+
+namespace iac::testing {
+
+/// The shipped scenario `name` (scenarios/NAME.yaml) with `sets` applied as `--set` would,
+/// old flat keys included.
+inline Scenario ShippedScenario(const std::string& name,
+                                const std::vector<std::string>& sets = {}) {
+  YamlOverrides overrides(ScenarioReader::Aliases());
+  for (const std::string& set : sets) overrides.Add(set);
+  return ScenarioReader::ReadFile(ScenarioFile(name), overrides);
+}
+
+}  // namespace iac::testing
