@@ -14,7 +14,7 @@ namespace iac {
 /// The true free-floating space robot computed by MuJoCo 2.2 instead of Simbody: the same
 /// block as FreeFloatingPlant to a diagram (input "u", every output with its size, frame,
 /// definition and feedthrough, the "held_<payload>" flags, the "grasp_<payload>" and
-/// "release_<payload>" events: see plant/free_floating_plant.h), so plant/plant_engine.h
+/// "release_<payload>" events: see plant/free_floating_plant.h), so plant/make_plant.h
 /// can put either in its place. The robot is the MJCF of plant/mujoco_mjcf.h, queried in our
 /// coordinates (plant/mujoco_coordinates.h); zero gravity, no contact, no limits.
 ///

@@ -23,7 +23,7 @@
 #include "framework/simulator.h"
 #include "plant/free_floating_plant.h"
 #include "plant/planar_setup.h"
-#include "plant/plant_engine.h"
+#include "plant/make_plant.h"
 #include "plant/urdf_loader.h"
 #include "tests/allocation_count.h"
 

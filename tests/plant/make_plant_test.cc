@@ -1,8 +1,5 @@
-#include "plant/plant_engine.h"
+#include "plant/make_plant.h"
 
-#include <stdexcept>
-
-#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "framework/context.h"
@@ -13,17 +10,7 @@
 namespace iac {
 namespace {
 
-TEST(PlantEngine, NamesRoundTrip) {
-  EXPECT_EQ(PlantEngineNames(), (std::vector<std::string>{"simbody", "mujoco"}));
-  for (const PlantEngine engine : {PlantEngine::kSimbody, PlantEngine::kMujoco}) {
-    EXPECT_EQ(ParsePlantEngine(PlantEngineName(engine)), engine);
-  }
-  EXPECT_THAT([] { ParsePlantEngine("bullet"); },
-              ::testing::ThrowsMessage<std::invalid_argument>(
-                  ::testing::StrEq("plant engine 'bullet' is none of 'simbody', 'mujoco'")));
-}
-
-TEST(PlantEngine, MakePlantBuildsEitherPlantAtTheSameInitialState) {
+TEST(MakePlant, BuildsEitherPlantAtTheSameInitialState) {
   RobotParameters parameters = RobotParameters::Paper();
   parameters.payload_mass = 200.0;
   const RobotSetup setup = PlanarSetup(parameters, 0.5);
