@@ -6,7 +6,7 @@
 #include "diagrams/instrumentation_diagram.h"
 #include "diagrams/scenario_path.h"
 #include "framework/diagram_builder.h"
-#include "plant/free_floating_plant.h"
+#include "plant/make_plant.h"
 
 namespace iac {
 
@@ -67,7 +67,7 @@ ExperimentDiagram::ExperimentDiagram(const Scenario& scenario, const PathPolicy&
   DiagramBuilder b(scenario_.name);
   auto& trajectory = b.AddBlock(MakeScenarioTrajectory(scenario_, "trajectory"));
   auto& controller = b.AddBlock(MakeControllerDiagram(scenario_, nominal, q0, v0));
-  auto& plant = b.Add<FreeFloatingPlant>("plant", truth, q0, v0);
+  auto& plant = b.AddBlock(MakePlant(scenario_.plant, "plant", truth, q0, v0));
   Instrumentation instrumentation = MakeInstrumentation(scenario_, truth);
   auto& instruments = b.AddBlock(std::move(instrumentation.diagram));
   logger_ = instrumentation.logger;
