@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -11,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <gmock/gmock.h>
@@ -18,12 +20,14 @@
 
 #include "framework/context.h"
 #include "framework/diagram_builder.h"
+#include "framework/event.h"
 #include "framework/primitives/time_function_source.h"
 #include "framework/simulation_failure.h"
 #include "framework/simulator.h"
+#include "framework/state_update.h"
 #include "plant/free_floating_plant.h"
-#include "plant/planar_setup.h"
 #include "plant/make_plant.h"
+#include "plant/planar_setup.h"
 #include "plant/urdf_loader.h"
 #include "tests/allocation_count.h"
 
@@ -424,6 +428,56 @@ TEST(MujocoPlant, AGraspWhileAnotherPayloadIsHeldFollowsTheSimbodyTrajectory) {
   EXPECT_LT(c.mujoco_drift, 1e-9);
 }
 
+/// Fires `plant`'s event `name` on `context` as the simulator would: the handler reads the
+/// pre-event context and writes a copy of the state, which is then committed.
+void FireEvent(const LeafBlock& plant, const std::string& name, Context& context) {
+  const auto event = std::find_if(plant.events().begin(), plant.events().end(),
+                                  [&name](const Event& e) { return e.name == name; });
+  ASSERT_NE(event, plant.events().end()) << name;
+  Eigen::VectorXd x = context.continuous_state(plant), d = context.discrete_state(plant);
+  StateUpdate next(&plant, x.data(), d.data());
+  event->handler(context.block_context(plant), next);
+  context.mutable_continuous_state(plant) = x;
+  context.mutable_discrete_state(plant) = d;
+}
+
+TEST(MujocoPlant, AReleaseGivesTheArmNoImpulseAndThePayloadCarriesItsMomentumOn) {
+  for (const RobotSetup& setup : {Ets7WithPayloads(), PlanarSetup(
+                                                          [] {
+                                                            RobotParameters p =
+                                                                RobotParameters::Paper();
+                                                            p.payload_mass = 505.0;
+                                                            return p;
+                                                          }(),
+                                                          0.5)}) {
+    const std::string payload = setup.payloads[0].name;
+    const MujocoPlant plant("plant", setup);
+    auto context = plant.CreateDefaultContext();
+    std::mt19937 rng(11);
+    Eigen::VectorXd q = setup.robot.DefaultQ(), v = Uniform(plant.num_v(), 0.3, rng);
+    q.tail(plant.num_joints()) += Uniform(plant.num_joints(), 0.5, rng);
+    context->mutable_continuous_state() = plant.MakeContinuousState(q, v);
+    context->FixInput(0, Uniform(plant.num_joints(), 20.0, rng));
+    const Eigen::VectorXd h = context->Eval(plant.output("momentum"));
+    const Eigen::VectorXd twists = context->Eval(plant.output("payload_velocities"));
+    const Eigen::VectorXd poses = context->Eval(plant.output("payload_poses"));
+    const double energy = context->Eval(plant.output("kinetic_energy"))[0];
+    ASSERT_TRUE(HeldFlag(plant, payload).Get(context->block_context(plant)));
+    FireEvent(plant, "release_" + payload, *context);
+    EXPECT_FALSE(HeldFlag(plant, payload).Get(context->block_context(plant)));
+    // The arm's q and v are untouched: no impulse, only its load is gone.
+    EXPECT_EQ(Eigen::VectorXd(context->Eval(plant.output("q"))), q) << payload;
+    EXPECT_EQ(Eigen::VectorXd(context->Eval(plant.output("v"))), v) << payload;
+    // The payload leaves where it was with its frame's twist, so robot plus payload keep
+    // their momentum and kinetic energy through the release.
+    EXPECT_LT((context->Eval(plant.output("payload_poses")) - poses).norm(), 1e-14) << payload;
+    EXPECT_LT((context->Eval(plant.output("payload_velocities")) - twists).norm(), 1e-13)
+        << payload;
+    EXPECT_LT(RelativeError(context->Eval(plant.output("momentum")), h), 1e-13) << payload;
+    EXPECT_NEAR(context->Eval(plant.output("kinetic_energy"))[0], energy, 1e-12 * energy);
+  }
+}
+
 // ---------------------------------------------------------------- contexts, allocation, errors
 
 TEST(MujocoPlant, DerivativesAndOutputsDoNotAllocateAfterTheFirstEvaluation) {
@@ -559,8 +613,36 @@ TEST(MujocoPlant, NumericalTroubleIsANumericalFailure) {
   context->FixInput(0, Eigen::VectorXd::Constant(6, 1.0));
   EXPECT_TRUE(context->Eval(plant.output("qdd_m")).allFinite());  // held: fine
   HeldFlag(plant, "rock").Set(*context, false);
+  const bool logged_before = std::filesystem::exists("MUJOCO_LOG.TXT");
+  ::testing::internal::CaptureStdout();
   EXPECT_THAT([&] { context->Eval(plant.output("qdd_m")); },
               FailsNumerically("MuJoCo: Inertia matrix is too close to singular"));
+  // Reported once, as the failure: MuJoCo's default handler prints nothing, logs nothing.
+  EXPECT_EQ(::testing::internal::GetCapturedStdout(), "");
+  if (!logged_before) {
+    EXPECT_FALSE(std::filesystem::exists("MUJOCO_LOG.TXT"));
+  }
+}
+
+TEST(MujocoPlant, PlantsBuiltOnSeveralThreadsAtOnceAgree) {
+  // `iac run` builds its experiments' plants on threads: MuJoCo's loads are serialized.
+  const RobotSetup setup = Ets7WithPayloads();
+  const auto qdd = [&setup] {
+    const MujocoPlant plant("plant", setup);
+    auto context = plant.CreateDefaultContext();
+    context->FixInput(0, Eigen::VectorXd::Constant(6, 0.5));
+    return Eigen::VectorXd(context->Eval(plant.output("qdd_m")));
+  };
+  const Eigen::VectorXd alone = qdd();
+  std::vector<Eigen::VectorXd> results(4 * 8);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&results, &qdd, t] {
+      for (int i = 0; i < 8; ++i) results[8 * t + i] = qdd();
+    });
+  }
+  for (std::thread& thread : threads) thread.join();
+  for (const Eigen::VectorXd& r : results) EXPECT_EQ(r, alone);
 }
 
 }  // namespace
