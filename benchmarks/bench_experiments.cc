@@ -47,6 +47,7 @@
 #include "diagrams/shipped_scenarios.h"
 #include "framework/simulator.h"
 #include "plant/free_floating_model.h"
+#include "plant/plant_engine.h"
 #include "plant/simbody_system.h"
 #include "plant/task_kinematics.h"
 
@@ -301,6 +302,28 @@ BENCHMARK(BM_Fig2LoggingOff)->Apply(LoggingRuns);
 BENCHMARK(BM_Fig2Logging100ms)->Apply(LoggingRuns);
 BENCHMARK(BM_Fig2Logging1ms)->Apply(LoggingRuns);
 BENCHMARK(BM_Fig2Logging1msNoCsv)->Apply(LoggingRuns);
+
+/// fig4-ext end to end as `iac run fig4-ext --set plant=ENGINE --set log_period=P` runs it
+/// (RunExperiment: the diagram built, 10 s simulated, the CSV streamed to a temporary
+/// directory, the summary accumulated), with the default 1 ms rows or rows every 10 s (two
+/// rows: no logging to speak of). Simbody / MuJoCo at the same period is the engines' end-to-
+/// end ratio (target >= 3 at 1 ms); 1 ms / 10 s on one engine is the cost of logging.
+void BM_Fig4ExtRun(benchmark::State& state, PlantEngine engine, double log_period) {
+  const Scenario config =
+      Shipped("fig4-ext", {std::string("plant.engine=") + PlantEngineName(engine),
+                           "logging.period=" + std::to_string(log_period)});
+  const std::string dir = std::filesystem::temp_directory_path().string() + "/bench_fig4ext_" +
+                          std::to_string(getpid());
+  for (auto _ : state) {
+    const ExperimentRun run = RunExperiment(config, RunOptions::WritingTo(dir));
+    if (run.summary.diverged) state.SkipWithError("fig4-ext diverged");
+  }
+  std::filesystem::remove_all(dir);
+}
+BENCHMARK_CAPTURE(BM_Fig4ExtRun, simbody_log1ms, PlantEngine::kSimbody, 1e-3)->Apply(LoggingRuns);
+BENCHMARK_CAPTURE(BM_Fig4ExtRun, simbody_log10s, PlantEngine::kSimbody, 10.0)->Apply(LoggingRuns);
+BENCHMARK_CAPTURE(BM_Fig4ExtRun, mujoco_log1ms, PlantEngine::kMujoco, 1e-3)->Apply(LoggingRuns);
+BENCHMARK_CAPTURE(BM_Fig4ExtRun, mujoco_log10s, PlantEngine::kMujoco, 10.0)->Apply(LoggingRuns);
 
 /// LogTable::ReadCsv on fig2's CSV (10001 rows x 37 columns, 7.3 MB), written once.
 void BM_LogTableReadCsv(benchmark::State& state) {

@@ -11,11 +11,15 @@ namespace {
 
 // MuJoCo applies no compiler heuristics to what we give it: angles in radians (only quat is
 // written, but say so), no inertia from geoms, no inertia balancing, no fusing of jointless
-// bodies into their parents (the payload bodies stay separate).
+// bodies into their parents (the payload bodies stay separate). Sizes: no constraint rows
+// nor contacts, and a stack of 50000 mjtNum (400 KB): MuJoCo's defaults (500 constraint
+// rows, a 10 MB stack) make an mjData of 13 MB, which MuJoCo allocates and zeroes at every
+// load (its compiler test-runs the model) and for every context, 30 ms each here.
 constexpr const char* kHeader =
     "<mujoco model=\"iac\">\n"
     "  <compiler angle=\"radian\" inertiafromgeom=\"false\" balanceinertia=\"false\""
     " fusestatic=\"false\"/>\n"
+    "  <size njmax=\"0\" nconmax=\"0\" nstack=\"50000\"/>\n"
     "  <option gravity=\"0 0 0\" integrator=\"Euler\">\n"
     "    <flag constraint=\"disable\" contact=\"disable\" passive=\"disable\""
     " gravity=\"disable\"/>\n"

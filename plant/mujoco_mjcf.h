@@ -14,8 +14,10 @@ namespace iac {
 /// properties, its frame P being the free body's frame).
 ///
 /// The model: zero gravity, no geoms, contacts, constraints or passive forces (flags
-/// disabled), so that mj_forward gives exactly qacc = M^-1 (qfrc_applied - qfrc_bias). Every
-/// number is written with NumberText, so it reads back exactly.
+/// disabled), so that mj_forward gives exactly qacc = M^-1 (qfrc_applied - qfrc_bias); sized
+/// for that (`<size njmax="0" nconmax="0" nstack="50000"/>`: an mjData of about 0.4 MB
+/// instead of MuJoCo's default 13 MB). Every number is written with NumberText, so it reads
+/// back exactly.
 ///  - Bodies: the robot's bodies nested as its chain (named as RobotModel::bodies()), each at
 ///    `pos`/`quat` = X_PJ of its inboard joint (the base: see below), with one joint in its
 ///    frame: a hinge (revolute, continuous) or slide (prismatic) along the joint's axis, named

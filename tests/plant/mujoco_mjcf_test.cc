@@ -17,7 +17,8 @@ TEST(MujocoMjcf, PlanarBaseSlidesThenTurnsAndThePayloadIsAJointlessChild) {
   const std::string mjcf =
       WriteMujocoMjcf(Paper(), {Payload::PointMass("payload", "tool", 200.0)}, {});
   EXPECT_THAT(mjcf, HasSubstr("<compiler angle=\"radian\" inertiafromgeom=\"false\" "
-                              "balanceinertia=\"false\" fusestatic=\"false\"/>"));
+                              "balanceinertia=\"false\" fusestatic=\"false\"/>\n"
+                              "  <size njmax=\"0\" nconmax=\"0\" nstack=\"50000\"/>\n"));
   EXPECT_THAT(mjcf, HasSubstr("<body name=\"spacecraft\" pos=\"0 0 0\" quat=\"1 0 0 0\">\n"
                               "      <joint type=\"slide\" axis=\"1 0 0\" limited=\"false\"/>\n"
                               "      <joint type=\"slide\" axis=\"0 1 0\" limited=\"false\"/>\n"
