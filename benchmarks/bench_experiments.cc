@@ -305,13 +305,20 @@ BENCHMARK(BM_Fig2Logging1msNoCsv)->Apply(LoggingRuns);
 
 /// fig4-ext end to end as `iac run fig4-ext --set plant=ENGINE --set log_period=P` runs it
 /// (RunExperiment: the diagram built, 10 s simulated, the CSV streamed to a temporary
-/// directory, the summary accumulated), with the default 1 ms rows or rows every 10 s (two
-/// rows: no logging to speak of). Simbody / MuJoCo at the same period is the engines' end-to-
-/// end ratio (target >= 3 at 1 ms); 1 ms / 10 s on one engine is the cost of logging.
-void BM_Fig4ExtRun(benchmark::State& state, PlantEngine engine, double log_period) {
-  const Scenario config =
-      Shipped("fig4-ext", {std::string("plant.engine=") + PlantEngineName(engine),
-                           "logging.period=" + std::to_string(log_period)});
+/// directory, the summary accumulated): with the default 1 ms rows of every signal group,
+/// with 1 ms rows of every group but the two diagnostics that cost a model of their own
+/// (loop_gain, true_model: the plant's H, J and [M | b]), or with rows every 10 s (two
+/// rows: no logging to speak of). Simbody / MuJoCo at the same logging is the engines'
+/// end-to-end ratio (target >= 3 at 1 ms); 1 ms / 10 s on one engine is the cost of logging.
+void Fig4ExtRun(benchmark::State& state, PlantEngine engine, double log_period, bool diagnostics) {
+  std::vector<std::string> sets = {std::string("plant.engine=") + PlantEngineName(engine),
+                                   "logging.period=" + std::to_string(log_period)};
+  if (!diagnostics) {
+    sets.push_back(
+        "logging.signals=[tracking, torques, accelerations, momentum, state, "
+        "payloads, singular, estimate, innovation]");
+  }
+  const Scenario config = Shipped("fig4-ext", sets);
   const std::string dir = std::filesystem::temp_directory_path().string() + "/bench_fig4ext_" +
                           std::to_string(getpid());
   for (auto _ : state) {
@@ -320,10 +327,20 @@ void BM_Fig4ExtRun(benchmark::State& state, PlantEngine engine, double log_perio
   }
   std::filesystem::remove_all(dir);
 }
+void BM_Fig4ExtRun(benchmark::State& state, PlantEngine engine, double log_period) {
+  Fig4ExtRun(state, engine, log_period, true);
+}
+void BM_Fig4ExtRunNoDiagnostics(benchmark::State& state, PlantEngine engine) {
+  Fig4ExtRun(state, engine, 1e-3, false);
+}
 BENCHMARK_CAPTURE(BM_Fig4ExtRun, simbody_log1ms, PlantEngine::kSimbody, 1e-3)->Apply(LoggingRuns);
 BENCHMARK_CAPTURE(BM_Fig4ExtRun, simbody_log10s, PlantEngine::kSimbody, 10.0)->Apply(LoggingRuns);
 BENCHMARK_CAPTURE(BM_Fig4ExtRun, mujoco_log1ms, PlantEngine::kMujoco, 1e-3)->Apply(LoggingRuns);
 BENCHMARK_CAPTURE(BM_Fig4ExtRun, mujoco_log10s, PlantEngine::kMujoco, 10.0)->Apply(LoggingRuns);
+BENCHMARK_CAPTURE(BM_Fig4ExtRunNoDiagnostics, simbody_log1ms, PlantEngine::kSimbody)
+    ->Apply(LoggingRuns);
+BENCHMARK_CAPTURE(BM_Fig4ExtRunNoDiagnostics, mujoco_log1ms, PlantEngine::kMujoco)
+    ->Apply(LoggingRuns);
 
 /// LogTable::ReadCsv on fig2's CSV (10001 rows x 37 columns, 7.3 MB), written once.
 void BM_LogTableReadCsv(benchmark::State& state) {

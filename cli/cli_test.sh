@@ -1,10 +1,10 @@
 #!/bin/sh
 # End-to-end test of the `iac` command line: cli_test.sh IAC_PROGRAM WORK_DIR.
 # Checks list, keys, show (its YAML runs exactly as the shipped scenario), a short run (CSV,
-# summary JSON, resolved scenario), parallel runs equal to sequential ones, SIGINT stopping a
-# run with its files and exit code 130, the rejection of an unknown --set key with the valid
-# keys in the message (exit code 2), DOT accepted by `dot -Tsvg`, `iac plot` writing at
-# least fig2.png and fig2.svg, and `iac robot`.
+# summary JSON, resolved scenario), parallel runs equal to sequential ones (on either
+# engine), SIGINT stopping a run with its files and exit code 130, the rejection of an
+# unknown --set key with the valid keys in the message (exit code 2), DOT accepted by
+# `dot -Tsvg`, `iac plot` writing at least fig2.png and fig2.svg, and `iac robot`.
 set -u
 iac=$1
 work=$2
@@ -46,6 +46,15 @@ for name in fig3 fig4-ext fig8; do
 done
 test "$(cut -d: -f1 "$work/par.txt" | head -n 3 | tr '\n' ' ')" = "fig3 fig4-ext fig8 " ||
   fail "parallel summaries out of order: $(cat "$work/par.txt")"
+# Every scenario on the MuJoCo plant (its models load on the threads at once), likewise.
+"$iac" run all --set t_end=0.3 --set plant=mujoco --jobs 1 --out "$work/mj-seq" \
+  > /dev/null 2>&1 || fail "sequential MuJoCo run exited $?"
+"$iac" run all --set t_end=0.3 --set plant=mujoco --jobs 2 --out "$work/mj-par" \
+  > /dev/null 2>&1 || fail "parallel MuJoCo run exited $?"
+for file in "$work"/mj-seq/*.csv "$work"/mj-seq/*.scenario.yaml; do
+  cmp -s "$file" "$work/mj-par/${file##*/}" || fail "${file##*/} differs between -j1 and -j2"
+done
+grep -q 'engine: mujoco' "$work/mj-par/fig2.scenario.yaml" || fail "plant=mujoco not in fig2's scenario"
 
 "$iac" run fig2 --set t_end=600 --out "$work/int" > "$work/int.txt" 2>&1 &
 pid=$!

@@ -9,12 +9,14 @@ namespace iac {
 ///   tracking       task pose, desired pose, task velocity, desired velocity: ee_x, ee_y
 ///                  (ee_z; ee_qw.. for a pose task), ee_x_des, ..., ee_vx, ..., ee_vx_des, ...
 ///   torques        u_i, the held joint torques
-///   accelerations  qdd_i, the joint accelerations
+///   accelerations  qdd_i, the joint accelerations (costs a forward dynamics per row unless
+///                  the controller reads them at its samples too)
 ///   momentum       L_z, p_x, p_y (planar base) or L_x..L_z, p_x..p_z: about the centre of mass
 ///   state          q_i, the joint coordinates, and the base's q (theta_s, x_s, y_s; or
 ///                  qw_s, qx_s, qy_s, qz_s, x_s, y_s, z_s): what an animation needs
 ///   payloads       each payload's pose: <name>_qw, .., <name>_x, <name>_y, <name>_z
-///   loop_gain      rho_G, the spectral radius of the eq. (51) loop (costs a mass matrix)
+///   loop_gain      rho_G, the spectral radius of the eq. (51) loop (costs a mass matrix on
+///                  Simbody; MuJoCo has it from its dynamics)
 ///   singular       1 while the law's damped least squares acts
 ///   estimate       the controller's estimate: M_hat_ij, b_hat_i (joint rows) or A_hat_ij,
 ///                  d_hat_i (the direct extended law)
