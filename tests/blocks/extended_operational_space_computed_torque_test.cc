@@ -11,6 +11,7 @@
 #include "plant/reduced_dynamics.h"
 #include "plant/task_kinematics.h"
 #include "tests/blocks/robot_test_state.h"
+#include "tests/blocks/spatial_law_rig.h"
 
 namespace iac {
 namespace {
@@ -138,6 +139,65 @@ TEST(ExtendedOperationalSpaceComputedTorque, Ports) {
   EXPECT_EQ(direct.num_inputs(), 2);
   EXPECT_EQ(direct.input("xbar").size(), 6);
   EXPECT_EQ(direct.output("u").size(), 2);
+}
+
+// ETS-VII's A = J* M has cond ~3500 (light wrist, heavy shoulder): damp only far below.
+const DampedLeastSquares kFineDamping{1e-6, 1e-5};
+
+// The task acceleration the true robot reaches under the extended law with exact estimates,
+// composed (z = [qdd_m; xdd_s]) or direct (z = Xdd); sets *u.
+Eigen::VectorXd ExtendedTaskAcceleration(const RobotSetup& truth, bool direct,
+                                         const NullSpacePosture::Defaults& posture,
+                                         Eigen::VectorXd* u) {
+  const testing::MovingState state(truth.robot);
+  testing::SpatialOracle oracle(truth, state);
+  NominalModel model("model", truth);
+  const int n = truth.robot.num_joints(), k = truth.task.dimension();
+  const int nb = truth.robot.num_v() - n;
+  auto law = direct ? std::make_unique<ExtendedOperationalSpaceComputedTorque>(
+                          "law", n, k, kFineDamping, posture)
+                    : std::make_unique<ExtendedOperationalSpaceComputedTorque>(
+                          "law", truth, kFineDamping, posture);
+  auto context = law->CreateDefaultContext();
+  context->FixInput(law->input("Xdd_c"), testing::SomeCommand(k));
+  if (direct) {
+    context->FixInput(law->input("xbar"), model.TaskEstimate(state.q, state.v));
+    if (n > k) {
+      context->FixInput(law->input("q_m"), state.q.tail(n));
+      context->FixInput(law->input("qd_m"), state.v.tail(n));
+    }
+  } else {
+    context->FixInput(law->input("xbar"), model.JointAndBaseEstimate(state.q, state.v));
+    context->FixInput(law->input("q"), state.q);
+    context->FixInput(law->input("v"), state.v);
+  }
+  *u = context->Eval(law->output("u"));
+  EXPECT_EQ(context->Eval(law->output("singular"))(0), 0.0) << "nb " << nb;
+  return oracle.Apply(*u).Xdd;
+}
+
+TEST(ExtendedOperationalSpaceComputedTorque, ExactEstimatesGiveTheCommandOnEts7AndARedundantArm) {
+  for (const RobotSetup& truth : {testing::Ets7(), testing::Planar3()}) {
+    const Eigen::VectorXd Xdd_c = testing::SomeCommand(truth.task.dimension());
+    for (bool direct : {false, true}) {
+      Eigen::VectorXd u;
+      EXPECT_LT((ExtendedTaskAcceleration(truth, direct, {}, &u) - Xdd_c).norm(),
+                1e-9 * Xdd_c.norm())
+          << truth.robot.num_joints() << " joints, direct " << direct;
+    }
+  }
+}
+
+TEST(ExtendedOperationalSpaceComputedTorque, NullSpacePostureLeavesTheTaskAccelerationUnchanged) {
+  const RobotSetup arm = testing::Planar3();
+  for (bool direct : {false, true}) {
+    Eigen::VectorXd u_plain, u_posture;
+    const Eigen::VectorXd Xdd_plain = ExtendedTaskAcceleration(arm, direct, {}, &u_plain);
+    const Eigen::VectorXd Xdd_posture =
+        ExtendedTaskAcceleration(arm, direct, {5.0, 2.0, Eigen::VectorXd::Zero(3)}, &u_posture);
+    EXPECT_LT((Xdd_posture - Xdd_plain).norm(), 1e-9 * Xdd_plain.norm()) << direct;
+    EXPECT_GT((u_posture - u_plain).norm(), 1e-3 * u_plain.norm()) << direct;  // it acts
+  }
 }
 
 }  // namespace

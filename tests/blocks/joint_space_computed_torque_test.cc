@@ -7,6 +7,7 @@
 #include "plant/free_floating_model.h"
 #include "plant/reduced_dynamics.h"
 #include "tests/blocks/robot_test_state.h"
+#include "tests/blocks/spatial_law_rig.h"
 
 #include "plant/planar_setup.h"
 
@@ -61,6 +62,33 @@ TEST(JointSpaceComputedTorque, ExactModelGivesTheCommandedJointAccelerationOnThe
     Eigen::VectorXd qdd, xdd_s;
     oracle.Accelerations(context->Eval(law.output("u")), &qdd, &xdd_s);
     EXPECT_LT((qdd - qdd_c).norm(), 1e-9 * (1.0 + qdd_c.norm())) << "payload " << payload;
+  }
+}
+
+TEST(JointSpaceComputedTorque, ExactModelGivesTheCommandOnEts7AndARedundantArm) {
+  // Eq. (4) with the reduced H_m, V_m of a free 6-dof base (ETS-VII with its 410 kg target)
+  // and of the 3-joint planar arm.
+  for (const RobotSetup& truth : {testing::Ets7(), testing::Planar3()}) {
+    const testing::MovingState state(truth.robot);
+    const testing::ExactModel exact(truth, state);
+    const int n = truth.robot.num_joints();
+    JointSpaceComputedTorque law("law", n);  // k_p = k_v = 4
+    auto context = law.CreateDefaultContext();
+    const Eigen::VectorXd q = state.q.tail(n), v = state.v.tail(n);
+    const Eigen::VectorXd q_d = q + Eigen::VectorXd::LinSpaced(n, 0.05, -0.1);
+    const Eigen::VectorXd v_d = Eigen::VectorXd::LinSpaced(n, 0.3, 0.1);
+    const Eigen::VectorXd qdd_d = Eigen::VectorXd::LinSpaced(n, -0.4, 0.9);
+    context->FixInput(law.input("q"), q);
+    context->FixInput(law.input("v"), v);
+    context->FixInput(law.input("q_d"), q_d);
+    context->FixInput(law.input("v_d"), v_d);
+    context->FixInput(law.input("qdd_d"), qdd_d);
+    context->FixInput(law.input("H"), exact.H());  // symmetric: either storage order
+    context->FixInput(law.input("V"), exact.dynamics.V_m);
+    const Eigen::VectorXd qdd_c = qdd_d - 4.0 * (v - v_d) - 4.0 * (q - q_d);
+    testing::SpatialOracle oracle(truth, state);
+    const Eigen::VectorXd qdd = oracle.Apply(context->Eval(law.output("u"))).qdd_m;
+    EXPECT_LT((qdd - qdd_c).norm(), 1e-9 * (1.0 + qdd_c.norm())) << n << " joints";
   }
 }
 

@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
 
+#include "blocks/spacecraft_loop_gain.h"
 #include "plant/planar_setup.h"
 #include "plant/reduced_dynamics.h"
 #include "plant/task_kinematics.h"
 #include "tests/blocks/robot_test_state.h"
+#include "tests/blocks/spatial_law_rig.h"
 
 namespace iac {
 namespace {
@@ -154,6 +156,80 @@ TEST(OperationalSpaceComputedTorque, PortsAreNamedAndSized) {
   EXPECT_THROW(OperationalSpaceComputedTorque("law", PlanarSetup(PaperRobot(0.0)),
                                               DampedLeastSquares{0.0, 0.1}),
                std::invalid_argument);
+}
+
+// The held eq. (51) loop on ETS-VII (pose task, free base, with the 410 kg target) and on
+// the redundant 3-link arm (minimum-norm J_m^#, 200 kg). The law is affine in its xdd_s
+// input, u = a + B xdd_s, and the robot's base acceleration affine in u, xdd_s = c + D u;
+// the held loop's fixed point solves xdd_s = c + D (a + B xdd_s) directly (whether or not
+// the loop converges to it), and its gain D B has the spectrum of G, which
+// SpacecraftLoopGain reports. At the fixed point the task acceleration is the command.
+struct HeldLoop {
+  Eigen::VectorXd u, Xdd;
+  double rho;
+};
+
+HeldLoop SolveHeldLoop(const RobotSetup& truth, const NullSpacePosture::Defaults& posture) {
+  const testing::MovingState state(truth.robot);
+  testing::SpatialOracle oracle(truth, state);
+  const testing::ExactModel exact(truth, state);
+  OperationalSpaceComputedTorque law("law", truth, DampedLeastSquares::Absolute(), posture);
+  auto context = law.CreateDefaultContext();
+  context->FixInput(law.input("Xdd_c"), testing::SomeCommand(truth.task.dimension()));
+  context->FixInput(law.input("H"), exact.H());
+  context->FixInput(law.input("V"), exact.dynamics.V_m);
+  context->FixInput(law.input("q"), state.q);
+  context->FixInput(law.input("v"), state.v);
+  const int nb = exact.model.num_base_v(), n = exact.model.num_joints();
+  auto torque = [&](const Eigen::VectorXd& xdd_s) {
+    context->FixInput(law.input("xdd_s"), xdd_s);
+    return Eigen::VectorXd(context->Eval(law.output("u")));
+  };
+  const Eigen::VectorXd a = torque(Eigen::VectorXd::Zero(nb));
+  const Eigen::VectorXd c = oracle.Apply(Eigen::VectorXd::Zero(n)).xdd_s;
+  Eigen::MatrixXd B(n, nb), D(nb, n);
+  for (int j = 0; j < nb; ++j) B.col(j) = torque(Eigen::VectorXd::Unit(nb, j)) - a;
+  for (int j = 0; j < n; ++j) D.col(j) = oracle.Apply(Eigen::VectorXd::Unit(n, j)).xdd_s - c;
+  const Eigen::MatrixXd gain = D * B;
+  const Eigen::VectorXd xdd_s =
+      (Eigen::MatrixXd::Identity(nb, nb) - gain).partialPivLu().solve(c + D * a);
+  HeldLoop loop{torque(xdd_s), {}, gain.eigenvalues().cwiseAbs().maxCoeff()};
+  loop.Xdd = oracle.Apply(loop.u).Xdd;
+  EXPECT_EQ(context->Eval(law.output("singular"))(0), 0.0);
+  Eigen::MatrixXd H(nb + n, nb + n), J(truth.task.dimension(), nb + n);
+  H << exact.dynamics.H_ss, exact.dynamics.H_sm, exact.dynamics.H_sm.transpose(),
+      exact.dynamics.H_mm;
+  J << exact.kinematics.J_s, exact.kinematics.J_m;
+  EXPECT_NEAR(loop.rho, SpacecraftLoopGain::SpectralRadius(H, J, nb), 1e-9 * loop.rho);
+  return loop;
+}
+
+TEST(OperationalSpaceComputedTorque, HeldLoopFixedPointIsTheCommandOnEts7AndARedundantArm) {
+  for (const RobotSetup& truth : {testing::Ets7(), testing::Planar3()}) {
+    const Eigen::VectorXd Xdd_c = testing::SomeCommand(truth.task.dimension());
+    const HeldLoop loop = SolveHeldLoop(truth, {});
+    EXPECT_LT((loop.Xdd - Xdd_c).norm(), 1e-9 * Xdd_c.norm())
+        << truth.robot.num_joints() << " joints, rho(G) " << loop.rho;
+  }
+  const RobotSetup arm = testing::Planar3();
+  const HeldLoop plain = SolveHeldLoop(arm, {});
+  const HeldLoop posture = SolveHeldLoop(arm, {5.0, 2.0, Eigen::VectorXd::Zero(3)});
+  EXPECT_LT((posture.Xdd - plain.Xdd).norm(), 1e-9 * plain.Xdd.norm());
+  EXPECT_GT((posture.u - plain.u).norm(), 1e-3 * plain.u.norm());  // the term acts
+}
+
+TEST(OperationalSpaceComputedTorque, RejectsAnArmWithFewerJointsThanTaskRows) {
+  RobotSetup setup = PlanarSetup(PaperRobot(0.0));
+  setup.task.kind = TaskKind::kPosition;  // k = 3 > n = 2
+  try {
+    OperationalSpaceComputedTorque("law", setup);
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("OperationalSpaceComputedTorque 'law'"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("3 rows"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("the arm has 2"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
