@@ -103,6 +103,10 @@ const std::vector<Figure>& Figures() {
   const std::vector<std::string> path{"t", "ee_x", "ee_y", "ee_x_des", "ee_y_des"};
   const std::vector<std::string> innovation{"t", "innov_1", "innov_2"};
   const std::vector<std::string> velocity{"t", "ee_vx", "ee_vy", "ee_vx_des", "ee_vy_des"};
+  const std::vector<std::string> pose{"t",        "ee_x",     "ee_y",    "ee_z",
+                                      "ee_x_des", "ee_y_des", "ee_z_des"};
+  const std::vector<std::string> attitude{
+      "t", "ee_qw", "ee_qx", "ee_qy", "ee_qz", "ee_qw_des", "ee_qx_des", "ee_qy_des", "ee_qz_des"};
   static const std::vector<Figure> figures{
       {"fig2",
        "path.gp",
@@ -159,6 +163,36 @@ const std::vector<Figure>& Figures() {
        {"fig4", "fig8"},
        {},
        {"t", "rho_G"}},
+      {"ets7-error",
+       "error3d.gp",
+       "ETS-VII: tool position error",
+       {"ets7-ideal", "ets7-payload", "ets7-iac", "ets7-release"},
+       {"ets7-ideal", "ets7-iac-ext", "ets7-iac-composed", "ets7-release-iac"},
+       pose},
+      {"ets7-attitude",
+       "attitude.gp",
+       "ETS-VII: tool attitude error",
+       {"ets7-ideal", "ets7-payload", "ets7-iac", "ets7-release"},
+       {"ets7-ideal", "ets7-iac-ext", "ets7-iac-composed", "ets7-release-iac"},
+       attitude},
+      {"ets7-path",
+       "path3d.gp",
+       "ETS-VII: the tool's path, two projections",
+       {"ets7-ideal", "ets7-payload", "ets7-iac-ext"},
+       {"ets7-ideal", "ets7-payload", "ets7-iac-ext", "ets7-iac-composed"},
+       pose},
+      {"ets7-base",
+       "base_attitude.gp",
+       "ETS-VII: how far the chaser turns",
+       {"ets7-ideal", "ets7-payload", "ets7-iac"},
+       {"ets7-ideal", "ets7-iac-ext", "ets7-iac-composed", "ets7-release-iac"},
+       {"t", "qw_s"}},
+      {"planar3-error",
+       "error.gp",
+       "3-link arm (redundant): tracking error",
+       {"planar3-ideal", "planar3-payload"},
+       {"planar3-ideal", "planar3-iac-ext", "planar3-iac-ext-posture", "planar3-iac-composed"},
+       path},
       {"error",
        "error.gp",
        "tracking error of every run",
