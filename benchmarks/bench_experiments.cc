@@ -3,7 +3,9 @@
 // through the block diagram, against a hand-fused loop that does the same arithmetic with
 // the same Simbody calls and the same integrator but no framework. Both log nothing
 // (log_period = t_end), both check divergence after every step as RunExperiment does.
-// Target: BM_Fig4ExtDiagram / BM_Fig4ExtFused <= 1.15.
+// Target: BM_Fig4ExtDiagram / BM_Fig4ExtFused <= 1.15. The same for a spatial run,
+// BM_Ets7IacDiagram / BM_Ets7IacFused (ETS-VII, pose task, free base, 410 kg target
+// unknown, IAC with the composed extended law, 11.6 s).
 //
 // The cost of logging, on fig2 (10 s, 1 ms sampling) through RunExperiment, which
 // streams the CSV to a temporary directory and accumulates the summary:
@@ -29,6 +31,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 #include <limits>
 #include <string>
 #include <vector>
@@ -38,6 +41,7 @@
 
 #include "blocks/damped_least_squares.h"
 #include "blocks/nominal_model.h"
+#include "blocks/task_space.h"
 #include "diagrams/experiment_diagram.h"
 #include "diagrams/experiment_runner.h"
 #include "diagrams/log_table.h"
@@ -65,11 +69,14 @@ Scenario Fig4Ext() {
   return Shipped("fig4-ext", {"controller.extended_form=composed", "logging.period=10"});
 }
 
-/// The end-effector position of a simulation, the figure both sides must agree on.
+/// The task pose of a simulation at its end, the figure both sides must agree on.
 struct RunEnd {
-  Eigen::Vector2d ee;
+  Eigen::VectorXd ee;
   double time;
 };
+
+/// The ETS-VII run with the target unknown, IAC and the composed extended law (11.6 s).
+Scenario Ets7Iac() { return Shipped("ets7-iac-composed", {"logging.period=20"}); }
 
 /// The diagram side: the Simulator on a fresh context of a built ExperimentDiagram, with
 /// RunExperiment's divergence monitor.
@@ -84,8 +91,11 @@ class DiagramRun {
     const OutputPort& ee_des = experiment_.desired_pose();
     const OutputPort& torque = experiment_.torques();
     simulator.set_monitor([&](const Context& context) {
+      // Divergence on the task position (a pose's quaternion part may flip sign).
+      const Eigen::VectorXd& X = context.Eval(ee);
+      const int p = X.size() == 7 ? 3 : static_cast<int>(X.size());
       MonitorVerdict verdict;
-      verdict.stop = (context.Eval(ee) - context.Eval(ee_des)).norm() > config_.divergence.error ||
+      verdict.stop = (X.tail(p) - context.Eval(ee_des).tail(p)).norm() > config_.divergence.error ||
                      context.Eval(torque).cwiseAbs().maxCoeff() > config_.divergence.torque;
       return verdict;
     });
@@ -111,15 +121,23 @@ class FusedRun {
         nominal_(NominalSetup(config, model_)),
         trajectory_(MakeScenarioTrajectory(config, "trajectory")),
         n_(robot_.num_joints()),
+        nb_(model_.num_v() - n_),
+        nbq_(model_.num_q() - n_),
+        k_(TaskDimension(config.task.kind)),
         r_(n_ + 1),
-        m_(n_ + 3),
+        m_(n_ + nb_),
         nq_(robot_.default_state().getNQ()),
         nu_(robot_.default_state().getNU()),
-        kinematics_(TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, n_)) {
+        kinematics_(TaskKinematics::Sized(config.task.kind, nb_, n_)) {
     // xbar(0) from the nominal model at the initial state, as the diagram does.
     const Eigen::VectorXd q0 = InitialQ(config, model_);
-    const Eigen::VectorXd v0 = Eigen::VectorXd::Zero(3 + n_);
+    const Eigen::VectorXd v0 = Eigen::VectorXd::Zero(nb_ + n_);
     xbar0_ = NominalModel("model", NominalSetup(config, model_)).JointAndBaseEstimate(q0, v0);
+    const RobotSetup nominal = NominalSetup(config, model_);
+    if (!nominal.task.offset.isApprox(Eigen::Isometry3d::Identity(), 0.0)) {
+      throw std::invalid_argument("FusedRun: the task frame must be a robot frame (no offset)");
+    }
+    task_frame_ = nominal.task_frame_name();
   }
 
   RunEnd Run() const {
@@ -138,8 +156,9 @@ class FusedRun {
     Map(x, e + r_ * r_, r_, m_) = Omega0 * Eigen::Map<const Eigen::MatrixXd>(xbar0_.data(), r_, m_);
 
     Eigen::VectorXd u_held = Eigen::VectorXd::Zero(n_), u_next(n_), c(r_), z(m_);
-    Eigen::VectorXd q(3 + n_), v(3 + n_), X(2), Xd(2), Xdd(2);
-    Eigen::MatrixXd Xbar(r_, m_), J(2, n_ + 3), A(2, n_);
+    Eigen::VectorXd q(nbq_ + n_), v(nb_ + n_), X(TaskPoseSize(config_.task.kind)), Xd(k_), Xdd(k_),
+        d(k_), Xdd_c(k_);
+    Eigen::MatrixXd Xbar(r_, m_), J(k_, m_), A(k_, n_);
     Eigen::LLT<Eigen::MatrixXd> llt(r_);
     auto realize_velocity = [&](const State& s) {
       for (int i = 0; i < nq_; ++i) state.updQ()[i] = s[i];
@@ -148,7 +167,7 @@ class FusedRun {
     };
     auto system = [&](const State& s, State& dsdt, double) {
       realize_velocity(s);
-      for (int i = 0; i < n_; ++i) torques[3 + i] = u_held[i];
+      for (int i = 0; i < n_; ++i) torques[nb_ + i] = u_held[i];
       robot_.torques().setAllMobilityForces(state, torques);
       robot_.system().realize(state, SimTK::Stage::Acceleration);
       const SimTK::Vector& qdot = state.getQDot();
@@ -157,8 +176,8 @@ class FusedRun {
       for (int i = 0; i < nu_; ++i) dsdt[nq_ + i] = udot[i];
       c.head(n_) = u_held;
       c(n_) = 1.0;
-      for (int i = 0; i < n_; ++i) z[i] = udot[3 + i];
-      for (int i = 0; i < 3; ++i) z[n_ + i] = udot[i];
+      for (int i = 0; i < n_; ++i) z[i] = udot[nb_ + i];
+      for (int i = 0; i < nb_; ++i) z[n_ + i] = udot[i];
       Map(dsdt, e, r_, r_).noalias() = c * c.transpose();            // Omega' = c c^T
       Map(dsdt, e + r_ * r_, r_, m_).noalias() = c * z.transpose();  // xi_i' = c z_i
     };
@@ -167,26 +186,30 @@ class FusedRun {
       Xbar = Map(s, e + r_ * r_, r_, m_);
       llt.solveInPlace(Xbar);
     };
-    auto end_effector = [&](const State& s, Eigen::Vector2d* p, Eigen::Vector2d* pd) {
+    // The task point's position (the divergence monitor), from the true robot.
+    const SimTK::Vec3 station = robot_.frame_pose(task_frame_).p();
+    auto task_position = [&](const State& s) {
       realize_velocity(s);
-      const SimTK::Vec3 a = robot_.frame_body("tool").findStationLocationInGround(
-          state, robot_.frame_pose("tool").p());
-      const SimTK::Vec3 b = robot_.frame_body("tool").findStationVelocityInGround(
-          state, robot_.frame_pose("tool").p());
-      *p << a[0], a[1];
-      if (pd != nullptr) *pd << b[0], b[1];
+      const SimTK::Vec3 a =
+          robot_.frame_body(task_frame_).findStationLocationInGround(state, station);
+      Eigen::VectorXd p(X.size() == 7 ? 3 : X.size());
+      for (int i = 0; i < p.size(); ++i) p[i] = a[i];
+      return p;
     };
 
     boost::numeric::odeint::runge_kutta4<State> rk4;
     const double sample = config_.controller.sample_period;
     const double reset = config_.adaptation.reset_period;
     const double h = config_.integrator.fixed_step;
-    const double kp = config_.controller.kp[0], kv = config_.controller.kv[0];
+    const Eigen::VectorXd& kp = config_.controller.kp;
+    const Eigen::VectorXd& kv = config_.controller.kv;
+    const DampedLeastSquares dls{*config_.controller.singular_threshold,
+                                 *config_.controller.max_damping};
     const std::vector<double>& breakpoints = trajectory_->boundary_times();
     long long k_sample = 0, k_reset = 0;
     size_t k_break = 0;
     double t = 0.0;
-    Eigen::Vector2d ee, ee_velocity;
+    Eigen::VectorXd ee;
     for (;;) {
       // Timed events due at t, all from the pre-event state.
       const bool sample_due = k_sample * sample <= t;
@@ -196,20 +219,16 @@ class FusedRun {
         estimate(x);
         if (sample_due) {
           // Eq. (50) and the extended law u = A^-1 (Xdd_c - d).
-          end_effector(x, &ee, &ee_velocity);
-          trajectory_->Evaluate(t, X, Xd, Xdd);
-          const Eigen::Vector2d Xdd_c = Xdd - kv * (ee_velocity - Xd) - kp * (ee - X);
-          for (int i = 0; i < 3 + n_; ++i) {
-            q[i] = x[i];
-            v[i] = x[nq_ + i];
-          }
+          for (int i = 0; i < q.size(); ++i) q[i] = x[i];
+          for (int i = 0; i < v.size(); ++i) v[i] = x[nq_ + i];
           nominal_.CalcTaskKinematics(q, v, &kinematics_);
+          trajectory_->Evaluate(t, X, Xd, Xdd);
+          PdCommand(kinematics_, X, Xd, Xdd, kp, kv, &Xdd_c);
           J.leftCols(n_) = kinematics_.J_m;
-          J.rightCols(3) = kinematics_.J_s;
+          J.rightCols(nb_) = kinematics_.J_s;
           A.noalias() = J * Xbar.topRows(n_).transpose();
-          Eigen::Vector2d d = kinematics_.bias;
+          d = kinematics_.bias;
           d.noalias() += J * Xbar.row(n_).transpose();
-          const DampedLeastSquares dls = DampedLeastSquares::Relative();
           SolveDampedLeastSquares(A, Xdd_c - d, dls.threshold, dls.max_damping, true, u_next);
         }
         if (reset_due) {  // eq. (18): P = k0 I, xbar kept
@@ -223,9 +242,9 @@ class FusedRun {
         }
       }
       // The divergence monitor.
-      end_effector(x, &ee, nullptr);
+      ee = task_position(x);
       trajectory_->Evaluate(t, X, Xd, Xdd);
-      if ((ee - X).norm() > config_.divergence.error ||
+      if ((ee - X.tail(ee.size())).norm() > config_.divergence.error ||
           u_held.cwiseAbs().maxCoeff() > config_.divergence.torque || t >= config_.duration) {
         break;
       }
@@ -236,10 +255,28 @@ class FusedRun {
       rk4.do_step(system, x, t, step);
       t = (step == t_stop - t) ? t_stop : t + step;
     }
-    return {ee, t};
+    for (int i = 0; i < q.size(); ++i) q[i] = x[i];
+    for (int i = 0; i < v.size(); ++i) v[i] = x[nq_ + i];
+    nominal_.CalcTaskKinematics(q, v, &kinematics_);
+    return {kinematics_.pose, t};
   }
 
  private:
+  /// Eq. (50), as OperationalPdLaw: e = X - X_d, or for a pose [log(q q_d^-1); p - p_d].
+  static void PdCommand(const TaskKinematics& actual, const Eigen::VectorXd& X_d,
+                        const Eigen::VectorXd& Xd_d, const Eigen::VectorXd& Xdd_d,
+                        const Eigen::VectorXd& kp, const Eigen::VectorXd& kv,
+                        Eigen::VectorXd* Xdd_c) {
+    Eigen::VectorXd e = actual.pose - X_d;
+    if (X_d.size() == 7) {
+      e.resize(6);
+      e.head<3>() = AttitudeError(QuaternionFromWxyz(actual.pose.head<4>()),
+                                  QuaternionFromWxyz(X_d.head<4>()));
+      e.tail<3>() = actual.pose.tail<3>() - X_d.tail<3>();
+    }
+    *Xdd_c = Xdd_d - kv.cwiseProduct(actual.velocity - Xd_d) - kp.cwiseProduct(e);
+  }
+
   static Eigen::Map<Eigen::MatrixXd> Map(std::vector<double>& s, int offset, int rows, int cols) {
     return Eigen::Map<Eigen::MatrixXd>(s.data() + offset, rows, cols);
   }
@@ -253,7 +290,8 @@ class FusedRun {
   SimbodySystem robot_;
   FreeFloatingModel nominal_;
   std::unique_ptr<EndEffectorTrajectory> trajectory_;
-  int n_, r_, m_, nq_, nu_;
+  int n_, nb_, nbq_, k_, r_, m_, nq_, nu_;
+  std::string task_frame_;
   mutable TaskKinematics kinematics_;
   Eigen::VectorXd xbar0_;
 };
@@ -269,6 +307,18 @@ void BM_Fig4ExtFused(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(run.Run().ee.data());
 }
 BENCHMARK(BM_Fig4ExtFused)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_Ets7IacDiagram(benchmark::State& state) {
+  const DiagramRun run(Ets7Iac());
+  for (auto _ : state) benchmark::DoNotOptimize(run.Run().ee.data());
+}
+BENCHMARK(BM_Ets7IacDiagram)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_Ets7IacFused(benchmark::State& state) {
+  const FusedRun run(Ets7Iac());
+  for (auto _ : state) benchmark::DoNotOptimize(run.Run().ee.data());
+}
+BENCHMARK(BM_Ets7IacFused)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 /// fig2 through RunExperiment with rows every `log_period` s, the CSV written to a
 /// temporary directory (removed afterwards) unless `csv` is false.
@@ -314,17 +364,25 @@ void BM_LogTableReadCsv(benchmark::State& state) {
 }
 BENCHMARK(BM_LogTableReadCsv)->Unit(benchmark::kMillisecond);
 
-/// Both sides once: same end time, end-effector positions within 1e-9 m.
-int Check() {
-  const RunEnd a = DiagramRun(Fig4Ext()).Run();
-  const RunEnd b = FusedRun(Fig4Ext()).Run();
+/// Both sides of `scenario` once: same end time, task poses within 1e-9.
+bool Agree(const std::string& name, const Scenario& scenario) {
+  const RunEnd a = DiagramRun(scenario).Run();
+  const RunEnd b = FusedRun(scenario).Run();
   const double gap = (a.ee - b.ee).norm();
-  std::printf(
-      "diagram: t = %.6f s, ee = (%.12f, %.12f)\nfused:   t = %.6f s, ee = (%.12f, %.12f)\n",
-      a.time, a.ee.x(), a.ee.y(), b.time, b.ee.x(), b.ee.y());
+  const Eigen::IOFormat row(12, Eigen::DontAlignCols, ", ", ", ", "", "", "(", ")");
+  std::printf("%s diagram: t = %.6f s, ee = ", name.c_str(), a.time);
+  std::cout << a.ee.transpose().format(row) << "\n";
+  std::printf("%s fused:   t = %.6f s, ee = ", name.c_str(), b.time);
+  std::cout << b.ee.transpose().format(row) << "\n";
   const bool same = a.time == b.time && gap < 1e-9;
-  std::printf("%s: end-effector gap %.3g m\n", same ? "agree" : "DIFFER", gap);
-  return same ? 0 : 1;
+  std::printf("%s: %s, task pose gap %.3g\n", name.c_str(), same ? "agree" : "DIFFER", gap);
+  return same;
+}
+
+int Check() {
+  const bool fig4 = Agree("fig4-ext", Fig4Ext());
+  const bool ets7 = Agree("ets7-iac-composed", Ets7Iac());
+  return fig4 && ets7 ? 0 : 1;
 }
 
 }  // namespace
