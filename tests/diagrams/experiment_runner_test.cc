@@ -102,6 +102,7 @@ TEST(ExperimentRunnerTest, Fig8ExtendedAdaptiveRecoversTheIdealTrajectory) {
   const ExperimentRun& ideal = Cached("fig2");
   const ExperimentRun& run = Cached("fig8-ext");
   ASSERT_FALSE(run.summary.diverged);
+  EXPECT_LE(run.summary.rms_error_m, 1.05 * ideal.summary.rms_error_m);
   const LogTable a = LogTable::ReadCsv(ideal.csv_path), b = LogTable::ReadCsv(run.csv_path);
   ASSERT_EQ(a.num_rows(), b.num_rows());
   double worst = 0.0;
