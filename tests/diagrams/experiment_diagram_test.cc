@@ -40,7 +40,7 @@ TEST(ExperimentDiagram, Fig4DrawsThePapersFigure1) {
                                        "controller/estimator", "controller/inverse",
                                        "controller/hold"};
   EXPECT_EQ(dot.node_ids(), expected);
-  for (const std::string& inside :
+  for (const char* inside :
        {"controller/pd", "controller/law", "controller/estimator", "controller/inverse"}) {
     EXPECT_EQ(dot.cluster_of.at(inside), "controller") << inside;
   }
