@@ -19,6 +19,13 @@
 // Mux, the summary) at most 5% of BM_Fig2Logging1ms. BM_LogTableReadCsv reads that CSV
 // back (iac plot's and the tests' path).
 //
+// The engines end to end, fig4-ext as `iac run` runs it on either plant:
+//   BM_Fig4ExtRun/{simbody,mujoco}_log1ms      every signal group at 1 ms (the default)
+//   BM_Fig4ExtRun/{simbody,mujoco}_log10s      two rows
+//   BM_Fig4ExtRunNoDiagnostics/..._log1ms      1 ms without loop_gain and true_model
+// Targets: simbody / mujoco >= 3 at 1 ms; (log1ms - log10s) / log1ms <= 5% (README:
+// Performance says what each part of the logging costs).
+//
 // `bench_experiments --check` runs each once and fails unless both end in the same state
 // (it is a ctest test, so the fused loop cannot drift from what the diagram computes).
 
