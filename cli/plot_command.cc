@@ -103,6 +103,11 @@ const std::vector<Figure>& Figures() {
   const std::vector<std::string> path{"t", "ee_x", "ee_y", "ee_x_des", "ee_y_des"};
   const std::vector<std::string> innovation{"t", "innov_1", "innov_2"};
   const std::vector<std::string> velocity{"t", "ee_vx", "ee_vy", "ee_vx_des", "ee_vy_des"};
+  // The ETS-VII runs by law (paper form left, extended right), the ideal in both.
+  const std::vector<std::string> ets7_paper{"ets7-ideal", "ets7-payload", "ets7-iac",
+                                            "ets7-release"};
+  const std::vector<std::string> ets7_extended{"ets7-ideal", "ets7-iac-ext", "ets7-iac-composed",
+                                               "ets7-release-iac"};
   const std::vector<std::string> pose{"t",        "ee_x",     "ee_y",    "ee_z",
                                       "ee_x_des", "ee_y_des", "ee_z_des"};
   const std::vector<std::string> attitude{
@@ -163,23 +168,14 @@ const std::vector<Figure>& Figures() {
        {"fig4", "fig8"},
        {},
        {"t", "rho_G"}},
-      {"ets7-error",
-       "error3d.gp",
-       "ETS-VII: tool position error",
-       {"ets7-ideal", "ets7-payload", "ets7-iac", "ets7-release"},
-       {"ets7-ideal", "ets7-iac-ext", "ets7-iac-composed", "ets7-release-iac"},
-       pose},
+      {"ets7-error", "error3d.gp", "ETS-VII: tool position error", ets7_paper, ets7_extended, pose},
       {"ets7-position",
        "components.gp",
        "ETS-VII: tool position components, unknown target",
        {"ets7-payload"},
        {"ets7-iac-ext"},
        pose},
-      {"ets7-attitude",
-       "attitude.gp",
-       "ETS-VII: tool attitude error",
-       {"ets7-ideal", "ets7-payload", "ets7-iac", "ets7-release"},
-       {"ets7-ideal", "ets7-iac-ext", "ets7-iac-composed", "ets7-release-iac"},
+      {"ets7-attitude", "attitude.gp", "ETS-VII: tool attitude error", ets7_paper, ets7_extended,
        attitude},
       {"ets7-path",
        "path3d.gp",
@@ -191,7 +187,7 @@ const std::vector<Figure>& Figures() {
        "base_attitude.gp",
        "ETS-VII: how far the chaser turns",
        {"ets7-ideal", "ets7-payload", "ets7-iac"},
-       {"ets7-ideal", "ets7-iac-ext", "ets7-iac-composed", "ets7-release-iac"},
+       ets7_extended,
        {"t", "qw_s"}},
       {"planar3-error",
        "error.gp",
