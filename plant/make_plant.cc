@@ -1,0 +1,16 @@
+#include "plant/make_plant.h"
+
+#include "plant/free_floating_plant.h"
+#include "plant/mujoco_plant.h"
+
+namespace iac {
+
+std::unique_ptr<LeafBlock> MakePlant(PlantEngine engine, std::string name, const RobotSetup& setup,
+                                     Eigen::VectorXd q0, Eigen::VectorXd v0) {
+  if (engine == PlantEngine::kMujoco) {
+    return std::make_unique<MujocoPlant>(std::move(name), setup, std::move(q0), std::move(v0));
+  }
+  return std::make_unique<FreeFloatingPlant>(std::move(name), setup, std::move(q0), std::move(v0));
+}
+
+}  // namespace iac
