@@ -6,8 +6,13 @@
 //   iac show NAME|FILE [--set path=value]...   the resolved scenario as YAML
 //   iac run NAME|FILE... | all [--out DIR] [--set path=value]... [--jobs N]
 //                                              writes DIR/NAME.csv, .summary.json, .scenario.yaml
+//   iac sweep NAME|FILE --out DIR [--jobs N] [--resume]
+//                                              runs a sweep: DIR/sweep.csv, one row per run
+//                                              (under `mpirun -np N` on N ranks, when built
+//                                              with MPI)
 //   iac dot NAME|FILE [--depth N] [--all]      the scenario's block graph as Graphviz DOT
-//   iac plot DIR                               Figs. 2-9 from DIR/*.csv into DIR/figures/
+//   iac plot DIR                               Figs. 2-9 from DIR/*.csv into DIR/figures/,
+//                                              or a sweep's figures from DIR/sweep.csv
 //   iac robot NAME|FILE.urdf [--end-effector LINK] [--task KIND] [--q VALUES]
 //                                              a robot model's summary (plant/robot_report.h)
 //
@@ -26,6 +31,7 @@
 #include "cli/robot_command.h"
 #include "cli/run_command.h"
 #include "cli/scenario_arguments.h"
+#include "cli/sweep_command.h"
 #include "cli/usage_error.h"
 #include "diagrams/experiment_diagram.h"
 #include "diagrams/scenario_reader.h"
@@ -152,6 +158,22 @@ int main(int argc, char** argv) {
   run->add_flag("--help-keys", help_keys, "list the old flat --set keys");
   AddScenarioOptions(run, &run_options);
 
+  auto* sweep = app.add_subcommand(
+      "sweep", std::string("run a sweep file: DIR/sweep.csv, one row per run (this build: ") +
+                   (iac::cli::SweepHasMpi() ? "MPI enabled, run it under mpirun -np N" : "no MPI") +
+                   ")");
+  iac::cli::SweepCommandOptions sweep_options;
+  ScenarioOptions sweep_paths;
+  sweep->add_option("SWEEP", sweep_options.sweep, "a sweep file, or a shipped sweep's name")
+      ->required();
+  sweep->add_option("--out", sweep_options.out_dir, "the sweep's folder")->required();
+  sweep->add_option("--jobs,-j", sweep_options.jobs, "runs in parallel (default: one per core)")
+      ->check(CLI::NonNegativeNumber);
+  sweep->add_flag("--resume", sweep_options.resume,
+                  "finish the sweep in --out: run only the runs its journal lacks");
+  sweep->add_flag("--allow-any-path", sweep_paths.allow_any_path,
+                  "let the sweep's base and the scenario's robot.urdf point outside their folder");
+
   auto* dot = app.add_subcommand("dot", "print a scenario's block graph as Graphviz DOT");
   std::string dot_name;
   ScenarioOptions dot_options;
@@ -164,9 +186,11 @@ int main(int argc, char** argv) {
   dot->add_flag("--all", dot_all, "also draw the instrumentation (logger, diagnostics)");
   AddScenarioOptions(dot, &dot_options);
 
-  auto* plot = app.add_subcommand("plot", "render Figs. 2-9 from DIR/*.csv into DIR/figures/");
+  auto* plot = app.add_subcommand(
+      "plot", "render Figs. 2-9 from DIR/*.csv, or a sweep's figures, into DIR/figures/");
   std::string plot_dir;
-  plot->add_option("DIR", plot_dir, "directory written by `iac run --out DIR`")->required();
+  plot->add_option("DIR", plot_dir, "directory written by `iac run --out DIR` or `iac sweep`")
+      ->required();
 
   auto* robot = app.add_subcommand("robot", "summarize a robot model (URDF) before flying it");
   iac::cli::RobotCommandOptions robot_options;
@@ -199,6 +223,10 @@ int main(int argc, char** argv) {
       run_command.paths = run_options.policy();
       return iac::cli::RunScenarios(
           iac::cli::LoadScenarios(run_names, run_options.sets, run_command.paths), run_command);
+    }
+    if (app.got_subcommand("sweep")) {
+      sweep_options.paths = sweep_paths.policy();
+      return iac::cli::RunSweepCommand(sweep_options);
     }
     if (app.got_subcommand("dot")) return Dot(dot_name, dot_options, dot_depth, dot_all);
     if (app.got_subcommand("plot")) return iac::cli::PlotDirectory(plot_dir);

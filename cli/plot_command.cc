@@ -1,9 +1,5 @@
 #include "cli/plot_command.h"
 
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -15,12 +11,12 @@
 #include <stdexcept>
 #include <vector>
 
+#include "cli/gnuplot.h"
+#include "cli/sweep_plot.h"
 #include "cli/usage_error.h"
 #include "diagrams/input_error.h"
 #include "diagrams/yaml_node.h"
 #include "diagrams/yaml_overrides.h"
-
-extern char** environ;
 
 namespace iac::cli {
 namespace {
@@ -50,31 +46,6 @@ std::string ObstacleVariables(const fs::path& dir) {
          "; cy=" + ScenarioValue(dir, "fig4", "path.obstacles[0].center[1]", "0") +
          "; r=" + ScenarioValue(dir, "fig4", "path.obstacles[0].radius", "0") +
          "; release=" + ScenarioValue(dir, "fig8", "payloads[0].release_time", "-1");
-}
-
-/// Runs `argv` (searched on PATH) and returns its exit status; -1 if it could not start.
-int Spawn(const std::vector<std::string>& argv) {
-  std::vector<char*> args;
-  for (const std::string& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawnp(&pid, args[0], nullptr, nullptr, args.data(), environ) != 0) return -1;
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-/// The folder of the gnuplot scripts: $IAC_PLOT_DIR, else the installed copy next to this
-/// program (<prefix>/share/iac/plot), else the source tree's scripts/plot.
-fs::path PlotScriptDir() {
-  if (const char* env = std::getenv("IAC_PLOT_DIR"); env != nullptr && *env != '\0') return env;
-  std::error_code error;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  if (!error) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "iac" / "plot";
-    if (fs::exists(installed / "common.gp", error)) return installed;
-  }
-  return IAC_PLOT_DIR;
 }
 
 /// The header names of a CSV file; empty if it cannot be read.
@@ -198,13 +169,6 @@ std::string AvailableRuns(const fs::path& dir, const Figure& figure,
   return available;
 }
 
-/// A string literal for gnuplot's -e (single-quoted; single quotes are doubled).
-std::string GnuplotString(const std::string& text) {
-  std::string quoted = "'";
-  for (char c : text) quoted += (c == '\'') ? std::string("''") : std::string(1, c);
-  return quoted + "'";
-}
-
 }  // namespace
 
 int PlotDirectory(const std::string& dir_text) {
@@ -213,16 +177,9 @@ int PlotDirectory(const std::string& dir_text) {
     throw UsageError("iac plot: '" + dir_text +
                      "' is not a directory (write one with `iac run all --out " + dir_text + "`)");
   }
+  if (fs::exists(dir / "sweep.csv")) return PlotSweepDirectory(dir_text);
   const fs::path scripts = PlotScriptDir();
-  if (!fs::exists(scripts / "common.gp")) {
-    throw std::runtime_error("iac plot: no gnuplot scripts in '" + scripts.string() +
-                             "' (set IAC_PLOT_DIR to the folder holding common.gp)");
-  }
-  if (Spawn({"gnuplot", "-e", "set terminal pngcairo; set terminal svg"}) != 0) {
-    throw std::runtime_error(
-        "iac plot: needs gnuplot with the pngcairo and svg terminals (Debian: gnuplot-nox); "
-        "check with `gnuplot -e \"set terminal\"`");
-  }
+  RequireGnuplot(scripts);
   const fs::path figures_dir = dir / "figures";
   fs::create_directories(figures_dir);
 

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
@@ -13,41 +12,12 @@
 #include <sstream>
 #include <thread>
 
+#include "cli/signal_guard.h"
 #include "cli/usage_error.h"
 #include "diagrams/experiment_runner.h"
 
 namespace iac::cli {
 namespace {
-
-std::atomic<bool> g_interrupt{false};
-volatile std::sig_atomic_t g_signal = 0;
-
-extern "C" void OnSignal(int signal) {
-  g_signal = signal;
-  g_interrupt.store(true);
-}
-
-/// Installs OnSignal for SIGINT and SIGTERM while it lives.
-class SignalGuard {
- public:
-  SignalGuard() {
-    struct sigaction action {};
-    action.sa_handler = OnSignal;
-    sigemptyset(&action.sa_mask);
-    sigaction(SIGINT, &action, &old_int_);
-    sigaction(SIGTERM, &action, &old_term_);
-  }
-  ~SignalGuard() {
-    sigaction(SIGINT, &old_int_, nullptr);
-    sigaction(SIGTERM, &old_term_, nullptr);
-  }
-  SignalGuard(const SignalGuard&) = delete;
-  SignalGuard& operator=(const SignalGuard&) = delete;
-
- private:
-  struct sigaction old_int_ {};
-  struct sigaction old_term_ {};
-};
 
 /// One line of figures of merit for a finished run (errors in m, torque in N m).
 std::string SummaryLine(const ExperimentRun& run) {
@@ -107,7 +77,7 @@ class OrderedPrinter {
 
 int RunScenarios(const std::vector<Scenario>& scenarios, const RunCommandOptions& options) {
   const SignalGuard guard;
-  g_interrupt.store(false);
+  const std::atomic<bool>& interrupt = SignalGuard::interrupt();
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   const int jobs = std::clamp(options.jobs > 0 ? options.jobs : cores, 1,
                               std::max<int>(1, static_cast<int>(scenarios.size())));
@@ -117,9 +87,9 @@ int RunScenarios(const std::vector<Scenario>& scenarios, const RunCommandOptions
   std::atomic<std::size_t> next{0};
   std::atomic<int> failures{0};
   const auto worker = [&] {
-    for (std::size_t i = next++; i < scenarios.size() && !g_interrupt.load(); i = next++) {
+    for (std::size_t i = next++; i < scenarios.size() && !interrupt.load(); i = next++) {
       const Scenario& scenario = scenarios[i];
-      RunOptions run_options{options.out_dir, nullptr, &g_interrupt, options.paths};
+      RunOptions run_options{options.out_dir, nullptr, &interrupt, options.paths};
       if (progress_line) {
         run_options.progress = [&scenario](double t) {
           std::cerr << scenario.name << ": t = " << t << " / " << scenario.duration << " s\r"
@@ -146,9 +116,9 @@ int RunScenarios(const std::vector<Scenario>& scenarios, const RunCommandOptions
     std::cerr << "results in " << options.out_dir << "/ (plot them with `iac plot "
               << options.out_dir << "`)\n";
   }
-  if (g_interrupt.load()) {
-    std::cerr << "iac run: stopped by signal " << g_signal << "\n";
-    return 128 + g_signal;
+  if (interrupt.load()) {
+    std::cerr << "iac run: stopped by signal " << SignalGuard::signal_number() << "\n";
+    return 128 + SignalGuard::signal_number();
   }
   return failures == 0 ? 0 : kExitFailure;
 }

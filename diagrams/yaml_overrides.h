@@ -37,6 +37,10 @@ class YamlOverrides {
 
   bool empty() const { return overrides_.empty(); }
 
+  /// `path` with an old flat key replaced by its key path (`k0` -> `adaptation.k0`, `kp[1]`
+  /// -> `controller.gains.kp[1]`); any other path as given.
+  std::string Resolve(const std::string& path) const;
+
   /// The node at `path` in `root` (aliases resolved, e.g. "k0" -> adaptation.k0), or an
   /// undefined node if there is none. Throws InputError if the path is malformed.
   YAML::Node Find(const YAML::Node& root, const std::string& path) const;
@@ -53,7 +57,6 @@ class YamlOverrides {
     YAML::Node value;
   };
 
-  std::string Resolve(const std::string& path) const;
   static std::vector<Step> ParsePath(const std::string& path);
   static YAML::Node Descend(const YAML::Node& node, const Step& step, const std::string& parent,
                             const std::string& full_path);
