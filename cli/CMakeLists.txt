@@ -12,8 +12,9 @@ target_link_libraries(iac PRIVATE iac_diagrams CLI11::CLI11 Threads::Threads iac
 if(MPI_CXX_FOUND)
   target_sources(iac PRIVATE mpi_sweep_executor.cc)
   target_link_libraries(iac PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(iac PRIVATE IAC_WITH_MPI)
-  message(STATUS "iac sweep: MPI found (${MPI_CXX_LIBRARY_VERSION_STRING}), mpirun spreads sweeps")
+  # IAC_WITH_MPI compiles the MPI sweep in; the C API only (no deprecated C++ bindings).
+  target_compile_definitions(iac PRIVATE IAC_WITH_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+  message(STATUS "iac sweep: MPI ${MPI_CXX_VERSION} found, mpirun spreads sweeps over ranks")
 else()
   message(STATUS "iac sweep: no MPI, sweeps run on local threads only")
 endif()

@@ -275,12 +275,17 @@ void SweepReader::CheckRunCount(const YamlNode& root) const {
 /// unknown path, an index past a list's end or into a value that is no list, at the key.
 void SweepReader::CheckKey(const Entry& entry, const std::string& yaml,
                            std::size_t sets_before) const {
+  YamlOverrides overrides(ScenarioReader::Aliases());
+  for (std::size_t i = 0; i < sets_before; ++i) {
+    overrides.Add(spec_.sets[i].path + "=" + spec_.sets[i].yaml);
+  }
   try {
-    YamlOverrides overrides(ScenarioReader::Aliases());
-    for (std::size_t i = 0; i < sets_before; ++i) {
-      overrides.Add(spec_.sets[i].path + "=" + spec_.sets[i].yaml);
-    }
     overrides.Add(entry.path + "=" + yaml);
+  } catch (const InputError&) {
+    throw KeyError(entry, "expected a key path like controller.gains.kp[1], got '" + entry.path +
+                              "'");
+  }
+  try {
     YAML::Node tree = YamlNode::ParseText(spec_.base_text, spec_.base_file);
     overrides.ApplyTo(tree, defaults_);
   } catch (const InputError& e) {

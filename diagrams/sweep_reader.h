@@ -52,7 +52,7 @@ class SweepReader {
   std::vector<Entry> Entries(const YamlNode& map) const;
   InputError KeyError(const Entry& entry, const std::string& message) const;
   void CheckRunCount(const YamlNode& root) const;
-  void CheckKey(const SweepPlan& plan, const Entry& entry, const std::string& yaml) const;
+  void CheckKey(const Entry& entry, const std::string& yaml, std::size_t sets_before) const;
   SweepPlan CheckSets() const;
   InputError Misfit(const InputError& error, const Entry& entry, const YamlNode& at,
                     const std::string& label) const;
