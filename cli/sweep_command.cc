@@ -44,25 +44,25 @@ SweepPlan ReadPlan(const SweepCommandOptions& options) {
 
 /// Runs what the journal in options.out_dir lacks on `executor` (locally, or as MPI rank 0)
 /// with the progress line, and writes the table when every run has finished.
-int RunSession(const SweepPlan& plan, const SweepCommandOptions& options,
-               SweepExecutor& executor, const std::string& where) {
+int RunSession(const SweepPlan& plan, const SweepCommandOptions& options, SweepExecutor& executor,
+               const std::string& where) {
   const std::atomic<bool>& interrupt = SignalGuard::interrupt();
   std::optional<SweepSession> session;
   try {
-    session.emplace(plan, SweepSessionOptions{options.out_dir, options.resume, &interrupt,
-                                              options.paths});
+    session.emplace(
+        plan, SweepSessionOptions{options.out_dir, options.resume, &interrupt, options.paths});
   } catch (const std::invalid_argument& e) {
     throw UsageError("iac sweep: " + std::string(e.what()));
   }
   const SweepJournal& journal = session->journal();
   const std::string& name = plan.spec().name;
   std::cerr << "sweep " << name << ": " << plan.size() << " runs";
-  if (journal.finished_count() > 0) std::cerr << ", " << journal.finished_count() << " finished before";
+  if (journal.finished_count() > 0)
+    std::cerr << ", " << journal.finished_count() << " finished before";
   std::cerr << ", on " << where << "\n";
   SweepProgress progress(name, plan.size(), journal.finished_count(),
-                         journal.count(SweepStatus::kFailed),
-                         journal.count(SweepStatus::kDiverged), std::cerr,
-                         isatty(STDERR_FILENO) != 0);
+                         journal.count(SweepStatus::kFailed), journal.count(SweepStatus::kDiverged),
+                         std::cerr, isatty(STDERR_FILENO) != 0);
   const SweepOutcome outcome =
       session->Run(executor, [&progress](const SweepRow& row) { progress.Finished(row); });
   progress.Finish();

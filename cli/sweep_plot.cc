@@ -33,8 +33,7 @@ struct SweepCsv {
   std::size_t first_key = 2, end_keys = 2;  // the dispersed keys' columns
 
   std::size_t Column(const std::string& name) const {
-    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) -
-                                    header.begin());
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
   }
 };
 
@@ -154,8 +153,8 @@ int WriteCurves(const SweepCsv& csv, const Layout& layout, const fs::path& folde
   }
   const auto x_of = [&](const Row& row) {
     if (!layout.categorical) return *Number(row[layout.x]);
-    return static_cast<double>(
-        std::find(categories.begin(), categories.end(), row[layout.x]) - categories.begin());
+    return static_cast<double>(std::find(categories.begin(), categories.end(), row[layout.x]) -
+                               categories.begin());
   };
   const std::size_t rms = csv.Column("rms_error_m"), end = csv.Column("end_time_s");
   const std::size_t status = csv.Column("status");
@@ -239,19 +238,18 @@ int PlotSweepDirectory(const std::string& dir_text) {
                              "; xlabel=" + GnuplotString(csv.header[layout.x]) +
                              "; duration=" + BaseValue(dir, "duration", "0");
   const int curves = WriteCurves(csv, layout, data, "line", false);
-  int written = Render(
-      scripts, "sweep.gp",
-      common + "; n=" + std::to_string(curves) +
-          "; style=" + GnuplotString(layout.scatter ? "points" : "linespoints") +
-          "; categorical=" + (layout.categorical ? "1" : "0") + "; caption=" +
-          GnuplotString("sweep of " + base + ": tracking error and divergence"),
-      figures, "sweep");
+  int written = Render(scripts, "sweep.gp",
+                       common + "; n=" + std::to_string(curves) +
+                           "; style=" + GnuplotString(layout.scatter ? "points" : "linespoints") +
+                           "; categorical=" + (layout.categorical ? "1" : "0") + "; caption=" +
+                           GnuplotString("sweep of " + base + ": tracking error and divergence"),
+                       figures, "sweep");
   if (layout.y) {
     const int maps = WriteCurves(csv, layout, data, "map", true);
     written += Render(scripts, "sweep_map.gp",
-                      common + "; n=" + std::to_string(maps) + "; ylabel=" +
-                          GnuplotString(csv.header[*layout.y]) + "; caption=" +
-                          GnuplotString("sweep of " + base + ": RMS tracking error"),
+                      common + "; n=" + std::to_string(maps) +
+                          "; ylabel=" + GnuplotString(csv.header[*layout.y]) +
+                          "; caption=" + GnuplotString("sweep of " + base + ": RMS tracking error"),
                       figures, "sweep-map");
   }
   std::cerr << "iac plot: wrote " << written << " files to " << figures.string() << "/\n";

@@ -18,8 +18,8 @@ namespace iac::cli {
 class SweepProgress {
  public:
   /// `done`, `failed`, `diverged`: what the journal already holds (a resumed sweep).
-  SweepProgress(std::string name, int total, int done, int failed, int diverged,
-                std::ostream& out, bool terminal);
+  SweepProgress(std::string name, int total, int done, int failed, int diverged, std::ostream& out,
+                bool terminal);
 
   /// Counts a finished run and prints the line when due.
   void Finished(const SweepRow& row);

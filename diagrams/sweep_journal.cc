@@ -75,7 +75,8 @@ std::string SweepJournal::FirstLine() const {
 }
 
 void SweepJournal::Create() {
-  if (ftruncate(fd_, 0) != 0) throw std::runtime_error("cannot truncate '" + path_ + "': " + ErrnoText());
+  if (ftruncate(fd_, 0) != 0)
+    throw std::runtime_error("cannot truncate '" + path_ + "': " + ErrnoText());
   WriteAll(FirstLine() + "\n" + header_ + "\n");
 }
 
@@ -99,7 +100,8 @@ void SweepJournal::Load() {
                    : "is not a sweep journal; choose another --out"));
     }
     if (number == 2 && line != header_) {
-      throw std::invalid_argument("'" + path_ + "' has another table's header; choose another --out");
+      throw std::invalid_argument("'" + path_ +
+                                  "' has another table's header; choose another --out");
     }
     if (number > 2) Record(line, offset, number);
     offset += static_cast<long long>(line.size()) + 1;

@@ -24,8 +24,7 @@ std::uint64_t Fnv1a(const std::string& text, std::uint64_t hash) {
 
 }  // namespace
 
-SweepPlan::SweepPlan(SweepSpec spec, PathPolicy policy)
-    : spec_(std::move(spec)), policy_(policy) {
+SweepPlan::SweepPlan(SweepSpec spec, PathPolicy policy) : spec_(std::move(spec)), policy_(policy) {
   long long size = spec_.samples;
   for (const SweepSpec::GridAxis& axis : spec_.grid) {
     keys_.push_back(axis.path);

@@ -282,8 +282,8 @@ void SweepReader::CheckKey(const Entry& entry, const std::string& yaml,
   try {
     overrides.Add(entry.path + "=" + yaml);
   } catch (const InputError&) {
-    throw KeyError(entry, "expected a key path like controller.gains.kp[1], got '" + entry.path +
-                              "'");
+    throw KeyError(entry,
+                   "expected a key path like controller.gains.kp[1], got '" + entry.path + "'");
   }
   try {
     YAML::Node tree = YamlNode::ParseText(spec_.base_text, spec_.base_file);
@@ -300,9 +300,9 @@ SweepPlan SweepReader::CheckSets() const {
   } catch (const InputError& e) {
     for (const Entry& entry : sets_) {
       if (e.file() == YamlNode::kUnpositionedSource && Beneath(e.key_path(), entry.resolved)) {
-        throw Misfit(e, entry, entry.value, entry.value.yaml().IsScalar()
-                                                ? entry.value.yaml().Scalar()
-                                                : FlowText(entry.value.yaml()));
+        throw Misfit(e, entry, entry.value,
+                     entry.value.yaml().IsScalar() ? entry.value.yaml().Scalar()
+                                                   : FlowText(entry.value.yaml()));
       }
     }
     throw;
@@ -313,11 +313,11 @@ SweepPlan SweepReader::CheckSets() const {
 /// such key, else at the value (`at`).
 InputError SweepReader::Misfit(const InputError& error, const Entry& entry, const YamlNode& at,
                                const std::string& label) const {
-  const bool unknown_key = error.message().rfind("unknown key", 0) == 0 &&
-                           Beneath(entry.resolved, error.key_path());
+  const bool unknown_key =
+      error.message().rfind("unknown key", 0) == 0 && Beneath(entry.resolved, error.key_path());
   if (unknown_key) return KeyError(entry, Describe(error));
-  const bool about_it = error.file() == YamlNode::kUnpositionedSource &&
-                        Beneath(error.key_path(), entry.resolved);
+  const bool about_it =
+      error.file() == YamlNode::kUnpositionedSource && Beneath(error.key_path(), entry.resolved);
   const std::string message =
       about_it ? Describe(error) : "with " + entry.path + " = " + label + ": " + Describe(error);
   return InputError(spec_.file, at.line(), at.column(), at.path(), message);

@@ -5,9 +5,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "diagrams/input_error.h"
 #include "diagrams/scenario_setup.h"
 #include "diagrams/sweep_plan.h"
-#include "diagrams/input_error.h"
 #include "diagrams/sweep_spec.h"
 #include "diagrams/yaml_node.h"
 

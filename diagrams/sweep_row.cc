@@ -31,7 +31,8 @@ SweepRow SweepRow::FromMessage(const std::string& message) {
   SweepRow row;
   int status = -1;
   in >> row.index >> status >> row.wall_time_s;
-  if (!in || in.get() != ' ' || status < 0 || status > static_cast<int>(SweepStatus::kInterrupted)) {
+  if (!in || in.get() != ' ' || status < 0 ||
+      status > static_cast<int>(SweepStatus::kInterrupted)) {
     throw std::runtime_error("not a sweep row message: '" + message.substr(0, 60) + "'");
   }
   row.status = static_cast<SweepStatus>(status);

@@ -5,12 +5,21 @@
 namespace iac {
 
 const std::vector<std::string>& SweepTable::ResultColumns() {
-  static const std::vector<std::string> columns{
-      "rms_error_m",        "max_error_m",       "final_error_m",
-      "orientation_rms_deg", "orientation_max_deg", "base_attitude_change_deg",
-      "obstacle_clearance_m", "peak_torque_Nm",   "param_error_final",
-      "momentum_drift_rel", "max_rho_G",         "end_time_s",
-      "steps",              "status",            "reason"};
+  static const std::vector<std::string> columns{"rms_error_m",
+                                                "max_error_m",
+                                                "final_error_m",
+                                                "orientation_rms_deg",
+                                                "orientation_max_deg",
+                                                "base_attitude_change_deg",
+                                                "obstacle_clearance_m",
+                                                "peak_torque_Nm",
+                                                "param_error_final",
+                                                "momentum_drift_rel",
+                                                "max_rho_G",
+                                                "end_time_s",
+                                                "steps",
+                                                "status",
+                                                "reason"};
   return columns;
 }
 
@@ -33,16 +42,14 @@ std::string SweepTable::Row(const SweepPoint& point, const RunSummary& s,
                             SweepStatus status) const {
   std::string line = Prefix(point);
   for (const double figure :
-       {s.rms_error_m, s.max_error_m, s.final_error_m, s.orientation_rms_deg,
-        s.orientation_max_deg, s.base_attitude_change_deg, s.obstacle_clearance_m,
-        s.peak_torque_Nm, s.param_error_final, s.momentum_drift_rel, s.max_rho_G,
-        s.end_time_s}) {
+       {s.rms_error_m, s.max_error_m, s.final_error_m, s.orientation_rms_deg, s.orientation_max_deg,
+        s.base_attitude_change_deg, s.obstacle_clearance_m, s.peak_torque_Nm, s.param_error_final,
+        s.momentum_drift_rel, s.max_rho_G, s.end_time_s}) {
     line += ",";
     AppendNumber(line, figure);
   }
   const std::string reason = status == SweepStatus::kOk ? "" : s.stop_reason;
-  return line + "," + std::to_string(s.steps) + "," + SweepStatusName(status) + "," +
-         Field(reason);
+  return line + "," + std::to_string(s.steps) + "," + SweepStatusName(status) + "," + Field(reason);
 }
 
 std::string SweepTable::FailedRow(const SweepPoint& point, const std::string& reason) const {
