@@ -86,7 +86,7 @@ struct Layout {
   std::size_t x = 0;
   std::optional<std::size_t> y;  // the map's second key
   bool categorical = false;      // x is not numeric: its values in order of appearance
-  bool scatter = false;          // other keys vary freely: points, no curves
+  bool scatter = false;          // a key varies freely along the curves: points only
   std::vector<std::size_t> groups;
 };
 
@@ -103,7 +103,7 @@ Layout ChooseLayout(const SweepCsv& csv) {
     if (c == layout.x) continue;
     const bool few = Distinct(csv, c).size() <= 12;
     if (few) layout.groups.push_back(c);
-    layout.scatter = layout.scatter || (!few && c != layout.y);
+    layout.scatter = layout.scatter || !few;
   }
   return layout;
 }

@@ -21,7 +21,7 @@ set output output
 set grid
 set key below maxrows 4 width -4
 curve(i) = sprintf('%s/line-%d.dat', data, i)
-set multiplot layout 2, 1 title caption
+set multiplot layout 2, 1 title caption noenhanced
 set xlabel xlabel noenhanced
 if (categorical) { set xtics rotate by -30 }
 
@@ -45,13 +45,12 @@ set format y '%g'
 set ylabel 'time reached: diverged at, or the duration (s)'
 set yrange [0:*]
 set offsets 0, 0, graph 0.05, 0
+set key inside bottom left box opaque width 1 maxrows 1
 if (categorical) {
-  plot for [i = 1:n] curve(i) using 1:3:xtic(5) with @style lw 1.5 pt 7 ps 0.9 \
-         title columnheader(5) noenhanced, \
+  plot for [i = 1:n] curve(i) using 1:3:xtic(5) with @style lw 1.5 pt 7 ps 0.9 notitle, \
        (duration > 0 ? duration : 1/0) with lines dt 2 lc 'gray40' title 'duration'
 } else {
-  plot for [i = 1:n] curve(i) using 1:3 with @style lw 1.5 pt 7 ps 0.9 \
-         title columnheader(5) noenhanced, \
+  plot for [i = 1:n] curve(i) using 1:3 with @style lw 1.5 pt 7 ps 0.9 notitle, \
        (duration > 0 ? duration : 1/0) with lines dt 2 lc 'gray40' title 'duration'
 }
 unset multiplot

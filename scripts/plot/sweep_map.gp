@@ -17,7 +17,7 @@ if (format eq 'png') {
   set terminal svg size 560 * columns, 460 * rows enhanced dynamic font 'Sans,10' linewidth 1.2
 }
 set output output
-set key top center opaque box noenhanced
+set key below noenhanced
 set xlabel xlabel noenhanced
 set ylabel ylabel noenhanced
 set cblabel 'log_{10} RMS tracking error (m)'
