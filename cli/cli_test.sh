@@ -4,7 +4,10 @@
 # summary JSON, resolved scenario), parallel runs equal to sequential ones, SIGINT stopping a
 # run with its files and exit code 130, the rejection of an unknown --set key with the valid
 # keys in the message (exit code 2), DOT accepted by `dot -Tsvg`, `iac plot` writing at
-# least fig2.png and fig2.svg, and `iac robot`.
+# least fig2.png and fig2.svg, `iac robot`, and `iac sweep`: the same table on 1 and 2
+# threads (and on 2 MPI ranks when built with MPI and mpirun is there), a sweep interrupted
+# by SIGINT and resumed giving the uninterrupted table, a bad sweep file rejected with its
+# position (exit code 2), and `iac plot` on a sweep folder.
 set -u
 iac=$1
 work=$2
@@ -91,4 +94,73 @@ sed 's/ixx="[^"]*" ixy="[^"]*" ixz="[^"]*" iyy="[^"]*" iyz="[^"]*" izz="[^"]*"/i
 test $? -eq 2 || fail "iac robot on a bad inertia did not exit 2"
 grep -q "triangle inequality" "$work/robot.err" || fail "bad inertia: $(cat "$work/robot.err")"
 grep -q "bad.urdf:[0-9]*: link" "$work/robot.err" || fail "no file:line: link in: $(cat "$work/robot.err")"
+
+cat > "$work/sweep.yaml" <<'EOF'
+base: fig4
+set: {duration: 0.5}
+grid:
+  controller.law: [paper, extended]
+  payloads[0].mass: [0, 300]
+EOF
+"$iac" sweep "$work/sweep.yaml" --out "$work/sweep1" -j1 > /dev/null 2> "$work/sweep1.err" ||
+  fail "iac sweep -j1 exited $?: $(cat "$work/sweep1.err")"
+test "$(wc -l < "$work/sweep1/sweep.csv")" -eq 5 || fail "sweep.csv: $(cat "$work/sweep1/sweep.csv")"
+head -n 1 "$work/sweep1/sweep.csv" | grep -q '^index,seed,controller.law,payloads\[0\].mass,rms_error_m,' ||
+  fail "sweep.csv header: $(head -n 1 "$work/sweep1/sweep.csv")"
+grep -q '^3,[0-9]*,extended,300,.*,ok,$' "$work/sweep1/sweep.csv" ||
+  fail "no row 3 (extended, 300 kg, ok): $(cat "$work/sweep1/sweep.csv")"
+grep -q 'sweep sweep: 4/4 done, 0 failed, 0 diverged' "$work/sweep1.err" ||
+  fail "no progress line: $(cat "$work/sweep1.err")"
+"$iac" sweep "$work/sweep.yaml" --out "$work/sweep2" -j2 > /dev/null 2>&1 || fail "iac sweep -j2 exited $?"
+cmp -s "$work/sweep1/sweep.csv" "$work/sweep2/sweep.csv" || fail "sweep.csv differs between -j1 and -j2"
+"$iac" sweep "$work/sweep.yaml" --out "$work/sweep2" > /dev/null 2> "$work/again.err"
+test $? -eq 2 || fail "a second sweep into the same folder did not exit 2"
+grep -q -- '--resume' "$work/again.err" || fail "no hint at --resume: $(cat "$work/again.err")"
+"$iac" sweep "$work/sweep.yaml" --out "$work/sweep2" --resume > /dev/null 2> "$work/done.err" ||
+  fail "resuming a finished sweep exited $?"
+grep -q '4 runs, 4 finished before' "$work/done.err" || fail "resume ran again: $(cat "$work/done.err")"
+cmp -s "$work/sweep1/sweep.csv" "$work/sweep2/sweep.csv" || fail "a resumed finished sweep changed its table"
+
+printf 'base: fig4\ngrid:\n  payloads[0].mass: [0, -5]\n' > "$work/bad-sweep.yaml"
+"$iac" sweep "$work/bad-sweep.yaml" --out "$work/bad-sweep" > /dev/null 2> "$work/bad-sweep.err"
+test $? -eq 2 || fail "a bad sweep file did not exit 2"
+grep -q 'bad-sweep.yaml:3:25: grid.payloads\[0\].mass\[1\]: payloads\[0\].mass: expected a number >= 0, got -5' \
+  "$work/bad-sweep.err" || fail "bad sweep file: $(cat "$work/bad-sweep.err")"
+test ! -e "$work/bad-sweep" || fail "a rejected sweep wrote $work/bad-sweep"
+
+cat > "$work/long-sweep.yaml" <<'EOF'
+base: fig4-ext
+set: {duration: 4}
+grid:
+  payloads[0].mass: [0, 100, 200, 300, 400, 500, 600, 700]
+EOF
+"$iac" sweep "$work/long-sweep.yaml" --out "$work/whole" -j2 > /dev/null 2>&1 || fail "long sweep exited $?"
+"$iac" sweep "$work/long-sweep.yaml" --out "$work/cut" -j1 > /dev/null 2> "$work/cut.err" &
+pid=$!
+sleep 2
+kill -INT $pid
+wait $pid
+status=$?
+test $status -eq 130 || fail "an interrupted sweep exited $status, expected 130: $(cat "$work/cut.err")"
+test ! -e "$work/cut/sweep.csv" || fail "an interrupted sweep wrote sweep.csv"
+grep -q 'finish with `iac sweep' "$work/cut.err" || fail "no resume hint: $(cat "$work/cut.err")"
+"$iac" sweep "$work/long-sweep.yaml" --out "$work/cut" -j2 --resume > /dev/null 2>&1 ||
+  fail "the resumed sweep exited $?"
+cmp -s "$work/whole/sweep.csv" "$work/cut/sweep.csv" || fail "interrupted and resumed differs from whole"
+
+if "$iac" sweep --help | grep -q 'MPI enabled' && command -v mpirun > /dev/null; then
+  OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 \
+    "$iac" sweep "$work/sweep.yaml" --out "$work/sweepm" > "$work/mpi.txt" 2>&1 ||
+    fail "mpirun -np 2 iac sweep exited $?: $(cat "$work/mpi.txt")"
+  grep -q 'on 2 MPI ranks' "$work/mpi.txt" || fail "not on 2 ranks: $(cat "$work/mpi.txt")"
+  cmp -s "$work/sweep1/sweep.csv" "$work/sweepm/sweep.csv" ||
+    fail "sweep.csv differs between -j1 and 2 MPI ranks"
+else
+  echo "cli_test: no MPI build or no mpirun: the MPI sweep is not tested"
+fi
+
+"$iac" plot "$work/sweep1" 2> "$work/sweep-plot.err" ||
+  fail "iac plot on a sweep exited $?: $(cat "$work/sweep-plot.err")"
+test -s "$work/sweep1/figures/sweep.png" || fail "no sweep.png: $(cat "$work/sweep-plot.err")"
+test -s "$work/sweep1/figures/sweep.svg" || fail "no sweep.svg"
 echo "cli_test: all checks passed"
