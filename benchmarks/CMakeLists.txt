@@ -17,6 +17,8 @@ if(TARGET bench_experiments)
   iac_uses_simbody(bench_experiments)  # its hand-fused loop calls Simbody directly
 endif()
 
+iac_benchmark(bench_sweep iac_diagrams)
+
 # The fused loop of bench_experiments must compute what the diagram computes.
 if(TARGET bench_experiments)
   add_test(NAME bench_experiments_fused_agrees COMMAND bench_experiments --check)

@@ -1,0 +1,64 @@
+// Sweeps on local threads: 16 runs of fig4-ext (200 kg payload unknown, IAC, extended law,
+// 10 s at 1 ms, logging to the summary only: retention none) through SweepRunner on a
+// LocalSweepExecutor of 1 and of 2 threads, each run its own diagram and context. Target:
+// BM_SweepFig4Ext16/1 / BM_SweepFig4Ext16/2 >= 1.8 on 2 free cores. The tables of both are
+// checked equal before timing (a parallel sweep that computes something else is no faster).
+// For MPI ranks instead of threads: scripts/bench-sweep-mpi.sh.
+
+#include <benchmark/benchmark.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "diagrams/local_sweep_executor.h"
+#include "diagrams/sweep_reader.h"
+#include "diagrams/sweep_runner.h"
+
+namespace iac {
+namespace {
+
+/// 16 repetitions of fig4-ext (a random section without draws).
+const SweepPlan& Plan() {
+  static const SweepPlan plan =
+      SweepReader::ReadText("base: fig4-ext\nrandom: {samples: 16}\n", "bench_sweep.yaml", ".");
+  return plan;
+}
+
+/// The rows of every run on `threads` threads, by index.
+std::vector<std::string> RunSweep(int threads) {
+  const SweepRunner runner(Plan(), "", nullptr, {});
+  std::vector<int> pending(static_cast<std::size_t>(Plan().size()));
+  for (int i = 0; i < Plan().size(); ++i) pending[static_cast<std::size_t>(i)] = i;
+  std::vector<std::string> rows(pending.size());
+  LocalSweepExecutor(threads, nullptr)
+      .Execute(
+          pending, [&runner](int index) { return runner.Run(index); },
+          [&rows](const SweepRow& row) { rows[static_cast<std::size_t>(row.index)] = row.line; });
+  return rows;
+}
+
+void BM_SweepFig4Ext16(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  static const std::vector<std::string> sequential = RunSweep(1);
+  if (threads > 1 && RunSweep(threads) != sequential) {
+    state.SkipWithError("the parallel sweep's rows differ from the sequential one's");
+    return;
+  }
+  for (auto _ : state) benchmark::DoNotOptimize(RunSweep(threads));
+  state.counters["runs/s"] =
+      benchmark::Counter(static_cast<double>(Plan().size()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SweepFig4Ext16)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->Iterations(1)
+    ->Repetitions(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kSecond);
+
+}  // namespace
+}  // namespace iac
+
+BENCHMARK_MAIN();
