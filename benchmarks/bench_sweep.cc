@@ -3,9 +3,12 @@
 // LocalSweepExecutor of 1 and of 2 threads, each run its own diagram and context. Target:
 // BM_SweepFig4Ext16/1 / BM_SweepFig4Ext16/2 >= 1.8 on 2 free cores. The tables of both are
 // checked equal before timing (a parallel sweep that computes something else is no faster).
+// process_cpu_s, the CPU time of all threads, shows whether the threads add work.
 // For MPI ranks instead of threads: scripts/bench-sweep-mpi.sh.
 
 #include <benchmark/benchmark.h>
+
+#include <sys/resource.h>
 
 #include <stdexcept>
 #include <string>
@@ -17,6 +20,14 @@
 
 namespace iac {
 namespace {
+
+/// User and system CPU time of every thread of this process, s.
+double ProcessCpuSeconds() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const auto seconds = [](const timeval& t) { return t.tv_sec + 1e-6 * t.tv_usec; };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
 
 /// 16 repetitions of fig4-ext (a random section without draws).
 const SweepPlan& Plan() {
@@ -45,9 +56,13 @@ void BM_SweepFig4Ext16(benchmark::State& state) {
     state.SkipWithError("the parallel sweep's rows differ from the sequential one's");
     return;
   }
+  const double cpu_before = ProcessCpuSeconds();
   for (auto _ : state) benchmark::DoNotOptimize(RunSweep(threads));
   state.counters["runs/s"] =
       benchmark::Counter(static_cast<double>(Plan().size()), benchmark::Counter::kIsRate);
+  // All threads' CPU time: equal for 1 and 2 threads when the runs share nothing, so that
+  // on 2 free cores the wall time halves (a shared machine's load hides that in real_time).
+  state.counters["process_cpu_s"] = ProcessCpuSeconds() - cpu_before;
 }
 BENCHMARK(BM_SweepFig4Ext16)
     ->Arg(1)

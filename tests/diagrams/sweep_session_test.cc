@@ -9,7 +9,9 @@
 #include <gtest/gtest.h>
 
 #include "diagrams/local_sweep_executor.h"
+#include "diagrams/split_mix64.h"
 #include "diagrams/sweep_reader.h"
+#include "diagrams/sweep_table.h"
 #include "tests/scratch_dir.h"
 
 namespace iac {
@@ -60,9 +62,14 @@ TEST_F(SweepSessionTest, WritesOneRowPerRunByIndexAndTheFilesBeside) {
   std::string line;
   std::getline(lines, line);
   EXPECT_EQ(line.substr(0, 58), "index,seed,controller.law,payloads[0].mass,adaptation.k0,r");
-  for (int i = 0; i < 8; ++i) {
+  for (int i = 0; i < 8; ++i) {  // the grid's order, last key fastest, then the samples
     ASSERT_TRUE(std::getline(lines, line));
-    EXPECT_EQ(line.substr(0, line.find(',')), std::to_string(i));
+    const std::vector<std::string> fields = *SweepTable::Split(line);
+    EXPECT_EQ(fields[0], std::to_string(i));
+    EXPECT_EQ(fields[1], std::to_string(SplitMix64::Derive(11, static_cast<std::uint64_t>(i))));
+    EXPECT_EQ(fields[2], i < 4 ? "paper" : "extended") << line;
+    EXPECT_EQ(fields[3], i / 2 % 2 == 0 ? "0" : "300") << line;
+    EXPECT_EQ(fields[fields.size() - 2], "ok") << line;
   }
   EXPECT_FALSE(std::getline(lines, line));
   EXPECT_TRUE(fs::exists(fs::path(Folder("one")) / "wall_times.csv"));
