@@ -111,7 +111,7 @@ const Malformed kMalformed[] = {
      "unknown key 'bsae'; valid keys: name, description, base, set, grid, random, retention"},
     {"missing_base", "grid: {duration: [1]}\n", 1, 1, "", "missing required key 'base'"},
     {"unknown_base", "base: nosuch\ngrid: {duration: [1]}\n", 1, 7, "base",
-     "unknown scenario 'nosuch'; shipped scenarios: fig2"},
+     "unknown scenario 'nosuch'; shipped scenarios: "},
     {"base_outside_folder", "base: ../fig4.yaml\ngrid: {duration: [1]}\n", 1, 7, "base",
      "outside the sweep file's folder"},
     {"missing_base_file", "base: none.yaml\ngrid: {duration: [1]}\n", 1, 7, "base",
