@@ -137,7 +137,12 @@ EOF
 "$iac" sweep "$work/long-sweep.yaml" --out "$work/whole" -j2 > /dev/null 2>&1 || fail "long sweep exited $?"
 "$iac" sweep "$work/long-sweep.yaml" --out "$work/cut" -j1 > /dev/null 2> "$work/cut.err" &
 pid=$!
-sleep 2
+rows() { if [ -f "$work/cut/journal.csv" ]; then wc -l < "$work/cut/journal.csv"; else echo 0; fi; }
+tries=0
+while [ "$(rows)" -lt 3 ] && [ $tries -lt 600 ]; do  # the first run recorded, 7 to go
+  sleep 0.1
+  tries=$((tries + 1))
+done
 kill -INT $pid
 wait $pid
 status=$?

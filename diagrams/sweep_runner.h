@@ -18,7 +18,8 @@ namespace iac {
 /// interrupted run's folder is removed: it runs again when the sweep is resumed.
 class SweepRunner {
  public:
-  /// `out_dir`: the sweep's folder; `interrupt` (may be null) stops a run at its next step.
+  /// `plan` must outlive the runner; `out_dir`: the sweep's folder; `interrupt` (may be
+  /// null) stops a run at its next step.
   SweepRunner(const SweepPlan& plan, std::string out_dir, const std::atomic<bool>* interrupt,
               PathPolicy paths);
 

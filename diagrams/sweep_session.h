@@ -44,7 +44,8 @@ struct SweepOutcome {
 /// runs it lacks, so that the table is that of an uninterrupted sweep.
 class SweepSession {
  public:
-  /// Creates out_dir and opens the journal (see SweepJournal for what it throws).
+  /// Creates out_dir and opens the journal (see SweepJournal for what it throws); `plan`
+  /// must outlive the session.
   SweepSession(const SweepPlan& plan, SweepSessionOptions options);
 
   const SweepJournal& journal() const { return *journal_; }
