@@ -3,7 +3,6 @@
 #include <mpi.h>
 
 #include <chrono>
-#include <cstdlib>
 #include <exception>
 #include <mutex>
 #include <stdexcept>
@@ -11,13 +10,6 @@
 #include <thread>
 
 namespace iac::cli {
-
-bool MpiSweepExecutor::Launched() {
-  for (const char* variable : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK"}) {
-    if (std::getenv(variable) != nullptr) return true;
-  }
-  return false;
-}
 
 MpiSweepExecutor::MpiSweepExecutor(const std::atomic<bool>* interrupt) : interrupt_(interrupt) {
   int provided = 0;

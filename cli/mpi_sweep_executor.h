@@ -23,9 +23,6 @@ namespace iac::cli {
 /// gets no more work).
 class MpiSweepExecutor : public SweepExecutor {
  public:
-  /// Whether this process was started by mpirun (OpenMPI or PMIx variables are set).
-  static bool Launched();
-
   /// Initializes MPI (MPI_THREAD_FUNNELED); throws std::runtime_error if it cannot.
   /// `interrupt` (may be null) stops handing out runs.
   explicit MpiSweepExecutor(const std::atomic<bool>* interrupt);

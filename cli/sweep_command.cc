@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -78,6 +79,14 @@ int RunSession(const SweepPlan& plan, const SweepCommandOptions& options, SweepE
   return outcome.failed == 0 ? 0 : kExitFailure;
 }
 
+/// Whether mpirun started this process (OpenMPI's or PMIx's variables are set).
+bool LaunchedByMpirun() {
+  for (const char* variable : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK"}) {
+    if (std::getenv(variable) != nullptr) return true;
+  }
+  return false;
+}
+
 int LocalThreads(int jobs) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   return jobs > 0 ? jobs : cores;
@@ -146,7 +155,13 @@ std::string SweepFile(const std::string& name_or_path) {
 int RunSweepCommand(const SweepCommandOptions& options) {
   const SignalGuard guard;
 #ifdef IAC_WITH_MPI
-  if (MpiSweepExecutor::Launched()) return RunUnderMpi(options);
+  if (LaunchedByMpirun()) return RunUnderMpi(options);
+#else
+  if (LaunchedByMpirun()) {  // every rank would run the whole sweep into one folder
+    throw UsageError(
+        "iac sweep: this iac was built without MPI, so under mpirun every rank would run the "
+        "whole sweep; run it without mpirun, or rebuild with MPI (Debian: libopenmpi-dev)");
+  }
 #endif
   const SweepPlan plan = ReadPlan(options);
   const int threads = std::min(LocalThreads(options.jobs), std::max(1, plan.size()));

@@ -24,7 +24,8 @@ bool SweepHasMpi();
 std::string SweepFile(const std::string& name_or_path);
 
 /// `iac sweep`: reads the whole sweep file (exit 2 on any mistake, before anything runs),
-/// runs its runs on `jobs` threads or, under mpirun, on every rank, with a progress line
+/// runs its runs on `jobs` threads or, under mpirun, on every rank (a build without MPI
+/// refuses to run under mpirun), with a progress line
 /// on stderr, and writes DIR/sweep.csv when every run has finished (diagrams/sweep_session.h
 /// lists the files). SIGINT or SIGTERM stops the runs going at their next step (they are
 /// not recorded) and starts no new one; the finished ones stay in DIR/journal.csv for
