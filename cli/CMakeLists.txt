@@ -1,8 +1,9 @@
-# The `iac` command line: list, keys, show, run, dot and plot scenarios; summarize robots.
+# The `iac` command line: list, keys, show, run, dot, animate and plot scenarios; summarize robots.
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
-add_executable(iac iac.cc scenario_arguments.cc run_command.cc plot_command.cc robot_command.cc)
+add_executable(iac iac.cc scenario_arguments.cc run_command.cc plot_command.cc robot_command.cc
+                   animate_command.cc)
 target_include_directories(iac PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(iac PRIVATE iac_diagrams CLI11::CLI11 Threads::Threads iac_warnings)
 # `iac plot` finds its gnuplot scripts in $IAC_PLOT_DIR, else <exe>/../share/iac/plot (the

@@ -7,7 +7,9 @@
 //   iac run NAME|FILE... | all [--out DIR] [--set path=value]... [--jobs N]
 //                                              writes DIR/NAME.csv, .summary.json, .scenario.yaml
 //   iac dot NAME|FILE [--depth N] [--all]      the scenario's block graph as Graphviz DOT
-//   iac plot DIR                               Figs. 2-9 from DIR/*.csv into DIR/figures/
+//   iac animate DIR/NAME.csv [-o NAME.html]    the run as a self-contained 3-D animation
+//   iac plot DIR                               Figs. 2-9 from DIR/*.csv into DIR/figures/,
+//                                              every run's animation and DIR/index.html
 //   iac robot NAME|FILE.urdf [--end-effector LINK] [--task KIND] [--q VALUES]
 //                                              a robot model's summary (plant/robot_report.h)
 //
@@ -22,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/animate_command.h"
 #include "cli/plot_command.h"
 #include "cli/robot_command.h"
 #include "cli/run_command.h"
@@ -150,6 +153,8 @@ int main(int argc, char** argv) {
   run->add_option("--jobs,-j", run_command.jobs, "runs in parallel (default: one per core)")
       ->check(CLI::NonNegativeNumber);
   run->add_flag("--help-keys", help_keys, "list the old flat --set keys");
+  run->add_flag("--animate", run_command.animate,
+                "also write each run's animation, DIR/NAME.html (see `iac animate`)");
   AddScenarioOptions(run, &run_options);
 
   auto* dot = app.add_subcommand("dot", "print a scenario's block graph as Graphviz DOT");
@@ -164,7 +169,18 @@ int main(int argc, char** argv) {
   dot->add_flag("--all", dot_all, "also draw the instrumentation (logger, diagnostics)");
   AddScenarioOptions(dot, &dot_options);
 
-  auto* plot = app.add_subcommand("plot", "render Figs. 2-9 from DIR/*.csv into DIR/figures/");
+  auto* animate = app.add_subcommand(
+      "animate", "write a run's 3-D animation: one self-contained HTML file (three.js)");
+  std::string animate_csv, animate_output;
+  bool animate_any_path = false;
+  animate->add_option("CSV", animate_csv, "a run's DIR/NAME.csv (NAME.scenario.yaml beside it)")
+      ->required();
+  animate->add_option("-o,--output", animate_output, "the HTML file (default: DIR/NAME.html)");
+  animate->add_flag("--allow-any-path", animate_any_path,
+                    "let the scenario's robot.urdf point outside its folder");
+
+  auto* plot = app.add_subcommand(
+      "plot", "render Figs. 2-9 from DIR/*.csv into DIR/figures/, animations, DIR/index.html");
   std::string plot_dir;
   plot->add_option("DIR", plot_dir, "directory written by `iac run --out DIR`")->required();
 
@@ -201,6 +217,9 @@ int main(int argc, char** argv) {
           iac::cli::LoadScenarios(run_names, run_options.sets, run_command.paths), run_command);
     }
     if (app.got_subcommand("dot")) return Dot(dot_name, dot_options, dot_depth, dot_all);
+    if (app.got_subcommand("animate")) {
+      return iac::cli::AnimateRun(animate_csv, animate_output, iac::PathPolicy{animate_any_path});
+    }
     if (app.got_subcommand("plot")) return iac::cli::PlotDirectory(plot_dir);
     if (app.got_subcommand("robot")) return iac::cli::DescribeRobot(robot_options);
   } catch (const UsageError& e) {

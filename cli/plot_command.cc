@@ -15,6 +15,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "cli/animate_command.h"
 #include "cli/usage_error.h"
 #include "diagrams/input_error.h"
 #include "diagrams/yaml_node.h"
@@ -205,6 +206,51 @@ std::string GnuplotString(const std::string& text) {
   return quoted + "'";
 }
 
+/// The second panel's runs: `right` if it shows any run the first panel does not (the
+/// extended-law twins), else none.
+std::string SecondPanel(const Figure& figure, const std::string& right) {
+  std::istringstream words(right);
+  for (std::string word; words >> word;) {
+    if (std::find(figure.left.begin(), figure.left.end(), word) == figure.left.end()) return right;
+  }
+  return "";
+}
+
+/// Figs. 2-9 and the others of Figures() from `dir`'s CSVs into `dir`/figures/.
+WrittenFiles PlotFigures(const fs::path& dir, const fs::path& scripts) {
+  const fs::path figures_dir = dir / "figures";
+  fs::create_directories(figures_dir);
+  const std::string obstacle = ObstacleVariables(dir);
+  WrittenFiles files;
+  for (const Figure& figure : Figures()) {
+    const std::string left = AvailableRuns(dir, figure, figure.left);
+    if (left.empty()) {
+      std::cerr << "iac plot: skipping figure " << figure.name << " (none of its runs)\n";
+      continue;
+    }
+    const std::string right = SecondPanel(figure, AvailableRuns(dir, figure, figure.right));
+    for (const std::string format : {"png", "svg"}) {
+      const fs::path output = figures_dir / (figure.name + "." + format);
+      const std::string variables =
+          "dir=" + GnuplotString(dir.string()) + "; scripts=" + GnuplotString(scripts.string()) +
+          "; output=" + GnuplotString(output.string()) + "; format=" + GnuplotString(format) +
+          "; figure=" + GnuplotString(figure.name) + "; caption=" + GnuplotString(figure.caption) +
+          "; left=" + GnuplotString(left) + "; right=" + GnuplotString(right) + "; " + obstacle;
+      const int status = Spawn({"gnuplot", "-e", variables, (scripts / figure.script).string()});
+      if (status == 0 && fs::exists(output)) {
+        ++files.written;
+      } else {
+        std::cerr << "iac plot: gnuplot failed on " << (scripts / figure.script).string() << " for "
+                  << output.string() << " (status " << status << ")\n";
+        ++files.failed;
+      }
+    }
+  }
+  std::cerr << "iac plot: wrote " << files.written << " files to " << figures_dir.string()
+            << "/ (scripts from " << scripts.string() << ")\n";
+  return files;
+}
+
 }  // namespace
 
 int PlotDirectory(const std::string& dir_text) {
@@ -223,50 +269,13 @@ int PlotDirectory(const std::string& dir_text) {
         "iac plot: needs gnuplot with the pngcairo and svg terminals (Debian: gnuplot-nox); "
         "check with `gnuplot -e \"set terminal\"`");
   }
-  const fs::path figures_dir = dir / "figures";
-  fs::create_directories(figures_dir);
-
-  const std::string obstacle = ObstacleVariables(dir);
-  int written = 0, failed = 0;
-  for (const Figure& figure : Figures()) {
-    const std::string left = AvailableRuns(dir, figure, figure.left);
-    if (left.empty()) {
-      std::cerr << "iac plot: skipping figure " << figure.name << " (none of its runs)\n";
-      continue;
-    }
-    std::string right = AvailableRuns(dir, figure, figure.right);
-    // A second panel only for runs the first does not show (e.g. no -ext run written).
-    bool new_run = false;
-    std::istringstream words(right);
-    for (std::string word; words >> word;) {
-      new_run =
-          new_run || std::find(figure.left.begin(), figure.left.end(), word) == figure.left.end();
-    }
-    if (!new_run) right.clear();
-    for (const std::string format : {"png", "svg"}) {
-      const fs::path output = figures_dir / (figure.name + "." + format);
-      const std::string variables =
-          "dir=" + GnuplotString(dir.string()) + "; scripts=" + GnuplotString(scripts.string()) +
-          "; output=" + GnuplotString(output.string()) + "; format=" + GnuplotString(format) +
-          "; figure=" + GnuplotString(figure.name) + "; caption=" + GnuplotString(figure.caption) +
-          "; left=" + GnuplotString(left) + "; right=" + GnuplotString(right) + "; " + obstacle;
-      const int status = Spawn({"gnuplot", "-e", variables, (scripts / figure.script).string()});
-      if (status == 0 && fs::exists(output)) {
-        ++written;
-      } else {
-        std::cerr << "iac plot: gnuplot failed on " << (scripts / figure.script).string() << " for "
-                  << output.string() << " (status " << status << ")\n";
-        ++failed;
-      }
-    }
-  }
-  std::cerr << "iac plot: wrote " << written << " files to " << figures_dir.string()
-            << "/ (scripts from " << scripts.string() << ")\n";
-  if (written == 0) {
-    std::cerr << "iac plot: no figure written: no experiment CSV in '" << dir_text << "'\n";
+  const WrittenFiles figures = PlotFigures(dir, scripts);
+  const WrittenFiles animations = AnimateDirectory(dir_text);
+  if (figures.written + animations.written == 0) {
+    std::cerr << "iac plot: nothing written: no experiment CSV in '" << dir_text << "'\n";
     return kExitFailure;
   }
-  return failed == 0 ? 0 : kExitFailure;
+  return figures.failed + animations.failed == 0 ? 0 : kExitFailure;
 }
 
 }  // namespace iac::cli

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "cli/animate_command.h"
 #include "cli/usage_error.h"
 #include "diagrams/experiment_runner.h"
 
@@ -113,6 +114,9 @@ int RunScenarios(const std::vector<Scenario>& scenarios, const RunCommandOptions
                               std::max<int>(1, static_cast<int>(scenarios.size())));
   const bool progress_line = jobs == 1 && isatty(fileno(stderr)) != 0;
 
+  // Read once, before any run: a missing three.js fails here, not after the runs.
+  std::optional<AnimationPage> page;
+  if (options.animate && !options.out_dir.empty()) page.emplace(MakeAnimationPage());
   OrderedPrinter printer(scenarios.size());
   std::atomic<std::size_t> next{0};
   std::atomic<int> failures{0};
@@ -129,7 +133,13 @@ int RunScenarios(const std::vector<Scenario>& scenarios, const RunCommandOptions
       try {
         const ExperimentRun run = RunExperiment(scenario, run_options);
         if (progress_line) std::cerr << std::string(60, ' ') << "\r" << std::flush;
-        printer.Set(i, SummaryLine(run), false);
+        std::string line = SummaryLine(run);
+        if (page) {
+          const std::string html = AnimationPathFor(run.csv_path);
+          WriteRunAnimation(*page, run.csv_path, html, options.paths);
+          line += "\n  animation: " + html;
+        }
+        printer.Set(i, line, false);
       } catch (const std::exception& e) {
         printer.Set(i, "iac run: " + scenario.name + " failed: " + e.what(), true);
         ++failures;

@@ -12,7 +12,8 @@ namespace iac {
 ///
 /// The player (scripts/animate/): play/pause, a time slider with the scene's markers,
 /// speed 0.25x to 8x, orbit and zoom, a readout of t and the tracking error. The URL hash
-/// `#t=3.25` shows t = 3.25 s paused (`&robot=0` hides the bodies). When that frame is drawn
+/// `#t=3.25` shows t = 3.25 s paused (`&slider` gets there by moving the time slider,
+/// `&robot=0` hides the bodies). When that frame is drawn
 /// <body> gets data-status="ready", data-t and data-robot-box (the bodies' screen box,
 /// CSS px "left top right bottom"); any script or WebGL error shows in a box, sets
 /// data-status="error" and a document.title starting with "ERROR".

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "framework/number_text.h"
+#include "plant/coordinates.h"
 
 namespace iac {
 namespace {
@@ -108,6 +109,11 @@ void ValidateExtras(const AnimationScene& scene) {
 }
 
 }  // namespace
+
+AnimationScene::Pose AnimationScene::Pose::Of(const Eigen::Isometry3d& X) {
+  const Eigen::Quaterniond q = CanonicalQuaternion(Eigen::Quaterniond(X.linear()));
+  return {Point(X.translation()), {q.w(), q.x(), q.y(), q.z()}};
+}
 
 AnimationScene::Shape AnimationScene::Shape::Segment(ShapeKind kind, const Vec3& from,
                                                      const Vec3& to, double radius,

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 namespace iac {
 
 /// Everything an animation of one run needs, free of any engine: what the bodies look like,
@@ -23,7 +25,13 @@ struct AnimationScene {
   struct Pose {
     Vec3 position{0, 0, 0};  ///< origin of the frame in its parent, m
     Quat rotation{1, 0, 0, 0};
+
+    /// The pose of X (X_parent_frame), its quaternion with w >= 0.
+    static Pose Of(const Eigen::Isometry3d& X);
   };
+
+  /// `v` as a Vec3.
+  static Vec3 Point(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
   enum class ShapeKind { kBox, kCylinder, kSphere, kCapsule };
 

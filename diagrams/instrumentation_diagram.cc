@@ -5,6 +5,7 @@
 #include "blocks/measurement_residual.h"
 #include "blocks/spacecraft_loop_gain.h"
 #include "diagrams/controller_diagram.h"
+#include "diagrams/signal_groups.h"
 #include "framework/diagram_builder.h"
 #include "framework/primitives/demux.h"
 #include "framework/primitives/mux.h"
@@ -12,17 +13,6 @@
 namespace iac {
 
 namespace {
-
-std::vector<std::string> Indexed(const std::string& prefix, int n) {
-  std::vector<std::string> names;
-  for (int i = 1; i <= n; ++i) names.push_back(prefix + std::to_string(i));
-  return names;
-}
-
-std::vector<std::string> Suffixed(std::vector<std::string> names, const std::string& suffix) {
-  for (std::string& name : names) name += suffix;
-  return names;
-}
 
 /// Columns of an estimate laid out [x_1; x_2; ...] with x_i = [row i of the matrix; bias i]:
 /// M_hat_11, M_hat_12, b_hat_1, M_hat_21, ... (1-based).
@@ -34,24 +24,6 @@ std::vector<std::string> EstimateNames(const std::string& m, const std::string& 
     names.push_back(b + std::to_string(i));
   }
   return names;
-}
-
-std::vector<std::string> TaskPoseNames(TaskKind kind) {
-  if (kind == TaskKind::kPlanarPosition) return {"ee_x", "ee_y"};
-  if (kind == TaskKind::kPosition) return {"ee_x", "ee_y", "ee_z"};
-  return {"ee_qw", "ee_qx", "ee_qy", "ee_qz", "ee_x", "ee_y", "ee_z"};
-}
-
-std::vector<std::string> TaskVelocityNames(TaskKind kind) {
-  if (kind == TaskKind::kPlanarPosition) return {"ee_vx", "ee_vy"};
-  if (kind == TaskKind::kPosition) return {"ee_vx", "ee_vy", "ee_vz"};
-  return {"ee_wx", "ee_wy", "ee_wz", "ee_vx", "ee_vy", "ee_vz"};
-}
-
-std::vector<std::string> BaseNames(BaseKind kind) {
-  if (kind == BaseKind::kPlanar) return {"theta_s", "x_s", "y_s"};
-  if (kind == BaseKind::kFree) return {"qw_s", "qx_s", "qy_s", "qz_s", "x_s", "y_s", "z_s"};
-  return {};
 }
 
 /// Gathers the logged signals: exported inputs into a Mux in front of one SignalLogger.
@@ -120,22 +92,22 @@ class InstrumentationBuild {
   void AddGroup(const std::string& group) {
     const TaskKind kind = s_.task.kind;
     if (group == "tracking") {
-      log_.Input("X", TaskPoseNames(kind));
-      log_.Input("X_d", Suffixed(TaskPoseNames(kind), "_des"));
-      log_.Input("Xd", TaskVelocityNames(kind));
-      log_.Input("Xd_d", Suffixed(TaskVelocityNames(kind), "_des"));
+      log_.Input("X", TaskPoseColumns(kind));
+      log_.Input("X_d", SuffixedColumns(TaskPoseColumns(kind), "_des"));
+      log_.Input("Xd", TaskVelocityColumns(kind));
+      log_.Input("Xd_d", SuffixedColumns(TaskVelocityColumns(kind), "_des"));
     } else if (group == "torques") {
-      log_.Input("u", Indexed("u_", n_));
+      log_.Input("u", IndexedColumns("u_", n_));
     } else if (group == "accelerations") {
-      log_.Input("qdd", Indexed("qdd_", n_));
+      log_.Input("qdd", IndexedColumns("qdd_", n_));
     } else if (group == "momentum") {
       log_.Input("momentum",
                  truth_.robot.base_kind() == BaseKind::kPlanar
                      ? std::vector<std::string>{"L_z", "p_x", "p_y"}
                      : std::vector<std::string>{"L_x", "L_y", "L_z", "p_x", "p_y", "p_z"});
     } else if (group == "state") {
-      log_.Input("q_m", Indexed("q_", n_));
-      if (nb_ > 0) log_.Input("x_s", BaseNames(truth_.robot.base_kind()));
+      log_.Input("q_m", IndexedColumns("q_", n_));
+      if (nb_ > 0) log_.Input("x_s", BaseColumns(truth_.robot.base_kind()));
     } else if (group == "payloads") {
       AddPayloads();
     } else if (group == "loop_gain") {
@@ -157,8 +129,8 @@ class InstrumentationBuild {
   void AddPayloads() {
     std::vector<std::string> names;
     for (const Payload& p : truth_.payloads) {
-      for (const char* c : {"_qw", "_qx", "_qy", "_qz", "_x", "_y", "_z"})
-        names.push_back(p.name + c);
+      const std::vector<std::string> pose = PayloadPoseColumns(p.name);
+      names.insert(names.end(), pose.begin(), pose.end());
     }
     if (!names.empty()) log_.Input("payload_poses", names);
   }
@@ -179,7 +151,7 @@ class InstrumentationBuild {
     const bool adaptive = s_.adaptation.kind == AdaptationKind::kIntegrated;
     const OutputPort* innovation = nullptr;
     if (adaptive && !composed_) {
-      log_.Input("innovation", Indexed("innov_", UsesDirectForm(s_) ? k_ : n_));
+      log_.Input("innovation", IndexedColumns("innov_", UsesDirectForm(s_) ? k_ : n_));
       return;
     }
     const int m = composed_ ? n_ + nb_ : n_;
@@ -204,7 +176,7 @@ class InstrumentationBuild {
         innovation = &residual.output("residual");
       }
     }
-    log_.Output(*innovation, Indexed("innov_", n_));
+    log_.Output(*innovation, IndexedColumns("innov_", n_));
   }
 
   const Scenario& s_;

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "plant/coordinates.h"
+
 namespace iac {
 
 /// The groups of signals a run's CSV can hold (Scenario::Logging::signals), in column order:
@@ -22,5 +24,23 @@ namespace iac {
 ///   innovation     innov_i, the estimator's innovation (the residual of the nominal model
 ///                  without adaptation), eqs. (24, 29)
 std::vector<std::string> SignalGroupNames();
+
+/// The column names of the groups that describe the robot (the instrumentation writes
+/// them, an animation reads them back). The task pose in the task coordinates of
+/// plant/coordinates.h: ee_x, ee_y; ee_x, ee_y, ee_z; or ee_qw, ee_qx, ee_qy, ee_qz, ee_x,
+/// ee_y, ee_z. The desired pose is the same with "_des" appended.
+std::vector<std::string> TaskPoseColumns(TaskKind kind);
+/// ee_vx, ee_vy; ee_vx, ee_vy, ee_vz; or ee_wx, ee_wy, ee_wz, ee_vx, ee_vy, ee_vz.
+std::vector<std::string> TaskVelocityColumns(TaskKind kind);
+/// The base's q: theta_s, x_s, y_s (planar); qw_s, qx_s, qy_s, qz_s, x_s, y_s, z_s (free);
+/// none (fixed).
+std::vector<std::string> BaseColumns(BaseKind kind);
+/// `prefix`1 .. `prefix``count`, e.g. q_1, q_2 for the joint coordinates.
+std::vector<std::string> IndexedColumns(const std::string& prefix, int count);
+/// The payload frame's pose in W: <name>_qw, <name>_qx, <name>_qy, <name>_qz, <name>_x,
+/// <name>_y, <name>_z.
+std::vector<std::string> PayloadPoseColumns(const std::string& payload);
+/// `names` with `suffix` appended to each.
+std::vector<std::string> SuffixedColumns(std::vector<std::string> names, const std::string& suffix);
 
 }  // namespace iac

@@ -1,6 +1,7 @@
 /* IAC animation player: draws the scene JSON of diagrams/animation_json.h with three.js.
    World frame W: right-handed, z up, metres; planar runs lie in z = 0, drawn as the floor.
-   URL hash: #t=3.25 shows t = 3.25 s paused; &paused pauses; &robot=0 hides the bodies;
+   URL hash: #t=3.25 shows t = 3.25 s paused; &slider moves the time slider there instead
+   (an "input" event, as a user's drag); &paused pauses; &robot=0 hides the bodies;
    &size=960x640 fixes the drawing's size in CSS px, whatever the window (reproducible
    screenshots: headless Chromium's window differs between --dump-dom and --screenshot).
    After each drawn frame <body> carries data-status="ready", data-t (s) and
@@ -25,14 +26,16 @@
     return scene;
   }
 
-  /// The options of a URL hash "#t=3.25&paused&robot=0&size=960x640".
+  /// The options of a URL hash "#t=3.25&slider&paused&robot=0&size=960x640".
   function parseHash(hash) {
-    const options = { t: null, paused: false, robot: true, size: null };
+    const options = { t: null, slider: false, paused: false, robot: true, size: null };
     for (const part of hash.replace(/^#/, "").split("&")) {
       const [key, value] = part.split("=");
       if (key === "t" && value && isFinite(Number(value))) {
         options.t = Number(value);
         options.paused = true;
+      } else if (key === "slider") {
+        options.slider = true;
       } else if (key === "paused") {
         options.paused = true;
       } else if (key === "robot") {
@@ -407,8 +410,14 @@
     player.view.robotShown = options.robot;
     player.view.fixedSize = options.size;
     resize(player);
-    if (options.t !== null) seek(player, options.t);
     setPlaying(player, !options.paused);
+    if (options.t !== null && options.slider) {
+      const slider = document.getElementById("time");
+      slider.value = String(options.t);
+      slider.dispatchEvent(new Event("input"));
+    } else if (options.t !== null) {
+      seek(player, options.t);
+    }
     player.dirty = true;
   }
 

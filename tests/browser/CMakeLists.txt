@@ -1,7 +1,8 @@
 # The animation player in a real browser (ctest -L browser): animation_demo_pages writes
-# demo pages, animation_test.py checks them in headless Chromium and exits 77 (skipped)
-# when there is no Chromium. The expect-fail tests prove the checks catch a page with no
-# bodies, a script error, and a browser without WebGL.
+# demo pages and `iac run --animate` the animations of two real runs (fig4, and the ETS-VII
+# of tests/scenarios/ets7_reach.yaml); animation_test.py checks them in headless Chromium and
+# exits 77 (skipped) when there is no Chromium. The expect-fail tests prove the checks catch
+# a page with no bodies, a script error, and a browser without WebGL.
 add_executable(animation_demo_pages animation_demo_pages.cc)
 target_link_libraries(animation_demo_pages PRIVATE iac_diagrams iac_warnings)
 
@@ -20,19 +21,29 @@ add_test(NAME animation_demo_pages COMMAND animation_demo_pages ${pages})
 set_tests_properties(animation_demo_pages PROPERTIES FIXTURES_SETUP animation_pages
                                                      LABELS browser)
 
+set(runs ${CMAKE_CURRENT_BINARY_DIR}/runs)
+add_test(NAME animation_runs
+         COMMAND $<TARGET_FILE:iac> run fig4 ${PROJECT_SOURCE_DIR}/tests/scenarios/ets7_reach.yaml
+                 --out ${runs} --animate)
+set_tests_properties(animation_runs PROPERTIES FIXTURES_SETUP animation_pages LABELS browser
+                                               TIMEOUT 600)
+
+# iac_browser_test(NAME PAGE ARGS...): PAGE relative to this build folder.
 function(iac_browser_test name page)
   add_test(NAME ${name}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/animation_test.py
-                   ${pages}/${page} --chromium ${IAC_CHROMIUM} ${ARGN})
+                   ${CMAKE_CURRENT_BINARY_DIR}/${page} --chromium ${IAC_CHROMIUM} ${ARGN})
   set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED animation_pages LABELS browser
                                           SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
 endfunction()
 
-iac_browser_test(browser_animation_planar planar.html --times 0.25 6.5)
-iac_browser_test(browser_animation_spatial spatial.html --times 0.5 4.75)
-iac_browser_test(browser_animation_fails_without_bodies no_bodies.html --times 2
+iac_browser_test(browser_animation_fig4 runs/fig4.html --times 0.25 6.5)
+iac_browser_test(browser_animation_ets7 runs/ets7_reach.html --times 0.5 3.5)
+iac_browser_test(browser_animation_planar animations/planar.html --times 0.25 6.5)
+iac_browser_test(browser_animation_spatial animations/spatial.html --times 0.5 4.75)
+iac_browser_test(browser_animation_fails_without_bodies animations/no_bodies.html --times 2
                  --expect-fail pixels)
-iac_browser_test(browser_animation_fails_on_script_error planar.html --times 2
+iac_browser_test(browser_animation_fails_on_script_error runs/fig4.html --times 2
                  --inject-error --expect-fail dom)
-iac_browser_test(browser_animation_fails_without_webgl planar.html --times 2
+iac_browser_test(browser_animation_fails_without_webgl runs/fig4.html --times 2
                  --no-webgl --expect-fail pixels)

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Checks an IAC animation page (diagrams/animation_page.h) in headless Chromium.
 
-For each time T of --times, the page is opened at #t=T&size=WxH (paused at T, drawn at the
-window's size whatever headless Chromium's viewport) and three checks run:
+For each time T of --times, the page is opened at #t=T&slider&size=WxH (the time slider
+moved to T by an input event, as a user's drag; drawn at the window's size whatever headless
+Chromium's viewport) and three checks run:
   dom      --dump-dom: <body data-status="ready">, data-t = T, no error box, a title not
            starting with "ERROR", and a robot box (data-robot-box) that lies on the screen;
   console  the browser's log (--enable-logging=stderr) has no uncaught error;
@@ -225,7 +226,7 @@ def check_pixels(browser, url, t, box):
 
 def check_time(browser, page, t):
     """{check: problems} at #t=t."""
-    url = pathlib.Path(page).resolve().as_uri() + "#t=%s&size=%dx%d" % (
+    url = pathlib.Path(page).resolve().as_uri() + "#t=%s&slider&size=%dx%d" % (
         t, browser.width, browser.height)
     dom, log = browser.dump_dom(url)
     dom_problems, box = check_dom(dom, t, browser.width, browser.height)

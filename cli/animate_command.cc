@@ -1,0 +1,114 @@
+#include "cli/animate_command.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "cli/usage_error.h"
+#include "diagrams/animation_index.h"
+#include "diagrams/animation_still.h"
+#include "diagrams/run_animation.h"
+
+namespace iac::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+AnimationScene LoadRunAnimation(const std::string& csv_path, const PathPolicy& policy) {
+  try {
+    return RunAnimation::Read(csv_path, policy);
+  } catch (const std::invalid_argument& e) {  // InputError, RobotModelError: the files' fault
+    throw UsageError(e.what());
+  }
+}
+
+/// The runs of `dir` that have a CSV and a scenario beside it, sorted by name.
+std::vector<fs::path> RunsIn(const fs::path& dir) {
+  std::vector<fs::path> runs;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
+    const fs::path& path = entry.path();
+    if (path.extension() != ".csv" || !entry.is_regular_file()) continue;
+    if (fs::exists(RunAnimation::ScenarioPathFor(path.string()))) {
+      runs.push_back(path);
+    } else {
+      std::cerr << "iac plot: no animation of " << path.string() << ": no "
+                << RunAnimation::ScenarioPathFor(path.string()) << " beside it\n";
+    }
+  }
+  std::sort(runs.begin(), runs.end());
+  return runs;
+}
+
+}  // namespace
+
+std::string AnimationPathFor(const std::string& csv_path) {
+  return fs::path(csv_path).replace_extension(".html").string();
+}
+
+AnimationPage MakeAnimationPage() {
+  AnimationPage::Options options;
+  options.player_dir = AnimationPage::DefaultPlayerDir();
+  return AnimationPage(options);
+}
+
+void WriteRunAnimation(const AnimationPage& page, const std::string& csv_path,
+                       const std::string& html_path, const PathPolicy& policy) {
+  page.Write(LoadRunAnimation(csv_path, policy), html_path);
+}
+
+int AnimateRun(const std::string& csv_path, const std::string& html_path,
+               const PathPolicy& policy) {
+  const std::string output = html_path.empty() ? AnimationPathFor(csv_path) : html_path;
+  const AnimationScene scene = LoadRunAnimation(csv_path, policy);
+  MakeAnimationPage().Write(scene, output);
+  std::cout << output << ": " << scene.frames.size() << " frames of " << scene.frames.back().t
+            << " s, " << fs::file_size(output) << " bytes\n";
+  return 0;
+}
+
+size_t StillFrame(const AnimationScene& scene) {
+  for (const AnimationScene::Marker& marker : scene.markers) {
+    if (marker.name.rfind("release", 0) != 0) continue;
+    size_t k = 0;
+    while (k + 1 < scene.frames.size() && scene.frames[k + 1].t <= marker.t) ++k;
+    return k;
+  }
+  return scene.frames.size() - 1;
+}
+
+WrittenFiles AnimateDirectory(const std::string& dir) {
+  std::optional<AnimationPage> page;
+  try {
+    page.emplace(MakeAnimationPage());
+  } catch (const std::runtime_error& e) {
+    std::cerr << "iac plot: no animations: " << e.what() << "\n";
+    return {};
+  }
+  const fs::path stills = fs::path(dir) / "stills";
+  fs::create_directories(stills);
+  const AnimationStill still;
+  std::vector<AnimationIndex::Entry> entries;
+  WrittenFiles files;
+  for (const fs::path& csv : RunsIn(dir)) {
+    const std::string name = csv.stem().string();
+    try {
+      const AnimationScene scene = LoadRunAnimation(csv.string(), PathPolicy{});
+      page->Write(scene, AnimationPathFor(csv.string()));
+      still.Write(scene, StillFrame(scene), (stills / (name + ".svg")).string());
+      entries.push_back({scene.title, name + ".html", "stills/" + name + ".svg"});
+      ++files.written;
+    } catch (const std::exception& e) {
+      std::cerr << "iac plot: no animation of " << csv.string() << ": " << e.what() << "\n";
+      ++files.failed;
+    }
+  }
+  const fs::path index = fs::path(dir) / "index.html";
+  AnimationIndex::Write("Animations of " + dir, entries, index.string());
+  std::cerr << "iac plot: wrote " << entries.size() << " animations and " << index.string() << "\n";
+  return files;
+}
+
+}  // namespace iac::cli

@@ -1,0 +1,46 @@
+#pragma once
+
+#include <string>
+
+#include "diagrams/animation_page.h"
+#include "diagrams/animation_scene.h"
+#include "diagrams/scenario_setup.h"
+
+namespace iac::cli {
+
+/// DIR/NAME.html, where an animation of the run DIR/NAME.csv goes by default.
+std::string AnimationPathFor(const std::string& csv_path);
+
+/// The animation player with its installed files (AnimationPage::DefaultPlayerDir(),
+/// Debian's libjs-three); throws std::runtime_error naming a missing file.
+AnimationPage MakeAnimationPage();
+
+/// Writes the animation of the run `csv_path` (RunAnimation::Read: its scenario beside it)
+/// to `html_path` with `page`. Throws UsageError naming the file and what is wrong with the
+/// run's files; std::runtime_error if the page cannot be written.
+void WriteRunAnimation(const AnimationPage& page, const std::string& csv_path,
+                       const std::string& html_path, const PathPolicy& policy);
+
+/// `iac animate DIR/NAME.csv [-o HTML]`: writes the run's animation, one self-contained HTML
+/// file (default AnimationPathFor(csv_path)), and prints its path and size on stdout.
+/// Returns the exit code 0; throws as WriteRunAnimation and MakeAnimationPage.
+int AnimateRun(const std::string& csv_path, const std::string& html_path, const PathPolicy& policy);
+
+/// How many files a command wrote, and how many it failed to write.
+struct WrittenFiles {
+  int written = 0;
+  int failed = 0;
+};
+
+/// For `iac plot DIR`: the animation DIR/NAME.html and its still DIR/stills/NAME.svg
+/// (AnimationStill at the first release, else at the end) of every run DIR/NAME.csv that has
+/// its NAME.scenario.yaml, and DIR/index.html linking them. Notes every run it skips, and
+/// why, on stderr; without the player's files (libjs-three) it notes that and writes
+/// nothing. Counts the animations written and the runs that failed.
+WrittenFiles AnimateDirectory(const std::string& dir);
+
+/// The frame of `scene` an index shows: the last at or before the first marker whose name
+/// starts with "release", else the last frame.
+size_t StillFrame(const AnimationScene& scene);
+
+}  // namespace iac::cli
