@@ -3,8 +3,10 @@
 # Checks list, keys, show (its YAML runs exactly as the shipped scenario), a short run (CSV,
 # summary JSON, resolved scenario), parallel runs equal to sequential ones, SIGINT stopping a
 # run with its files and exit code 130, the rejection of an unknown --set key with the valid
-# keys in the message (exit code 2), DOT accepted by `dot -Tsvg`, `iac plot` writing at
-# least fig2.png and fig2.svg, and `iac robot`.
+# keys in the message (exit code 2), DOT accepted by `dot -Tsvg`, `iac animate` and `iac run
+# --animate` writing a self-contained page (and exit code 2 naming the file for a missing or
+# mismatched run), `iac plot` writing at least fig2.png, fig2.svg and the animations' index,
+# and `iac robot`.
 set -u
 iac=$1
 work=$2
@@ -75,10 +77,34 @@ grep -q '<svg' "$work/fig4.svg" || fail "dot wrote no SVG"
 grep -q 'instrumentation/log' "$work/fig4.dot" && fail "iac dot draws the logger without --all"
 "$iac" dot fig4 --all | grep -q 'instrumentation/log"' || fail "iac dot --all does not draw the logger"
 
+"$iac" animate "$work/run/fig2.csv" > "$work/animate.txt" 2>&1 || fail "iac animate exited $?: $(cat "$work/animate.txt")"
+grep -q 'fig2.html: 501 frames' "$work/animate.txt" || fail "iac animate: $(cat "$work/animate.txt")"
+grep -q 'OrbitControls' "$work/run/fig2.html" || fail "fig2.html lacks the inlined OrbitControls"
+grep -q '<script src\|https\?://[a-z]' "$work/run/fig2.html" && fail "fig2.html loads something from elsewhere"
+"$iac" animate "$work/run/fig2.csv" -o "$work/mine.html" > /dev/null || fail "iac animate -o exited $?"
+cmp -s "$work/mine.html" "$work/run/fig2.html" || fail "iac animate -o wrote another page"
+"$iac" animate "$work/nosuch.csv" > /dev/null 2> "$work/animate.err"
+test $? -eq 2 || fail "iac animate on a missing CSV did not exit 2"
+grep -q "nosuch.csv: no such file" "$work/animate.err" || fail "missing CSV: $(cat "$work/animate.err")"
+mkdir -p "$work/mismatch" && cp "$work/run/fig2.csv" "$work/mismatch/"
+"$iac" show fig2 --set task.offset.position=[0.1,0,0] > "$work/mismatch/fig2.scenario.yaml" ||
+  fail "iac show --set task.offset.position exited $?"
+"$iac" animate "$work/mismatch/fig2.csv" > /dev/null 2> "$work/mismatch.err"
+test $? -eq 2 || fail "iac animate on a mismatched scenario did not exit 2"
+grep -q "mismatch/fig2.csv: line 2 (t = 0 s): the task position" "$work/mismatch.err" ||
+  fail "mismatched scenario: $(cat "$work/mismatch.err")"
+"$iac" run fig2 --set t_end=0.2 --out "$work/animated" --animate > "$work/animated.txt" 2>&1 ||
+  fail "iac run --animate exited $?: $(cat "$work/animated.txt")"
+grep -q "animation: $work/animated/fig2.html" "$work/animated.txt" || fail "run --animate: $(cat "$work/animated.txt")"
+test -s "$work/animated/fig2.html" || fail "iac run --animate wrote no fig2.html"
+
 "$iac" plot "$work/run" 2> "$work/plot.err" || fail "iac plot exited $?: $(cat "$work/plot.err")"
 test -s "$work/run/figures/fig2.png" || fail "no fig2.png: $(cat "$work/plot.err")"
 test -s "$work/run/figures/fig2.svg" || fail "no fig2.svg"
 grep -q 'skipping fig3' "$work/plot.err" || fail "no note for the missing fig3 CSV"
+grep -q 'href="fig2.html"><img src="stills/fig2.svg"' "$work/run/index.html" ||
+  fail "the index does not link fig2's animation and still: $(cat "$work/plot.err")"
+grep -q '<g class="shape" data-body="link2"' "$work/run/stills/fig2.svg" || fail "fig2's still draws no link2"
 
 "$iac" plot "$work/nosuch" 2> /dev/null && fail "iac plot on a missing directory succeeded"
 

@@ -57,7 +57,8 @@ std::optional<Scene::Shape> ShapeOf(const VisualShape& visual) {
 Eigen::Vector3d SegmentEnd(const RobotModel& robot, int body) {
   if (body < robot.num_joints()) return robot.joints()[body].pose.translation();
   const RobotFrame& tool = robot.end_effector_frame();
-  return tool.body == body ? tool.pose.translation() : Eigen::Vector3d::Zero();
+  if (tool.body == body) return tool.pose.translation();
+  return Eigen::Vector3d::Zero();
 }
 
 Scene::Shape LinkWithoutVisuals(const RobotModel& robot, int body) {

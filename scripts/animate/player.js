@@ -237,7 +237,11 @@
       view.world.add(object);
     }
     for (const obstacle of scene.obstacles) view.world.add(obstacleObject(obstacle, scene.planar));
-    view.world.add(new THREE.AxesHelper(extent / 6));
+    // The world axes at W's origin, drawn over the bodies (often inside the base).
+    const axes = new THREE.AxesHelper(extent / 6);
+    axes.material.depthTest = false;
+    axes.renderOrder = 1;
+    view.world.add(axes);
     if (scene.planar) view.world.add(floorGrid(view.bounds, view.bounds.min.z - extent / 1000));
     addLights(view.world);
   }

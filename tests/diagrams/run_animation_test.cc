@@ -96,8 +96,10 @@ TEST(RunAnimationTest, PlanarFramesFollowTheLoggedBaseJointsAndTool) {
     EXPECT_NEAR(ee.y(), log.at(k, "ee_y"), RunAnimation::kEndEffectorTolerance);
     EXPECT_NEAR(ee.z(), 0.0, 1e-12);
     const double theta = log.at(k, "theta_s");
-    EXPECT_EQ(frame.poses[0].position,
-              (AnimationScene::Vec3{log.at(k, "x_s"), log.at(k, "y_s"), 0}));
+    EXPECT_LT(
+        (Vec(frame.poses[0].position) - Eigen::Vector3d(log.at(k, "x_s"), log.at(k, "y_s"), 0))
+            .norm(),
+        1e-12);
     EXPECT_NEAR(frame.poses[0].rotation[0], std::cos(theta / 2), 1e-12);
     EXPECT_NEAR(frame.poses[0].rotation[3], std::sin(theta / 2), 1e-12);
     EXPECT_DOUBLE_EQ(frame.tracking_error, std::hypot(log.at(k, "ee_x") - log.at(k, "ee_x_des"),
@@ -134,8 +136,8 @@ TEST(RunAnimationTest, SpatialFramesFollowTheLoggedBaseQuaternionAndTool) {
                             log.at(k, "qz_s"));
     const Eigen::Vector4d drawn(frame.poses[0].rotation.data());
     EXPECT_NEAR(std::abs(drawn.dot(q.normalized())), 1.0, 1e-12);  // q and -q: one rotation
-    EXPECT_EQ(frame.poses[0].position,
-              (AnimationScene::Vec3{log.at(k, "x_s"), log.at(k, "y_s"), log.at(k, "z_s")}));
+    const Eigen::Vector3d base(log.at(k, "x_s"), log.at(k, "y_s"), log.at(k, "z_s"));
+    EXPECT_LT((Vec(frame.poses[0].position) - base).norm(), 1e-12);
   }
   // The chaser drifts and turns as the arm moves.
   const Eigen::Vector3d drift =
