@@ -80,7 +80,8 @@ grep -q 'instrumentation/log' "$work/fig4.dot" && fail "iac dot draws the logger
 "$iac" animate "$work/run/fig2.csv" > "$work/animate.txt" 2>&1 || fail "iac animate exited $?: $(cat "$work/animate.txt")"
 grep -q 'fig2.html: 501 frames' "$work/animate.txt" || fail "iac animate: $(cat "$work/animate.txt")"
 grep -q 'OrbitControls' "$work/run/fig2.html" || fail "fig2.html lacks the inlined OrbitControls"
-grep -q '<script src\|https\?://[a-z]' "$work/run/fig2.html" && fail "fig2.html loads something from elsewhere"
+grep -q '<script src\|<link \|src="http\|href="http' "$work/run/fig2.html" &&
+  fail "fig2.html loads something from elsewhere"
 "$iac" animate "$work/run/fig2.csv" -o "$work/mine.html" > /dev/null || fail "iac animate -o exited $?"
 cmp -s "$work/mine.html" "$work/run/fig2.html" || fail "iac animate -o wrote another page"
 "$iac" animate "$work/nosuch.csv" > /dev/null 2> "$work/animate.err"

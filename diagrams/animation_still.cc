@@ -26,6 +26,13 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kSilhouettePoints = 48;  // support points around each shape's outline
 constexpr double kMarginPx = 16, kHeaderPx = 28;
 constexpr char kBackground[] = "#1b1f27";
+/// The title's room: the width but the margins and the time's 110 px, at 8.5 px a character
+/// (15 px sans-serif).
+size_t TitleChars(int width_px) {
+  return width_px > 2 * kMarginPx + 110 + 85
+             ? static_cast<size_t>((width_px - 2 * kMarginPx - 110) / 8.5)
+             : 10;
+}
 
 /// The orthographic view: screen x along `right`, screen y along `up` (both in W), and
 /// `toward` (from the scene to the viewer) orders depth.
@@ -290,6 +297,15 @@ void AppendSolids(Picture& pic) {
   for (const Drawn& d : drawn) pic.svg += d.svg;
 }
 
+/// `title` cut to at most `max_chars` bytes (at a UTF-8 character boundary) with "..." when
+/// it is longer, so that it ends before the time on the right.
+std::string Shortened(const std::string& title, size_t max_chars) {
+  if (title.size() <= max_chars) return title;
+  size_t end = max_chars - 3;
+  while (end > 0 && (static_cast<unsigned char>(title[end]) & 0xc0) == 0x80) --end;
+  return title.substr(0, end) + "...";
+}
+
 void AppendLabels(Picture& pic) {
   const Scene::Frame& frame = pic.scene.frames[pic.frame];
   const Vector2d ee = pic.At(Vec(frame.end_effector));
@@ -297,7 +313,7 @@ void AppendLabels(Picture& pic) {
              "\" r=\"3\" fill=\"#ffb703\"/>\n";
   const std::string font = "\" font-family=\"sans-serif\" font-size=\"15\" fill=\"#e6e9ee\"";
   pic.svg += "<text class=\"title\" x=\"" + Px(kMarginPx) + "\" y=\"20" + font + ">" +
-             MarkupText(pic.scene.title) + "</text>\n";
+             MarkupText(Shortened(pic.scene.title, TitleChars(pic.width_px))) + "</text>\n";
   pic.svg += "<text class=\"time\" x=\"" + Px(pic.width_px - kMarginPx) + "\" y=\"20" + font +
              " text-anchor=\"end\">t = " + NumberText(std::round(frame.t * 1000) / 1000) +
              " s</text>\n";

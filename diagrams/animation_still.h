@@ -16,7 +16,8 @@ namespace iac {
 /// class="flown">), then far to near the obstacles (<circle class="obstacle">) and each
 /// visible body's shapes (<g class="shape" data-body="name">: a box's faces seen, shaded;
 /// other shapes as filled silhouettes), the end effector (<circle class="end-effector">),
-/// the title (<text class="title">) and the time (<text class="time">).
+/// the title (<text class="title">, shortened with "..." to end before the time) and the
+/// time (<text class="time">).
 class AnimationStill {
  public:
   /// A picture of width_px x height_px (SVG user units, px).

@@ -1,6 +1,6 @@
 # The animation player in a real browser (ctest -L browser): animation_demo_pages writes
 # demo pages and `iac run --animate` the animations of two real runs (fig4, and the ETS-VII
-# of tests/scenarios/ets7_reach.yaml); animation_test.py checks them in headless Chromium and
+# releasing its target, ets7-release-iac); animation_test.py checks them in headless Chromium and
 # exits 77 (skipped) when there is no Chromium. The expect-fail tests prove the checks catch
 # a page with no bodies, a script error, and a browser without WebGL.
 add_executable(animation_demo_pages animation_demo_pages.cc)
@@ -23,8 +23,7 @@ set_tests_properties(animation_demo_pages PROPERTIES FIXTURES_SETUP animation_pa
 
 set(runs ${CMAKE_CURRENT_BINARY_DIR}/runs)
 add_test(NAME animation_runs
-         COMMAND $<TARGET_FILE:iac> run fig4 ${PROJECT_SOURCE_DIR}/tests/scenarios/ets7_reach.yaml
-                 --out ${runs} --animate)
+         COMMAND $<TARGET_FILE:iac> run fig4 ets7-release-iac --out ${runs} --animate)
 set_tests_properties(animation_runs PROPERTIES FIXTURES_SETUP animation_pages LABELS browser
                                                TIMEOUT 600)
 
@@ -38,7 +37,7 @@ function(iac_browser_test name page)
 endfunction()
 
 iac_browser_test(browser_animation_fig4 runs/fig4.html --times 0.25 6.5)
-iac_browser_test(browser_animation_ets7 runs/ets7_reach.html --times 0.5 3.5)
+iac_browser_test(browser_animation_ets7 runs/ets7-release-iac.html --times 1 6)
 iac_browser_test(browser_animation_planar animations/planar.html --times 0.25 6.5)
 iac_browser_test(browser_animation_spatial animations/spatial.html --times 0.5 4.75)
 iac_browser_test(browser_animation_fails_without_bodies animations/no_bodies.html --times 2

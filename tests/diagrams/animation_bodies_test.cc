@@ -83,7 +83,7 @@ TEST(AnimationBodiesTest, DrawsAPayloadAsTheBoxOfItsInertia) {
   payload.mass_properties.center_of_mass = Eigen::Vector3d(0, 0, 0.4);
   // A uniform 2 x 1 x 0.5 m box turned by 90 degrees about z: its long side along y.
   const Eigen::Matrix3d R = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).matrix();
-  const Eigen::Vector3d moments(6 * (1 + 0.25) / 12, 6 * (4 + 0.25) / 12, 6 * (4 + 1) / 12);
+  const Eigen::Vector3d moments(6 * (1 + 0.25) / 12, 6 * (4 + 0.25) / 12, 6 * (4.0 + 1) / 12);
   payload.mass_properties.inertia = R * moments.asDiagonal() * R.transpose();
   const AnimationScene::Body body = AnimationBodies::OfPayload(payload, 0.1);
   EXPECT_EQ(body.name, "crate");

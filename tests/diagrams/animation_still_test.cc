@@ -48,6 +48,19 @@ TEST(AnimationStillTest, DrawsEveryPartOfTheFrame) {
   EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");
 }
 
+TEST(AnimationStillTest, ShortensALongTitleBeforeTheTime) {
+  AnimationScene scene = TestScene(3, 0.1);
+  scene.title = std::string(54, 'a') + "\xc3\xa9" + std::string(30, 'b');  // an é at 54
+  const std::string svg = AnimationStill(640, 480).Svg(scene, 0);
+  // (640 - 2 * 16 - 110) / 8.5 = 58 bytes: 55 and "...", but not half of the é.
+  EXPECT_THAT(svg, HasSubstr(">" + std::string(54, 'a') + "...</text>"));
+  EXPECT_THAT(svg, HasSubstr("<title>" + scene.title + "</title>"));  // the whole one
+  scene.title = std::string(69, 'a') + "\xc3\xa9";
+  const std::string narrow = AnimationStill(300, 200).Svg(scene, 0);
+  // (300 - 142) / 8.5 = 18 characters: 15 and "...".
+  EXPECT_THAT(narrow, HasSubstr(">" + std::string(15, 'a') + "...</text>"));
+}
+
 TEST(AnimationStillTest, PlanarRunsAreSeenFromAbove) {
   // At t = 1 s the end effector (2.5, 0.1) is straight below the obstacle's centre
   // (2.5, 1) in the plane: same picture x, larger picture y (y points down in SVG).

@@ -35,15 +35,11 @@ const ExperimentRun& Fig8() {
   return run;
 }
 
-/// tests/scenarios/ets7_reach.yaml for 3 s: past its release at 2.5 s.
+/// ets7-release-iac for 3 s: past its release at 2 s.
 const ExperimentRun& Ets7() {
-  static const ExperimentRun run = [] {
-    YamlOverrides overrides;
-    overrides.Add("duration=3");
-    return RunExperiment(
-        ScenarioReader::ReadFile(IAC_SOURCE_DIR "/tests/scenarios/ets7_reach.yaml", overrides),
-        RunOptions::WritingTo(OutDir()));
-  }();
+  static const ExperimentRun run =
+      RunExperiment(testing::ShippedScenario("ets7-release-iac", {"duration=3"}),
+                    RunOptions::WritingTo(OutDir()));
   return run;
 }
 
@@ -106,7 +102,9 @@ TEST(RunAnimationTest, PlanarFramesFollowTheLoggedBaseJointsAndTool) {
                                                       log.at(k, "ee_y") - log.at(k, "ee_y_des")));
     // The point mass sits on the tool until its release at 0.5 s, then flies off.
     const double apart = (Vec(frame.poses[3].position) - ee).norm();
-    if (frame.t < 0.5) EXPECT_LT(apart, 1e-9) << "t = " << frame.t;
+    if (frame.t < 0.5) {
+      EXPECT_LT(apart, 1e-9) << "t = " << frame.t;
+    }
   }
   EXPECT_GT(
       (Vec(scene.frames.back().poses[3].position) - Vec(scene.frames.back().end_effector)).norm(),
@@ -125,8 +123,8 @@ TEST(RunAnimationTest, SpatialFramesFollowTheLoggedBaseQuaternionAndTool) {
   const AnimationScene scene = RunAnimation::Read(Ets7().csv_path);
   const LogTable log = LogTable::ReadCsv(Ets7().csv_path);
   EXPECT_FALSE(scene.planar);
-  ASSERT_EQ(scene.bodies.size(), 8u);  // base, 6 links, the box
-  EXPECT_EQ(scene.bodies[7].name, "box");
+  ASSERT_EQ(scene.bodies.size(), 8u);  // base, 6 links, the target
+  EXPECT_EQ(scene.bodies[7].name, "target");
   ASSERT_EQ(static_cast<int>(scene.frames.size()), log.num_rows());
   for (int k = 0; k < log.num_rows(); k += 100) {
     const AnimationScene::Frame& frame = scene.frames[k];
@@ -144,7 +142,7 @@ TEST(RunAnimationTest, SpatialFramesFollowTheLoggedBaseQuaternionAndTool) {
       Vec(scene.frames.back().poses[0].position) - Vec(scene.frames.front().poses[0].position);
   EXPECT_GT(drift.norm(), 1e-4);
   EXPECT_EQ(scene.markers.back().name, "release");
-  EXPECT_EQ(scene.markers.back().t, 2.5);
+  EXPECT_EQ(scene.markers.back().t, 2.0);
 }
 
 TEST(RunAnimationTest, JsonCarriesTheBodiesFramesAndMarkers) {
@@ -153,7 +151,7 @@ TEST(RunAnimationTest, JsonCarriesTheBodiesFramesAndMarkers) {
   EXPECT_FALSE(json["planar"].boolean);
   EXPECT_EQ(json["bodies"].items.size(), 8u);
   EXPECT_EQ(json["bodies"][0]["name"].text, "base");
-  EXPECT_EQ(json["bodies"][7]["name"].text, "box");
+  EXPECT_EQ(json["bodies"][7]["name"].text, "target");
   EXPECT_EQ(json["frames_in_run"].number, static_cast<double>(scene.frames.size()));
   const size_t kept = json["t"].items.size();
   // 3 s at no more than 60 Hz: every 17th 1 ms row (16.7 ms apart at least), and the last.
