@@ -9,8 +9,9 @@
 namespace iac {
 
 /// Everything an animation of one run needs, free of any engine: what the bodies look like,
-/// where they are at each frame, and what to draw around them. AnimationPage writes it as a
-/// three.js page, AnimationStill as an SVG picture of one frame.
+/// where they are at each frame, and what to draw around them. RunAnimation builds it from a
+/// run's files, AnimationPage writes it as a three.js page, AnimationStill as an SVG picture
+/// of one frame.
 ///
 /// Frames and units: SI (m, s). "World" is the inertial frame W of the run, right-handed,
 /// z up on screen. A pose is the position (m) of a frame's origin in its parent frame
