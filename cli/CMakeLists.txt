@@ -1,4 +1,5 @@
-# The `iac` command line: list, keys, show, run, sweep, dot and plot scenarios; summarize robots.
+# The `iac` command line: list, keys, show, run, sweep, dot, animate and plot scenarios;
+# summarize robots.
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 # Sweeps over MPI ranks when MPI is there (Debian: libopenmpi-dev, openmpi-bin; the install
@@ -6,7 +7,8 @@ find_package(Threads REQUIRED)
 find_package(MPI COMPONENTS CXX)
 
 add_executable(iac iac.cc scenario_arguments.cc run_command.cc signal_guard.cc sweep_command.cc
-                   sweep_progress.cc gnuplot.cc plot_command.cc sweep_plot.cc robot_command.cc)
+                   sweep_progress.cc gnuplot.cc plot_command.cc sweep_plot.cc robot_command.cc
+                   animate_command.cc)
 target_include_directories(iac PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(iac PRIVATE iac_diagrams CLI11::CLI11 Threads::Threads iac_warnings)
 if(MPI_CXX_FOUND)

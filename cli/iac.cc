@@ -11,7 +11,9 @@
 //                                              (under `mpirun -np N` on N ranks, when built
 //                                              with MPI)
 //   iac dot NAME|FILE [--depth N] [--all]      the scenario's block graph as Graphviz DOT
+//   iac animate DIR/NAME.csv [-o NAME.html]    the run as a self-contained 3-D animation
 //   iac plot DIR                               Figs. 2-9 from DIR/*.csv into DIR/figures/,
+//                                              every run's animation and DIR/index.html,
 //                                              or a sweep's figures from DIR/sweep.csv
 //   iac robot NAME|FILE.urdf [--end-effector LINK] [--task KIND] [--q VALUES]
 //                                              a robot model's summary (plant/robot_report.h)
@@ -27,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/animate_command.h"
 #include "cli/plot_command.h"
 #include "cli/robot_command.h"
 #include "cli/run_command.h"
@@ -156,6 +159,8 @@ int main(int argc, char** argv) {
   run->add_option("--jobs,-j", run_command.jobs, "runs in parallel (default: one per core)")
       ->check(CLI::NonNegativeNumber);
   run->add_flag("--help-keys", help_keys, "list the old flat --set keys");
+  run->add_flag("--animate", run_command.animate,
+                "also write each run's animation, DIR/NAME.html (see `iac animate`)");
   AddScenarioOptions(run, &run_options);
 
   auto* sweep = app.add_subcommand(
@@ -186,8 +191,18 @@ int main(int argc, char** argv) {
   dot->add_flag("--all", dot_all, "also draw the instrumentation (logger, diagnostics)");
   AddScenarioOptions(dot, &dot_options);
 
+  auto* animate = app.add_subcommand(
+      "animate", "write a run's 3-D animation: one self-contained HTML file (three.js)");
+  std::string animate_csv, animate_output;
+  bool animate_any_path = false;
+  animate->add_option("CSV", animate_csv, "a run's DIR/NAME.csv (NAME.scenario.yaml beside it)")
+      ->required();
+  animate->add_option("-o,--output", animate_output, "the HTML file (default: DIR/NAME.html)");
+  animate->add_flag("--allow-any-path", animate_any_path,
+                    "let the scenario's robot.urdf point outside its folder");
+
   auto* plot = app.add_subcommand(
-      "plot", "render Figs. 2-9 from DIR/*.csv, or a sweep's figures, into DIR/figures/");
+      "plot", "render Figs. 2-9 and animations from DIR/*.csv, or a sweep's figures, into DIR/");
   std::string plot_dir;
   plot->add_option("DIR", plot_dir, "directory written by `iac run --out DIR` or `iac sweep`")
       ->required();
@@ -229,6 +244,9 @@ int main(int argc, char** argv) {
       return iac::cli::RunSweepCommand(sweep_options);
     }
     if (app.got_subcommand("dot")) return Dot(dot_name, dot_options, dot_depth, dot_all);
+    if (app.got_subcommand("animate")) {
+      return iac::cli::AnimateRun(animate_csv, animate_output, iac::PathPolicy{animate_any_path});
+    }
     if (app.got_subcommand("plot")) return iac::cli::PlotDirectory(plot_dir);
     if (app.got_subcommand("robot")) return iac::cli::DescribeRobot(robot_options);
   } catch (const UsageError& e) {

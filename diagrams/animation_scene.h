@@ -4,11 +4,14 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 namespace iac {
 
 /// Everything an animation of one run needs, free of any engine: what the bodies look like,
-/// where they are at each frame, and what to draw around them. AnimationPage writes it as a
-/// three.js page, AnimationStill as an SVG picture of one frame.
+/// where they are at each frame, and what to draw around them. RunAnimation builds it from a
+/// run's files, AnimationPage writes it as a three.js page, AnimationStill as an SVG picture
+/// of one frame.
 ///
 /// Frames and units: SI (m, s). "World" is the inertial frame W of the run, right-handed,
 /// z up on screen. A pose is the position (m) of a frame's origin in its parent frame
@@ -23,7 +26,13 @@ struct AnimationScene {
   struct Pose {
     Vec3 position{0, 0, 0};  ///< origin of the frame in its parent, m
     Quat rotation{1, 0, 0, 0};
+
+    /// The pose of X (X_parent_frame), its quaternion with w >= 0.
+    static Pose Of(const Eigen::Isometry3d& X);
   };
+
+  /// `v` as a Vec3.
+  static Vec3 Point(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
   enum class ShapeKind { kBox, kCylinder, kSphere, kCapsule };
 
