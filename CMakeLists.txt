@@ -10,6 +10,23 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
+# -DIAC_FUZZ=ON: the libFuzzer programs of tests/fuzz (clang only; scripts/fuzz.sh builds them
+# into build-fuzz). Every target of that build is instrumented for coverage and built with
+# AddressSanitizer and UndefinedBehaviorSanitizer, stopping at the first report.
+option(IAC_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
+if(IAC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "IAC_FUZZ needs clang (libFuzzer), got ${CMAKE_CXX_COMPILER_ID}: "
+                        "configure with -DCMAKE_CXX_COMPILER=clang++ (see scripts/fuzz.sh)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# The sanitizer build (scripts/sanitize.sh) leaves out what runs no test of its own.
+option(IAC_BUILD_BENCHMARKS "Build the Google Benchmark programs of benchmarks/" ON)
+option(IAC_BUILD_EXAMPLES "Build the example programs of examples/ and their tests" ON)
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -71,11 +88,13 @@ endforeach()
 
 enable_testing()
 add_subdirectory(tests)
-add_subdirectory(benchmarks)
+if(IAC_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
+if(IAC_BUILD_EXAMPLES AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
   add_subdirectory(examples)
 endif()
 

@@ -18,3 +18,13 @@ if(IAC_DOT_PROGRAM AND IAC_GNUPLOT_PROGRAM)
 else()
   message(STATUS "iac_cli test skipped: needs graphviz (dot) and gnuplot")
 endif()
+
+# Table-driven tests of the program on malformed files (tests/cli/): `iac robot FILE.urdf`
+# exits 2 naming the file, line and field; the scenario YAML table is a hook for `iac run
+# FILE.yaml`.
+add_executable(cli_tests ${PROJECT_SOURCE_DIR}/tests/cli/cli_table_test.cc)
+target_link_libraries(cli_tests PRIVATE GTest::gtest_main GTest::gmock iac_warnings)
+target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(cli_tests PRIVATE IAC_PROGRAM="$<TARGET_FILE:iac>")
+add_dependencies(cli_tests iac)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

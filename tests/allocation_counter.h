@@ -28,22 +28,36 @@ std::atomic<long>& allocation_count() {
 
 }  // namespace iac::testing
 
+// Under AddressSanitizer the heap is ASan's: free() is its interceptor, which rejects a
+// block that glibc allocated ("attempting free on address which was not malloc()-ed"), so
+// the counters forward to ASan's own malloc (its interceptors, __interceptor_malloc etc.).
+#if defined(__SANITIZE_ADDRESS__)
+#define IAC_COUNTED_ALLOCATOR(name) __interceptor_##name
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define IAC_COUNTED_ALLOCATOR(name) __interceptor_##name
+#endif
+#endif
+#ifndef IAC_COUNTED_ALLOCATOR
+#define IAC_COUNTED_ALLOCATOR(name) __libc_##name
+#endif
+
 extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* p, std::size_t size);
+void* IAC_COUNTED_ALLOCATOR(malloc)(std::size_t size);
+void* IAC_COUNTED_ALLOCATOR(calloc)(std::size_t count, std::size_t size);
+void* IAC_COUNTED_ALLOCATOR(realloc)(void* p, std::size_t size);
 
 void* malloc(std::size_t size) {
   ++iac::testing::allocation_count();
-  return __libc_malloc(size);
+  return IAC_COUNTED_ALLOCATOR(malloc)(size);
 }
 void* calloc(std::size_t count, std::size_t size) {
   ++iac::testing::allocation_count();
-  return __libc_calloc(count, size);
+  return IAC_COUNTED_ALLOCATOR(calloc)(count, size);
 }
 void* realloc(void* p, std::size_t size) {
   ++iac::testing::allocation_count();
-  return __libc_realloc(p, size);
+  return IAC_COUNTED_ALLOCATOR(realloc)(p, size);
 }
 }
 

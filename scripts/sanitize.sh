@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# The sanitizer build: g++ with AddressSanitizer (and its LeakSanitizer) and
+# UndefinedBehaviorSanitizer, RelWithDebInfo, -fno-omit-frame-pointer, every report fatal
+# (-fno-sanitize-recover=all, halt_on_error=1: tests/sanitizers/environment.sh), into
+# ./build-asan; then the whole ctest suite under it. Any report fails its test. The
+# benchmark programs are left out (the sanitizers would only slow what they time), except
+# bench_experiments, whose --check is a test.
+#
+#   scripts/sanitize.sh [CTEST ARGS...]     e.g. scripts/sanitize.sh -R plant_tests
+#   env: SANITIZE_BUILD=build-asan
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build=${SANITIZE_BUILD:-build-asan}
+source tests/sanitizers/environment.sh  # ASAN_OPTIONS, UBSAN_OPTIONS, LSAN_OPTIONS
+
+flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+# Exported too: the example_find_package test configures a consumer project against the
+# installed (sanitized, static) libraries, and CMake takes its flags from these.
+export CXXFLAGS="$flags" LDFLAGS="-fsanitize=address,undefined"
+
+start=$(date +%s)
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$CXXFLAGS" \
+  -DCMAKE_EXE_LINKER_FLAGS="$LDFLAGS" -DCMAKE_SHARED_LINKER_FLAGS="$LDFLAGS" >/dev/null
+cmake --build "$build" -j "$(nproc)"
+echo "sanitize: built $build in $(($(date +%s) - start)) s"
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" "$@"

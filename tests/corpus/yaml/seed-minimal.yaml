@@ -1,0 +1,3 @@
+controller:
+  law: paper
+  gains: {kp: [4, 4], kv: [4, 4]}
