@@ -23,8 +23,9 @@ if(IAC_FUZZ)
                       -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
-# The sanitizer build (scripts/sanitize.sh) leaves out what runs no test of its own.
-option(IAC_BUILD_BENCHMARKS "Build the Google Benchmark programs of benchmarks/" ON)
+# The sanitizer and fuzzing builds leave out what runs no test: the benchmark programs
+# (bench_experiments stays: its --check is a test).
+option(IAC_BUILD_BENCHMARKS "Build the timing-only benchmark programs of benchmarks/" ON)
 option(IAC_BUILD_EXAMPLES "Build the example programs of examples/ and their tests" ON)
 
 include(GNUInstallDirs)
@@ -88,9 +89,7 @@ endforeach()
 
 enable_testing()
 add_subdirectory(tests)
-if(IAC_BUILD_BENCHMARKS)
-  add_subdirectory(benchmarks)
-endif()
+add_subdirectory(benchmarks)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
   add_subdirectory(cli)
 endif()

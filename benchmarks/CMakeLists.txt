@@ -6,8 +6,10 @@ function(iac_benchmark name)
   endif()
 endfunction()
 
-iac_benchmark(bench_framework iac_framework)
-iac_benchmark(bench_plant iac_plant)
+if(IAC_BUILD_BENCHMARKS)  # timing only, no test: left out of the sanitizer build
+  iac_benchmark(bench_framework iac_framework)
+  iac_benchmark(bench_plant iac_plant)
+endif()
 if(TARGET bench_plant)
   target_compile_definitions(bench_plant PRIVATE IAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # robots/
   iac_uses_simbody(bench_plant)  # times bare Simbody beside the plant

@@ -5,9 +5,12 @@
 #include <unordered_map>
 #include <vector>
 
-// Boost.Graph's edge iterator trips GCC 12's -Wmaybe-uninitialized (a false positive).
+// Boost.Graph's edge iterator trips GCC 12's -Wmaybe-uninitialized (a false positive);
+// clang has no such warning (and warns about the unknown name).
 #pragma GCC diagnostic push
+#if !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/graphviz.hpp>
 #include <boost/graph/subgraph.hpp>

@@ -3,8 +3,8 @@
 # UndefinedBehaviorSanitizer, RelWithDebInfo, -fno-omit-frame-pointer, every report fatal
 # (-fno-sanitize-recover=all, halt_on_error=1: tests/sanitizers/environment.sh), into
 # ./build-asan; then the whole ctest suite under it. Any report fails its test. The
-# benchmark programs are left out (the sanitizers would only slow what they time), except
-# bench_experiments, whose --check is a test.
+# timing-only benchmark programs are left out (-DIAC_BUILD_BENCHMARKS=OFF); every test
+# executable is built and run (bench_experiments too: its --check is a test).
 #
 #   scripts/sanitize.sh [CTEST ARGS...]     e.g. scripts/sanitize.sh -R plant_tests
 #   env: SANITIZE_BUILD=build-asan
@@ -20,7 +20,8 @@ export CXXFLAGS="$flags" LDFLAGS="-fsanitize=address,undefined"
 
 start=$(date +%s)
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$CXXFLAGS" \
-  -DCMAKE_EXE_LINKER_FLAGS="$LDFLAGS" -DCMAKE_SHARED_LINKER_FLAGS="$LDFLAGS" >/dev/null
+  -DCMAKE_EXE_LINKER_FLAGS="$LDFLAGS" -DCMAKE_SHARED_LINKER_FLAGS="$LDFLAGS" \
+  -DIAC_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j "$(nproc)"
 echo "sanitize: built $build in $(($(date +%s) - start)) s"
 ctest --test-dir "$build" --output-on-failure -j "$(nproc)" "$@"

@@ -26,8 +26,11 @@ void Try(Read read) {
   }
 }
 
-/// Every accessor of YamlNode on `node` and, down to `depth` levels, on its children.
-void WalkEverything(const iac::YamlNode& node, int depth) {
+/// Every accessor of YamlNode on `node` and, down to `depth` levels, on its children, for at
+/// most `budget` nodes in all: aliases share nodes, so a short text can stand for a tree of
+/// billions of nodes (ParseText's own checks visit a shared node once; this walk does not).
+void WalkEverything(const iac::YamlNode& node, int depth, int& budget) {
+  if (--budget < 0) return;
   Try([&] { node.Number(); });
   Try([&] { node.Number(iac::Bounds::Above(0)); });
   Try([&] { node.Integer(iac::Bounds::AtLeast(1)); });
@@ -40,10 +43,10 @@ void WalkEverything(const iac::YamlNode& node, int depth) {
   Try([&] { node.Size(); });
   if (depth == 0) return;
   Try([&] {
-    for (const auto& [key, value] : node.Entries()) WalkEverything(value, depth - 1);
+    for (const auto& [key, value] : node.Entries()) WalkEverything(value, depth - 1, budget);
   });
   Try([&] {
-    for (const iac::YamlNode& item : node.Items()) WalkEverything(item, depth - 1);
+    for (const iac::YamlNode& item : node.Items()) WalkEverything(item, depth - 1, budget);
   });
 }
 
@@ -52,6 +55,7 @@ void WalkEverything(const iac::YamlNode& node, int depth) {
 IAC_FUZZ_TARGET(text, iac::InputError) {
   const YAML::Node tree = iac::YamlNode::ParseText(text, kSource);
   const iac::YamlNode root(tree, kSource);
-  WalkEverything(root, 8);
+  int budget = 2000;
+  WalkEverything(root, 8, budget);
   iac::example::ReadScenario(root);
 }
