@@ -9,7 +9,11 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 namespace iac {
 namespace {
@@ -154,6 +158,81 @@ InputError SyntaxError(const std::string& text, const std::string& source,
   return InputError(source, e.mark.line + 1, e.mark.column + 1, "", message);
 }
 
+/// Where the documents of a YAML stream start, from yaml-cpp's parser events. yaml-cpp 0.7's
+/// LoadAll never returns on some invalid text (a ',' where a value starts, e.g. ", 4]"):
+/// its parser reports an empty document there, again and again, without consuming a token
+/// (jbeder/yaml-cpp#1040, fixed upstream after 0.8 by #1319). So the documents are counted
+/// first, at most two, and a document that starts where the one before it started is that
+/// stuck parser.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  /// Parses `text` up to its second document; throws what yaml-cpp throws.
+  explicit DocumentStarts(const std::string& text) {
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    while (starts_.size() < 2 && parser.HandleNextDocument(*this)) {
+    }
+  }
+  std::size_t count() const { return starts_.size(); }
+  /// Where the second document's value starts (where the document does, if it has none).
+  const YAML::Mark& second() const { return second_value_ ? *second_value_ : starts_.at(1); }
+  /// True if the parser stopped making progress (the second document starts at the first).
+  bool stuck() const { return count() == 2 && starts_[0].pos == starts_[1].pos; }
+
+  void OnDocumentStart(const YAML::Mark& mark) override { starts_.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { Value(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { Value(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    Value(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    Value(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    Value(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void Value(const YAML::Mark& mark) {
+    if (starts_.size() == 2 && !second_value_) second_value_ = mark;
+  }
+
+  std::vector<YAML::Mark> starts_;
+  std::optional<YAML::Mark> second_value_;
+};
+
+/// The one document of `text`, or InputErrors naming `source` for none, two, or text that
+/// yaml-cpp cannot parse.
+YAML::Node LoadOneDocument(const std::string& text, const std::string& source) {
+  try {
+    const DocumentStarts documents(text);
+    if (documents.stuck()) {
+      const YAML::Mark& mark = documents.second();
+      const std::size_t pos = static_cast<std::size_t>(mark.pos);
+      throw InputError(source, mark.line + 1, mark.column + 1, "",
+                       "invalid YAML: " + Quoted(text.substr(pos, 1)) + " cannot start a value");
+    }
+    if (documents.count() > 1) {
+      const YAML::Mark& mark = documents.second();
+      throw InputError(source, mark.line + 1, mark.column + 1, "",
+                       "expected one YAML document, got a second one here");
+    }
+    const YAML::Node document = documents.count() == 0 ? YAML::Node() : YAML::Load(text);
+    if (!document.IsDefined() || document.IsNull()) {
+      throw InputError(source, 0, 0, "", "the document is empty: no YAML content");
+    }
+    return document;
+  } catch (const YAML::Exception& e) {
+    throw SyntaxError(text, source, e);
+  }
+}
+
 std::string KeyPath(const std::string& parent, const std::string& key) {
   return parent.empty() ? key : parent + '.' + key;
 }
@@ -187,23 +266,10 @@ YAML::Node YamlNode::ParseFile(const std::string& path) {
 }
 
 YAML::Node YamlNode::ParseText(const std::string& text, const std::string& source) {
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(text);
-  } catch (const YAML::Exception& e) {
-    throw SyntaxError(text, source, e);
-  }
-  if (documents.empty() || documents.front().IsNull()) {
-    throw InputError(source, 0, 0, "", "the document is empty: no YAML content");
-  }
-  if (documents.size() > 1) {
-    const YAML::Mark& mark = documents[1].Mark();
-    throw InputError(source, mark.line + 1, mark.column + 1, "",
-                     "expected one YAML document, got a second one here");
-  }
+  const YAML::Node document = LoadOneDocument(text, source);
   Walk walk{text, {}, {}};
-  YamlNode(documents.front(), source).CheckTree(walk);
-  return documents.front();
+  YamlNode(document, source).CheckTree(walk);
+  return document;
 }
 
 YamlNode::YamlNode(const YAML::Node& tree, const std::string& file)

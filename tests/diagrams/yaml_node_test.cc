@@ -162,6 +162,10 @@ std::vector<Malformed> SyntaxAndDocuments() {
        3, 23, "controller.gains.kp", {"duplicate key 'kp' in 'controller.gains' (first at 3:11)"}},
       {"recursive_alias", "controller: &c [*c]\n", 1, 13, "controller[0]", {"recursive alias"}},
       // Documents.
+      // yaml-cpp 0.7's LoadAll loops forever on these (found by fuzzing, tests/corpus/yaml).
+      {"comma_at_the_start", ",\n", 1, 1, "", {"invalid YAML: ',' cannot start a value"}},
+      {"comma_then_a_flow_end", ", 4], ?kv: [4]}\n", 1, 1, "",
+       {"invalid YAML: ',' cannot start a value"}},
       {"empty_document", "", 0, 0, "", {"the document is empty"}},
       {"only_comments", "# nothing here\n", 0, 0, "", {"the document is empty"}},
       {"null_document", "~\n", 0, 0, "", {"the document is empty"}},

@@ -35,6 +35,14 @@ namespace iac::fuzz {
   std::abort();
 }
 
+/// Reports a broken property of an accepted input (e.g. a round trip that changes it) and
+/// aborts, so that libFuzzer saves the input as a crash.
+[[noreturn]] inline void Finding(const std::string& message) {
+  std::fprintf(stderr, "fuzz target: %s\n", message.c_str());
+  std::fflush(stderr);
+  std::abort();
+}
+
 /// Whether `e` is of one of the types `Allowed...` (or of a type derived from one).
 template <typename... Allowed>
 struct Accepts;
