@@ -21,10 +21,11 @@ else()
   message(STATUS "iac_cli test skipped: needs graphviz (dot) and gnuplot")
 endif()
 
-# Table-driven tests of the program on malformed files (tests/cli/): `iac robot FILE.urdf`
-# exits 2 naming the file, line and field; the scenario YAML table is a hook for `iac run
-# FILE.yaml`.
-add_executable(cli_tests ${PROJECT_SOURCE_DIR}/tests/cli/cli_table_test.cc)
+# The program's tests in C++ (tests/cli/): tables of malformed URDF files, scenario files and
+# --set values (each exits 2 naming the file, position and field); runs that give the same
+# files twice; interrupted and killed runs that leave no incomplete file under a final name.
+file(GLOB cli_test_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/cli/*.cc)
+add_executable(cli_tests ${cli_test_sources})
 target_link_libraries(cli_tests PRIVATE GTest::gtest_main GTest::gmock iac_warnings)
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cli_tests PRIVATE IAC_PROGRAM="$<TARGET_FILE:iac>")
