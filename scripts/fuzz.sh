@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of tests/fuzz (clang 14, -fsanitize=fuzzer,address,undefined)
 # into build-fuzz and runs each for a bounded time, from its seed corpus tests/corpus/NAME/.
-# Prints, per target, how long it ran, how many inputs it executed (per second), how many
-# new inputs it found, and whether it found a crash, leak, timeout or out-of-memory; fails
-# if any did. A finding is copied into tests/corpus/NAME/ (commit it once fixed: the ctest
+# Prints, per target, how long it ran, how many inputs it executed (per second), its seed
+# corpus, how many new inputs it found, the corpus it ended with, and whether it found a
+# crash, leak, timeout or out-of-memory; fails if any did. A finding is copied into tests/corpus/NAME/ (commit it once fixed: the ctest
 # fuzz_corpus_NAME replays it in every build) and printed in base64 for CI logs.
 #
 #   scripts/fuzz.sh [NAME...]          default: every tests/fuzz/NAME_fuzz.cc not pending
@@ -74,13 +74,14 @@ for i in "${!names[@]}"; do wait "${pids[$i]}" || true; done
 
 final_stat() { sed -n "s/^stat::$2: *//p" "$1" | tail -n 1; }
 echo
-echo "| fuzz target | seconds | executions | exec/s | new inputs | corpus | peak RSS (MB) | result |"
-echo "| --- | --- | --- | --- | --- | --- | --- | --- |"
+echo "| fuzz target | seconds | executions | exec/s | seeds + regressions | new inputs | corpus at the end | peak RSS (MB) | result |"
+echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 for name in "${names[@]}"; do
   dir=$work/$name log=$work/$name/log.txt
   runs=$(final_stat "$log" number_of_executed_units) speed=$(final_stat "$log" average_exec_per_sec)
   added=$(final_stat "$log" new_units_added) rss=$(final_stat "$log" peak_rss_mb)
-  corpus=$(find "$dir/corpus" -type f | wc -l)
+  seeds=$(find "tests/corpus/$name" -type f 2>/dev/null | wc -l)
+  corpus=$((seeds + $(find "$dir/corpus" -type f | wc -l)))
   findings=$(find "$dir/artifacts" -type f | wc -l)
   if [ "$findings" -gt 0 ]; then
     result="FOUND $findings: $(grep -m1 -oE 'ERROR: [A-Za-z]+: [a-z-]+|fuzz target: .{0,60}|ERROR: libFuzzer: [a-z-]+|SUMMARY: [A-Za-z]+: [^ ]+ [^ ]+' "$log" | head -n 1)"
@@ -91,7 +92,8 @@ for name in "${names[@]}"; do
   else
     result="nothing found"
   fi
-  echo "| $name | $seconds | ${runs:-?} | ${speed:-?} | ${added:-?} | $corpus | ${rss:-?} | $result |"
+  echo "| $name | $seconds | ${runs:-?} | ${speed:-?} | $seeds | ${added:-?} | $corpus | ${rss:-?} |" \
+    "$result |"
 done
 for name in "${names[@]}"; do
   for artifact in "$work/$name"/artifacts/*; do

@@ -23,5 +23,18 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$CXX
   -DCMAKE_EXE_LINKER_FLAGS="$LDFLAGS" -DCMAKE_SHARED_LINKER_FLAGS="$LDFLAGS" \
   -DIAC_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" -j "$(nproc)"
-echo "sanitize: built $build in $(($(date +%s) - start)) s"
-ctest --test-dir "$build" --output-on-failure -j "$(nproc)" "$@"
+built=$(date +%s)
+echo "sanitize: built $build ($flags) in $((built - start)) s"
+echo "sanitize: ASAN_OPTIONS=$ASAN_OPTIONS"
+echo "sanitize: UBSAN_OPTIONS=$UBSAN_OPTIONS"
+status=0
+ctest --test-dir "$build" --output-on-failure -j "$(nproc)" "$@" | tee "$build/ctest.log" ||
+  status=$?
+echo "sanitize: $(grep -E '^[0-9]+% tests passed' "$build/ctest.log" || echo 'no ctest summary')" \
+  "in $(($(date +%s) - built)) s under ASan, LSan and UBSan"
+if grep -qE '^(==[0-9]+==ERROR|SUMMARY: (Address|Leak|UndefinedBehavior)Sanitizer)|runtime error:' \
+  "$build/ctest.log"; then
+  echo "sanitize: sanitizer reports in the output above" >&2
+  [ "$status" -ne 0 ] || status=1
+fi
+exit "$status"

@@ -85,7 +85,7 @@ int RunTarget(void (*body)(const std::string&), const std::uint8_t* data, std::s
 
 /// Defines the target's body `void (const std::string& TEXT)`; the rest of the arguments
 /// are the exception types that reject an input.
-#define IAC_FUZZ_TARGET(TEXT, ...)                                                     \
+#define IAC_FUZZ_TARGET(TEXT, ...)                                                    \
   static void IacFuzzBody(const std::string& TEXT);                                   \
   extern "C" const char* IacFuzzPending() { return nullptr; }                         \
   extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) { \
@@ -96,10 +96,10 @@ int RunTarget(void (*body)(const std::string&), const std::uint8_t* data, std::s
 /// A target that waits for its entry point: it compiles and does nothing; its replay test
 /// is skipped (exit 77), scripts/fuzz.sh skips it (it looks for IAC_FUZZ_PENDING in the
 /// source), and the libFuzzer program, run by hand, says so and exits.
-#define IAC_FUZZ_PENDING(REASON)                                                        \
-  extern "C" const char* IacFuzzPending() { return REASON; }                           \
-  extern "C" int LLVMFuzzerInitialize(int*, char***) {                                 \
-    std::fprintf(stderr, "fuzz target pending, nothing to fuzz: %s\n", REASON);        \
-    std::exit(0);                                                                      \
-  }                                                                                    \
+#define IAC_FUZZ_PENDING(REASON)                                                \
+  extern "C" const char* IacFuzzPending() { return REASON; }                    \
+  extern "C" int LLVMFuzzerInitialize(int*, char***) {                          \
+    std::fprintf(stderr, "fuzz target pending, nothing to fuzz: %s\n", REASON); \
+    std::exit(0);                                                               \
+  }                                                                             \
   extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t*, std::size_t) { return 0; }
