@@ -28,6 +28,7 @@ file(GLOB cli_test_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/cli/*.c
 add_executable(cli_tests ${cli_test_sources})
 target_link_libraries(cli_tests PRIVATE GTest::gtest_main GTest::gmock iac_warnings)
 target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(cli_tests PRIVATE IAC_PROGRAM="$<TARGET_FILE:iac>")
+target_compile_definitions(cli_tests PRIVATE IAC_PROGRAM="$<TARGET_FILE:iac>"
+                                            IAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests iac)
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
