@@ -214,12 +214,12 @@ const std::vector<BadFile> kMalformedFiles = {
      "iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/>\n    </inertial>",
      "", "47", forearm, "inertial", {"is required", "none found"}},
     {"inertial_origin_two_numbers", R"(<origin xyz="0.5 0 0"/>
-    <mass value="5"/>)", R"(<origin xyz="0.5 0"/>
-    <mass value="5"/>)", "31", arm, "inertial/origin/xyz",
+      <mass value="5"/>)", R"(<origin xyz="0.5 0"/>
+      <mass value="5"/>)", "31", arm, "inertial/origin/xyz",
      {"must be 3 finite numbers", "got '0.5 0'"}},
     {"inertial_origin_rpy_word", R"(<origin xyz="0 0 0" rpy="0 0 0"/>
-    <mass)", R"(<origin xyz="0 0 0" rpy="0 0 x"/>
-    <mass)", "12", base, "inertial/origin/rpy", {"must be 3 finite numbers", "got '0 0 x'"}},
+      <mass)", R"(<origin xyz="0 0 0" rpy="0 0 x"/>
+      <mass)", "12", base, "inertial/origin/rpy", {"must be 3 finite numbers", "got '0 0 x'"}},
     // Joints.
     {"joint_type_unknown", R"(type="revolute")", R"(type="hinge")", "22", shoulder, "type",
      {"must be revolute, continuous, prismatic or fixed", "got 'hinge'"}},
