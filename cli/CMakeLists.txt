@@ -36,3 +36,15 @@ if(IAC_DOT_PROGRAM AND IAC_GNUPLOT_PROGRAM)
 else()
   message(STATUS "iac_cli test skipped: needs graphviz (dot) and gnuplot")
 endif()
+
+# The program's tests in C++ (tests/cli/): tables of malformed URDF files, scenario files and
+# --set values (each exits 2 naming the file, position and field); runs that give the same
+# files twice; interrupted and killed runs that leave no incomplete file under a final name.
+file(GLOB cli_test_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/cli/*.cc)
+add_executable(cli_tests ${cli_test_sources})
+target_link_libraries(cli_tests PRIVATE GTest::gtest_main GTest::gmock iac_warnings)
+target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(cli_tests PRIVATE IAC_PROGRAM="$<TARGET_FILE:iac>"
+                                            IAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(cli_tests iac)
+gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
