@@ -6,8 +6,10 @@ function(iac_benchmark name)
   endif()
 endfunction()
 
-iac_benchmark(bench_framework iac_framework)
-iac_benchmark(bench_plant iac_plant)
+if(IAC_BUILD_BENCHMARKS)  # timing only, no test: left out of the sanitizer build
+  iac_benchmark(bench_framework iac_framework)
+  iac_benchmark(bench_plant iac_plant)
+endif()
 if(TARGET bench_plant)
   target_compile_definitions(bench_plant PRIVATE IAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # robots/
   iac_uses_simbody(bench_plant)  # times bare Simbody beside the plant
@@ -16,6 +18,8 @@ iac_benchmark(bench_experiments iac_diagrams)
 if(TARGET bench_experiments)
   iac_uses_simbody(bench_experiments)  # its hand-fused loop calls Simbody directly
 endif()
+
+iac_benchmark(bench_sweep iac_diagrams)
 
 # The fused loop of bench_experiments must compute what the diagram computes.
 if(TARGET bench_experiments)

@@ -1,8 +1,5 @@
 #include "cli/plot_command.h"
 
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -15,12 +12,13 @@
 #include <stdexcept>
 #include <vector>
 
+#include "cli/animate_command.h"
+#include "cli/gnuplot.h"
+#include "cli/sweep_plot.h"
 #include "cli/usage_error.h"
 #include "diagrams/input_error.h"
 #include "diagrams/yaml_node.h"
 #include "diagrams/yaml_overrides.h"
-
-extern char** environ;
 
 namespace iac::cli {
 namespace {
@@ -52,31 +50,6 @@ std::string ObstacleVariables(const fs::path& dir) {
          "; release=" + ScenarioValue(dir, "fig8", "payloads[0].release_time", "-1");
 }
 
-/// Runs `argv` (searched on PATH) and returns its exit status; -1 if it could not start.
-int Spawn(const std::vector<std::string>& argv) {
-  std::vector<char*> args;
-  for (const std::string& arg : argv) args.push_back(const_cast<char*>(arg.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawnp(&pid, args[0], nullptr, nullptr, args.data(), environ) != 0) return -1;
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-/// The folder of the gnuplot scripts: $IAC_PLOT_DIR, else the installed copy next to this
-/// program (<prefix>/share/iac/plot), else the source tree's scripts/plot.
-fs::path PlotScriptDir() {
-  if (const char* env = std::getenv("IAC_PLOT_DIR"); env != nullptr && *env != '\0') return env;
-  std::error_code error;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  if (!error) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "iac" / "plot";
-    if (fs::exists(installed / "common.gp", error)) return installed;
-  }
-  return IAC_PLOT_DIR;
-}
-
 /// The header names of a CSV file; empty if it cannot be read.
 std::set<std::string> CsvColumns(const fs::path& csv) {
   std::ifstream in(csv);
@@ -103,6 +76,11 @@ const std::vector<Figure>& Figures() {
   const std::vector<std::string> path{"t", "ee_x", "ee_y", "ee_x_des", "ee_y_des"};
   const std::vector<std::string> innovation{"t", "innov_1", "innov_2"};
   const std::vector<std::string> velocity{"t", "ee_vx", "ee_vy", "ee_vx_des", "ee_vy_des"};
+  // The ETS-VII runs by law (paper form left, extended right), the ideal in both.
+  const std::vector<std::string> ets7_paper{"ets7-ideal", "ets7-payload", "ets7-iac",
+                                            "ets7-release"};
+  const std::vector<std::string> ets7_extended{"ets7-ideal", "ets7-iac-ext", "ets7-iac-composed",
+                                               "ets7-release-iac"};
   const std::vector<std::string> pose{"t",        "ee_x",     "ee_y",    "ee_z",
                                       "ee_x_des", "ee_y_des", "ee_z_des"};
   const std::vector<std::string> attitude{
@@ -163,17 +141,14 @@ const std::vector<Figure>& Figures() {
        {"fig4", "fig8"},
        {},
        {"t", "rho_G"}},
-      {"ets7-error",
-       "error3d.gp",
-       "ETS-VII: tool position error",
-       {"ets7-ideal", "ets7-payload", "ets7-iac", "ets7-release"},
-       {"ets7-ideal", "ets7-iac-ext", "ets7-iac-composed", "ets7-release-iac"},
+      {"ets7-error", "error3d.gp", "ETS-VII: tool position error", ets7_paper, ets7_extended, pose},
+      {"ets7-position",
+       "components.gp",
+       "ETS-VII: tool position components, unknown target",
+       {"ets7-payload"},
+       {"ets7-iac-ext"},
        pose},
-      {"ets7-attitude",
-       "attitude.gp",
-       "ETS-VII: tool attitude error",
-       {"ets7-ideal", "ets7-payload", "ets7-iac", "ets7-release"},
-       {"ets7-ideal", "ets7-iac-ext", "ets7-iac-composed", "ets7-release-iac"},
+      {"ets7-attitude", "attitude.gp", "ETS-VII: tool attitude error", ets7_paper, ets7_extended,
        attitude},
       {"ets7-path",
        "path3d.gp",
@@ -185,7 +160,7 @@ const std::vector<Figure>& Figures() {
        "base_attitude.gp",
        "ETS-VII: how far the chaser turns",
        {"ets7-ideal", "ets7-payload", "ets7-iac"},
-       {"ets7-ideal", "ets7-iac-ext", "ets7-iac-composed", "ets7-release-iac"},
+       ets7_extended,
        {"t", "qw_s"}},
       {"planar3-error",
        "error.gp",
@@ -232,11 +207,49 @@ std::string AvailableRuns(const fs::path& dir, const Figure& figure,
   return available;
 }
 
-/// A string literal for gnuplot's -e (single-quoted; single quotes are doubled).
-std::string GnuplotString(const std::string& text) {
-  std::string quoted = "'";
-  for (char c : text) quoted += (c == '\'') ? std::string("''") : std::string(1, c);
-  return quoted + "'";
+/// The second panel's runs: `right` if it shows any run the first panel does not (the
+/// extended-law twins), else none.
+std::string SecondPanel(const Figure& figure, const std::string& right) {
+  std::istringstream words(right);
+  for (std::string word; words >> word;) {
+    if (std::find(figure.left.begin(), figure.left.end(), word) == figure.left.end()) return right;
+  }
+  return "";
+}
+
+/// Figs. 2-9 and the others of Figures() from `dir`'s CSVs into `dir`/figures/.
+WrittenFiles PlotFigures(const fs::path& dir, const fs::path& scripts) {
+  const fs::path figures_dir = dir / "figures";
+  fs::create_directories(figures_dir);
+  const std::string obstacle = ObstacleVariables(dir);
+  WrittenFiles files;
+  for (const Figure& figure : Figures()) {
+    const std::string left = AvailableRuns(dir, figure, figure.left);
+    if (left.empty()) {
+      std::cerr << "iac plot: skipping figure " << figure.name << " (none of its runs)\n";
+      continue;
+    }
+    const std::string right = SecondPanel(figure, AvailableRuns(dir, figure, figure.right));
+    for (const std::string format : {"png", "svg"}) {
+      const fs::path output = figures_dir / (figure.name + "." + format);
+      const std::string variables =
+          "dir=" + GnuplotString(dir.string()) + "; scripts=" + GnuplotString(scripts.string()) +
+          "; output=" + GnuplotString(output.string()) + "; format=" + GnuplotString(format) +
+          "; figure=" + GnuplotString(figure.name) + "; caption=" + GnuplotString(figure.caption) +
+          "; left=" + GnuplotString(left) + "; right=" + GnuplotString(right) + "; " + obstacle;
+      const int status = Spawn({"gnuplot", "-e", variables, (scripts / figure.script).string()});
+      if (status == 0 && fs::exists(output)) {
+        ++files.written;
+      } else {
+        std::cerr << "iac plot: gnuplot failed on " << (scripts / figure.script).string() << " for "
+                  << output.string() << " (status " << status << ")\n";
+        ++files.failed;
+      }
+    }
+  }
+  std::cerr << "iac plot: wrote " << files.written << " files to " << figures_dir.string()
+            << "/ (scripts from " << scripts.string() << ")\n";
+  return files;
 }
 
 }  // namespace
@@ -247,60 +260,16 @@ int PlotDirectory(const std::string& dir_text) {
     throw UsageError("iac plot: '" + dir_text +
                      "' is not a directory (write one with `iac run all --out " + dir_text + "`)");
   }
+  if (fs::exists(dir / "sweep.csv")) return PlotSweepDirectory(dir_text);
   const fs::path scripts = PlotScriptDir();
-  if (!fs::exists(scripts / "common.gp")) {
-    throw std::runtime_error("iac plot: no gnuplot scripts in '" + scripts.string() +
-                             "' (set IAC_PLOT_DIR to the folder holding common.gp)");
-  }
-  if (Spawn({"gnuplot", "-e", "set terminal pngcairo; set terminal svg"}) != 0) {
-    throw std::runtime_error(
-        "iac plot: needs gnuplot with the pngcairo and svg terminals (Debian: gnuplot-nox); "
-        "check with `gnuplot -e \"set terminal\"`");
-  }
-  const fs::path figures_dir = dir / "figures";
-  fs::create_directories(figures_dir);
-
-  const std::string obstacle = ObstacleVariables(dir);
-  int written = 0, failed = 0;
-  for (const Figure& figure : Figures()) {
-    const std::string left = AvailableRuns(dir, figure, figure.left);
-    if (left.empty()) {
-      std::cerr << "iac plot: skipping figure " << figure.name << " (none of its runs)\n";
-      continue;
-    }
-    std::string right = AvailableRuns(dir, figure, figure.right);
-    // A second panel only for runs the first does not show (e.g. no -ext run written).
-    bool new_run = false;
-    std::istringstream words(right);
-    for (std::string word; words >> word;) {
-      new_run =
-          new_run || std::find(figure.left.begin(), figure.left.end(), word) == figure.left.end();
-    }
-    if (!new_run) right.clear();
-    for (const std::string format : {"png", "svg"}) {
-      const fs::path output = figures_dir / (figure.name + "." + format);
-      const std::string variables =
-          "dir=" + GnuplotString(dir.string()) + "; scripts=" + GnuplotString(scripts.string()) +
-          "; output=" + GnuplotString(output.string()) + "; format=" + GnuplotString(format) +
-          "; figure=" + GnuplotString(figure.name) + "; caption=" + GnuplotString(figure.caption) +
-          "; left=" + GnuplotString(left) + "; right=" + GnuplotString(right) + "; " + obstacle;
-      const int status = Spawn({"gnuplot", "-e", variables, (scripts / figure.script).string()});
-      if (status == 0 && fs::exists(output)) {
-        ++written;
-      } else {
-        std::cerr << "iac plot: gnuplot failed on " << (scripts / figure.script).string() << " for "
-                  << output.string() << " (status " << status << ")\n";
-        ++failed;
-      }
-    }
-  }
-  std::cerr << "iac plot: wrote " << written << " files to " << figures_dir.string()
-            << "/ (scripts from " << scripts.string() << ")\n";
-  if (written == 0) {
-    std::cerr << "iac plot: no figure written: no experiment CSV in '" << dir_text << "'\n";
+  RequireGnuplot(scripts);
+  const WrittenFiles figures = PlotFigures(dir, scripts);
+  const WrittenFiles animations = AnimateDirectory(dir_text);
+  if (figures.written + animations.written == 0) {
+    std::cerr << "iac plot: nothing written: no experiment CSV in '" << dir_text << "'\n";
     return kExitFailure;
   }
-  return failed == 0 ? 0 : kExitFailure;
+  return figures.failed + animations.failed == 0 ? 0 : kExitFailure;
 }
 
 }  // namespace iac::cli
