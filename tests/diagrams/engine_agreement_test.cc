@@ -92,8 +92,8 @@ TEST_P(EngineAgreement, TheEndEffectorFollowsSimbodysWithinAMicrometreAndTheVerd
 INSTANTIATE_TEST_SUITE_P(Planar, EngineAgreement,
                          ::testing::Values("fig2", "fig3", "fig4", "fig4-ext", "fig4b-ext", "fig7",
                                            "fig7-ext", "fig8", "fig8-ext"),
-                         [](const auto& info) {
-                           std::string name = info.param;
+                         [](const ::testing::TestParamInfo<const char*>& param) {
+                           std::string name = param.param;
                            std::replace(name.begin(), name.end(), '-', '_');
                            return name;
                          });
