@@ -4,7 +4,9 @@
 # (-fno-sanitize-recover=all, halt_on_error=1: tests/sanitizers/environment.sh), into
 # ./build-asan; then the whole ctest suite under it. Any report fails its test. The
 # timing-only benchmark programs are left out (-DIAC_BUILD_BENCHMARKS=OFF); every test
-# executable is built and run (bench_experiments too: its --check is a test).
+# executable is built and run (bench_experiments too: its --check is a test). Built without
+# MPI: OpenMPI's own start-up allocations are never freed and LeakSanitizer would report them
+# in every `mpirun` of cli_test.sh; the sweep's MPI executor is covered by the Release tests.
 #
 #   scripts/sanitize.sh [CTEST ARGS...]     e.g. scripts/sanitize.sh -R plant_tests
 #   env: SANITIZE_BUILD=build-asan
@@ -21,7 +23,7 @@ export CXXFLAGS="$flags" LDFLAGS="-fsanitize=address,undefined"
 start=$(date +%s)
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$CXXFLAGS" \
   -DCMAKE_EXE_LINKER_FLAGS="$LDFLAGS" -DCMAKE_SHARED_LINKER_FLAGS="$LDFLAGS" \
-  -DIAC_BUILD_BENCHMARKS=OFF >/dev/null
+  -DIAC_BUILD_BENCHMARKS=OFF -DCMAKE_DISABLE_FIND_PACKAGE_MPI=ON >/dev/null
 cmake --build "$build" -j "$(nproc)"
 built=$(date +%s)
 echo "sanitize: built $build ($flags) in $((built - start)) s"
