@@ -25,8 +25,9 @@ namespace iac {
 /// fit (a step longer than a sample period) stops the sweep before it starts.
 class SweepReader {
  public:
-  /// The most runs a sweep may have.
-  static constexpr long long kMaxRuns = 10'000'000;
+  /// The most runs a sweep may have (its every run is read before it starts: about 3 ms each
+  /// for a planar scenario, so this is most of an hour).
+  static constexpr long long kMaxRuns = 1'000'000;
 
   static SweepPlan ReadFile(const std::string& path, const PathPolicy& policy = {});
   /// The same for `text`, read as the file `source` in folder `directory`.

@@ -174,7 +174,7 @@ const Malformed kMalformed[] = {
      "expected one of none, failed, all, got 'some'"},
     {"too_many_runs",
      kBase + "random: {samples: 1000000}\ngrid: {k0: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]}\n", 1, 1,
-     "", "more than 10000000 runs"},
+     "", "more than 1000000 runs"},
     {"bad_syntax", kBase + "grid: [\n", 3, 1, "", "invalid YAML"},
     {"duplicate_key", kBase + "grid: {k0: [1]}\ngrid: {k0: [2]}\n", 3, 1, "grid",
      "duplicate key 'grid'"},
