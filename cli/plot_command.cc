@@ -1,6 +1,5 @@
 #include "cli/plot_command.h"
 
-
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>

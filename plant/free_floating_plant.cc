@@ -89,8 +89,8 @@ class FreeFloatingPlant::Scratch : public BlockScratch {
   Eigen::VectorXd x;
 };
 
-FreeFloatingPlant::FreeFloatingPlant(std::string name, const RobotSetup& setup,
-                                     Eigen::VectorXd q0, Eigen::VectorXd v0)
+FreeFloatingPlant::FreeFloatingPlant(std::string name, const RobotSetup& setup, Eigen::VectorXd q0,
+                                     Eigen::VectorXd v0)
     : LeafBlock(std::move(name)) {
   impl_ = std::make_unique<Impl>(setup);
   u_ = &DeclareInput("u", impl_->n);
@@ -139,16 +139,14 @@ void FreeFloatingPlant::DeclarePayloadEvents() {
   for (int k = 0; k < num_payloads(); ++k) {
     const Payload& p = impl_->setup.payloads[k];
     if (p.grasp_time) {
-      DeclareEventTimes("grasp_" + p.name, {*p.grasp_time},
-                        [this, k](const BlockContext& pre, StateUpdate& next) {
-                          Grasp(k, pre, next);
-                        });
+      DeclareEventTimes(
+          "grasp_" + p.name, {*p.grasp_time},
+          [this, k](const BlockContext& pre, StateUpdate& next) { Grasp(k, pre, next); });
     }
     if (p.release_time) {
-      DeclareEventTimes("release_" + p.name, {*p.release_time},
-                        [this, k](const BlockContext&, StateUpdate& next) {
-                          held_[k]->Set(next, false);
-                        });
+      DeclareEventTimes(
+          "release_" + p.name, {*p.release_time},
+          [this, k](const BlockContext&, StateUpdate& next) { held_[k]->Set(next, false); });
     }
   }
 }
@@ -215,10 +213,9 @@ void FreeFloatingPlant::DeclareTaskOutputs() {
         impl_->task.CalcVelocity(RealizeVelocity(c), y);
       },
       Feedthrough::None());
-  DeclareOutput("ee_acceleration", k,
-                [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-                  impl_->task.CalcAcceleration(RealizeAcceleration(c), y);
-                });
+  DeclareOutput("ee_acceleration", k, [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
+    impl_->task.CalcAcceleration(RealizeAcceleration(c), y);
+  });
 }
 
 void FreeFloatingPlant::DeclareModelOutputs() {
@@ -294,9 +291,8 @@ Eigen::VectorXd FreeFloatingPlant::MakeContinuousState(const Eigen::VectorXd& q,
   if (q.size() != m.nq || v.size() != m.nv) {
     throw std::invalid_argument("FreeFloatingPlant '" + path() +
                                 "': MakeContinuousState needs q and v of sizes " +
-                                std::to_string(m.nq) + " and " + std::to_string(m.nv) +
-                                ", got " + std::to_string(q.size()) + " and " +
-                                std::to_string(v.size()));
+                                std::to_string(m.nq) + " and " + std::to_string(m.nv) + ", got " +
+                                std::to_string(q.size()) + " and " + std::to_string(v.size()));
   }
   const SimTK::State& s = m.system.default_state();
   Eigen::VectorXd x(m.nq_all + m.nu_all);

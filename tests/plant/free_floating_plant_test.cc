@@ -140,13 +140,28 @@ TEST(FreeFloatingPlant, OnlyAccelerationsAreDirectFeedthrough) {
     const bool accel = name == "qdd_m" || name == "xdd_s" || name == "ee_acceleration";
     EXPECT_EQ(plant.HasDirectFeedthrough(0, i), accel) << name;
   }
-  const std::vector<std::pair<std::string, int>> sizes = {
-      {"q", 5},       {"v", 5},         {"q_m", 2},        {"qd_m", 2},
-      {"qdd_m", 2},   {"x_s", 3},       {"xd_s", 3},       {"xdd_s", 3},
-      {"ee_pose", 2}, {"ee_velocity", 2}, {"ee_acceleration", 2}, {"momentum", 3},
-      {"H", 25},      {"V", 5},         {"J", 10},         {"J_bias", 2},
-      {"H_m", 4},     {"V_m", 2},       {"x_true", 6},     {"kinetic_energy", 1},
-      {"payload_poses", 7}, {"payload_velocities", 6}};
+  const std::vector<std::pair<std::string, int>> sizes = {{"q", 5},
+                                                          {"v", 5},
+                                                          {"q_m", 2},
+                                                          {"qd_m", 2},
+                                                          {"qdd_m", 2},
+                                                          {"x_s", 3},
+                                                          {"xd_s", 3},
+                                                          {"xdd_s", 3},
+                                                          {"ee_pose", 2},
+                                                          {"ee_velocity", 2},
+                                                          {"ee_acceleration", 2},
+                                                          {"momentum", 3},
+                                                          {"H", 25},
+                                                          {"V", 5},
+                                                          {"J", 10},
+                                                          {"J_bias", 2},
+                                                          {"H_m", 4},
+                                                          {"V_m", 2},
+                                                          {"x_true", 6},
+                                                          {"kinetic_energy", 1},
+                                                          {"payload_poses", 7},
+                                                          {"payload_velocities", 6}};
   for (const auto& [name, size] : sizes) EXPECT_EQ(plant.output(name).size(), size) << name;
   EXPECT_EQ(plant.input("u").size(), 2);
 }
@@ -456,8 +471,9 @@ TEST(FreeFloatingPlantSpatial, MomentumIsConservedThroughGraspsAndReleases) {
       ke_reference = ke;
       work_reference = work;
     }
-    max_energy_error = std::max(max_energy_error, std::abs(ke - ke_reference - (work - work_reference)) /
-                                                      std::max(ke_reference, 1.0));
+    max_energy_error =
+        std::max(max_energy_error, std::abs(ke - ke_reference - (work - work_reference)) /
+                                       std::max(ke_reference, 1.0));
     return MonitorVerdict{};
   });
   const SimulationResult result = simulator.AdvanceTo(10.0);
