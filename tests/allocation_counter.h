@@ -3,7 +3,8 @@
 // Test helper for the allocation tests: counts every heap allocation of the whole test
 // executable, through operator new and through malloc/calloc/realloc (Eigen allocates
 // dynamic-size matrices with malloc directly), forwarding to glibc's allocator, so every
-// other test in the executable is unaffected.
+// other test in the executable is unaffected. Under AddressSanitizer only operator new is
+// counted (below).
 //
 // Include this header from exactly ONE .cc file per test executable: a replacement
 // operator new/delete must be defined once in the program and must not be inline, so it
@@ -28,44 +29,52 @@ std::atomic<long>& allocation_count() {
 
 }  // namespace iac::testing
 
-// Under AddressSanitizer the heap is ASan's: free() is its interceptor, which rejects a
-// block that glibc allocated ("attempting free on address which was not malloc()-ed"), so
-// the counters forward to ASan's own malloc (its interceptors, __interceptor_malloc etc.).
 #if defined(__SANITIZE_ADDRESS__)
-#define IAC_COUNTED_ALLOCATOR(name) __interceptor_##name
+#define IAC_ALLOCATION_COUNTER_ASAN 1
 #elif defined(__has_feature)
 #if __has_feature(address_sanitizer)
-#define IAC_COUNTED_ALLOCATOR(name) __interceptor_##name
+#define IAC_ALLOCATION_COUNTER_ASAN 1
 #endif
-#endif
-#ifndef IAC_COUNTED_ALLOCATOR
-#define IAC_COUNTED_ALLOCATOR(name) __libc_##name
 #endif
 
+#ifdef IAC_ALLOCATION_COUNTER_ASAN
+// Under AddressSanitizer (scripts/sanitize.sh) the heap is ASan's, and malloc is not
+// interposed: the dynamic loader calls malloc while ASan initializes its interceptors,
+// before its shadow memory exists, so an instrumented malloc of ours crashes there (and an
+// uninstrumented one would have to forward to ASan's, which is not ready either). Only
+// operator new is counted: the allocation tests still run, on the allocations C++ makes;
+// Eigen's malloc is counted in the normal builds.
+[[gnu::noinline]] void* operator new(std::size_t size) {
+  ++iac::testing::allocation_count();
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+#else
 extern "C" {
-void* IAC_COUNTED_ALLOCATOR(malloc)(std::size_t size);
-void* IAC_COUNTED_ALLOCATOR(calloc)(std::size_t count, std::size_t size);
-void* IAC_COUNTED_ALLOCATOR(realloc)(void* p, std::size_t size);
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t count, std::size_t size);
+void* __libc_realloc(void* p, std::size_t size);
 
 void* malloc(std::size_t size) {
   ++iac::testing::allocation_count();
-  return IAC_COUNTED_ALLOCATOR(malloc)(size);
+  return __libc_malloc(size);
 }
 void* calloc(std::size_t count, std::size_t size) {
   ++iac::testing::allocation_count();
-  return IAC_COUNTED_ALLOCATOR(calloc)(count, size);
+  return __libc_calloc(count, size);
 }
 void* realloc(void* p, std::size_t size) {
   ++iac::testing::allocation_count();
-  return IAC_COUNTED_ALLOCATOR(realloc)(p, size);
+  return __libc_realloc(p, size);
 }
 }
 
 // noinline: inlined into the same file's container code, GCC's -Wmismatched-new-delete
-// would pair this free() with the library's operator new.
+// would pair this free() with the library's operator new. Counted by malloc.
 [[gnu::noinline]] void* operator new(std::size_t size) {
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
+#endif
 [[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
 [[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
