@@ -10,8 +10,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
-# -DIAC_FUZZ=ON: the libFuzzer programs of tests/fuzz (clang only; scripts/fuzz.sh builds them
-# into build-fuzz). Every target of that build is instrumented for coverage and built with
+# -DIAC_FUZZ=ON: the libFuzzer programs of tests/fuzz (clang only; the sanitized build of
+# scripts/sanitized-build.sh, ./build-asan). Every target of that build is instrumented for coverage and built with
 # AddressSanitizer and UndefinedBehaviorSanitizer, stopping at the first report.
 option(IAC_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
 if(IAC_FUZZ)

@@ -24,4 +24,5 @@ iac_benchmark(bench_sweep iac_diagrams)
 # The fused loop of bench_experiments must compute what the diagram computes.
 if(TARGET bench_experiments)
   add_test(NAME bench_experiments_fused_agrees COMMAND bench_experiments --check)
+  set_tests_properties(bench_experiments_fused_agrees PROPERTIES COST 20)  # two full runs
 endif()

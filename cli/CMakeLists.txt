@@ -32,7 +32,7 @@ if(IAC_DOT_PROGRAM AND IAC_GNUPLOT_PROGRAM)
   add_test(NAME iac_cli
            COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:iac>
                    ${CMAKE_CURRENT_BINARY_DIR}/cli_test)
-  set_tests_properties(iac_cli PROPERTIES TIMEOUT 600)
+  set_tests_properties(iac_cli PROPERTIES TIMEOUT 600 COST 50)  # the longest: start it first
 else()
   message(STATUS "iac_cli test skipped: needs graphviz (dot) and gnuplot")
 endif()

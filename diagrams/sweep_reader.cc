@@ -9,6 +9,7 @@
 #include <limits>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 
 #include "diagrams/input_error.h"
 #include "diagrams/scenario_reader.h"
@@ -93,9 +94,14 @@ SweepPlan SweepReader::ReadFile(const std::string& path, const PathPolicy& polic
 }
 
 SweepPlan SweepReader::ReadText(const std::string& text, const std::string& source,
-                                const std::string& directory, const PathPolicy& policy) {
+                                const std::string& directory, const PathPolicy& policy,
+                                long long max_runs) {
+  if (max_runs < 1 || max_runs > kMaxRuns) {
+    throw std::invalid_argument("SweepReader: max_runs must be in [1, " + std::to_string(kMaxRuns) +
+                                "], not " + std::to_string(max_runs));
+  }
   const YAML::Node tree = YamlNode::ParseText(text, source);
-  SweepReader reader(directory, policy);
+  SweepReader reader(directory, policy, max_runs);
   return reader.Read(YamlNode(tree, source), source);
 }
 
@@ -263,10 +269,10 @@ void SweepReader::CheckRunCount(const YamlNode& root) const {
   long long runs = spec_.samples;
   for (const SweepSpec::GridAxis& axis : spec_.grid) {
     runs *= static_cast<long long>(axis.yaml.size());
-    if (runs > kMaxRuns) break;
+    if (runs > max_runs_) break;
   }
-  if (runs > kMaxRuns) {
-    throw root.Error("the sweep has more than " + std::to_string(kMaxRuns) +
+  if (runs > max_runs_) {
+    throw root.Error("the sweep has more than " + std::to_string(max_runs_) +
                      " runs; split it into several sweeps");
   }
 }

@@ -30,9 +30,12 @@ class SweepReader {
   static constexpr long long kMaxRuns = 1'000'000;
 
   static SweepPlan ReadFile(const std::string& path, const PathPolicy& policy = {});
-  /// The same for `text`, read as the file `source` in folder `directory`.
+  /// The same for `text`, read as the file `source` in folder `directory`. A sweep of more
+  /// than `max_runs` runs (at most kMaxRuns) is rejected before any run is read (the fuzz
+  /// target bounds its inputs' cost so).
   static SweepPlan ReadText(const std::string& text, const std::string& source,
-                            const std::string& directory, const PathPolicy& policy = {});
+                            const std::string& directory, const PathPolicy& policy = {},
+                            long long max_runs = kMaxRuns);
 
  private:
   /// A key of `set`, `grid` or `random.draws`, where it was written, and its value.
@@ -43,8 +46,8 @@ class SweepReader {
     YamlNode value;
   };
 
-  SweepReader(std::string directory, const PathPolicy& policy)
-      : directory_(std::move(directory)), policy_(policy) {}
+  SweepReader(std::string directory, const PathPolicy& policy, long long max_runs)
+      : directory_(std::move(directory)), policy_(policy), max_runs_(max_runs) {}
   SweepPlan Read(const YamlNode& root, const std::string& source);
   void ReadBase(const YamlNode& node);
   void ReadSets(const YamlNode& node);
@@ -65,6 +68,7 @@ class SweepReader {
 
   std::string directory_;
   PathPolicy policy_;
+  long long max_runs_;
   SweepSpec spec_;
   YAML::Node defaults_;  // the base scenario resolved: where indices into defaults start
   std::vector<Entry> sets_, grid_, draws_;

@@ -18,4 +18,4 @@ add_test(NAME example_find_package
                  -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
                  -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/find_package_test.cmake)
-set_tests_properties(example_find_package PROPERTIES TIMEOUT 900)
+set_tests_properties(example_find_package PROPERTIES TIMEOUT 900 COST 10)

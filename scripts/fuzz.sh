@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of tests/fuzz (clang 14, -fsanitize=fuzzer,address,undefined)
-# into build-fuzz and runs each for a bounded time, from its seed corpus tests/corpus/NAME/.
+# in the sanitized build (scripts/sanitized-build.sh, ./build-asan: after scripts/sanitize.sh
+# there is nothing left to build) and runs each for a bounded time, from its seed corpus tests/corpus/NAME/.
 # Prints, per target, how long it ran, how many inputs it executed (per second), its seed
 # corpus, how many new inputs it found, the corpus it ended with, and whether it found a
 # crash, leak, timeout or out-of-memory; fails if any did. A finding is copied into tests/corpus/NAME/ (commit it once fixed: the ctest
@@ -9,17 +10,16 @@
 #   scripts/fuzz.sh [NAME...]          default: every tests/fuzz/NAME_fuzz.cc not pending
 #   env: FUZZ_SECONDS=60     seconds per target
 #        FUZZ_JOBS=$(nproc)  targets fuzzed at the same time
-#        FUZZ_BUILD=build-fuzz, FUZZ_WORK=$FUZZ_BUILD/work (new corpus inputs, logs, artifacts)
+#        FUZZ_BUILD=build-asan, FUZZ_WORK=$FUZZ_BUILD/fuzz-work (new corpus inputs, logs, artifacts)
 #        FUZZ_ARGS="..."     more libFuzzer options, e.g. "-max_len=2048"
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${FUZZ_SECONDS:-60}
 jobs=${FUZZ_JOBS:-$(nproc)}
-build=${FUZZ_BUILD:-build-fuzz}
-work=${FUZZ_WORK:-$build/work}
+build=${FUZZ_BUILD:-build-asan}
+work=${FUZZ_WORK:-$build/fuzz-work}
 source tests/sanitizers/environment.sh  # ASAN_OPTIONS, UBSAN_OPTIONS, LSAN_OPTIONS
-
-command -v clang++ >/dev/null || { echo "fuzz: needs clang++ (Debian: clang)" >&2; exit 2; }
+source scripts/sanitized-build.sh       # configure_sanitized_build
 
 if [ $# -gt 0 ]; then
   names=("$@")
@@ -36,8 +36,7 @@ else
 fi
 
 start=$(date +%s)
-cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DIAC_FUZZ=ON -DIAC_BUILD_BENCHMARKS=OFF -DIAC_BUILD_EXAMPLES=OFF >/dev/null
+configure_sanitized_build "$build"
 targets=()
 for name in "${names[@]}"; do targets+=("fuzz_$name"); done
 cmake --build "$build" -j "$(nproc)" --target "${targets[@]}"

@@ -3,8 +3,8 @@
 // Test helper for the allocation tests: counts every heap allocation of the whole test
 // executable, through operator new and through malloc/calloc/realloc (Eigen allocates
 // dynamic-size matrices with malloc directly), forwarding to glibc's allocator, so every
-// other test in the executable is unaffected. Under AddressSanitizer only operator new is
-// counted (below).
+// other test in the executable is unaffected. Under AddressSanitizer the same allocations
+// are counted through ASan's allocator hook (below).
 //
 // Include this header from exactly ONE .cc file per test executable: a replacement
 // operator new/delete must be defined once in the program and must not be inline, so it
@@ -38,17 +38,21 @@ std::atomic<long>& allocation_count() {
 #endif
 
 #ifdef IAC_ALLOCATION_COUNTER_ASAN
-// Under AddressSanitizer (scripts/sanitize.sh) the heap is ASan's, and malloc is not
-// interposed: the dynamic loader calls malloc while ASan initializes its interceptors,
-// before its shadow memory exists, so an instrumented malloc of ours crashes there (and an
-// uninstrumented one would have to forward to ASan's, which is not ready either). Only
-// operator new is counted: the allocation tests still run, on the allocations C++ makes;
-// Eigen's malloc is counted in the normal builds.
-[[gnu::noinline]] void* operator new(std::size_t size) {
-  ++iac::testing::allocation_count();
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
+// Under AddressSanitizer (scripts/sanitize.sh) the heap is ASan's, and nothing is
+// interposed (the dynamic loader calls malloc while ASan sets up its interceptors, before
+// its shadow memory exists, so a malloc of ours crashes there): ASan's allocator calls a
+// hook for every allocation it makes (malloc, calloc, realloc, operator new), installed
+// here before main.
+#include <sanitizer/allocator_interface.h>
+
+namespace iac::testing {
+namespace {
+void CountAllocation(const volatile void*, std::size_t) { ++allocation_count(); }
+void IgnoreFree(const volatile void*) {}
+[[maybe_unused]] const int kAllocationHookInstalled =
+    __sanitizer_install_malloc_and_free_hooks(&CountAllocation, &IgnoreFree);
+}  // namespace
+}  // namespace iac::testing
 #else
 extern "C" {
 void* __libc_malloc(std::size_t size);
@@ -75,6 +79,6 @@ void* realloc(void* p, std::size_t size) {
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
-#endif
 [[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
 [[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#endif

@@ -62,6 +62,23 @@ TEST(SweepReaderTest, RandomDrawsHaveSamplesSeedAndDistributions) {
   EXPECT_EQ(plan.spec().draws[1].distribution.Text(), "log-uniform on [10, 1000]");
 }
 
+TEST(SweepReaderTest, ASweepOfMoreRunsThanAllowedIsRejectedBeforeAnyRunIsRead) {
+  const std::string text = "base: fig4\ngrid: {k0: [10, 100]}\nrandom: {samples: 2}\n";
+  EXPECT_EQ(SweepReader::ReadText(text, "test.yaml", ".", PathPolicy{}, 4).size(), 4);
+  try {
+    SweepReader::ReadText(text, "test.yaml", ".", PathPolicy{}, 3);
+    FAIL() << "4 runs accepted with at most 3";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 1);
+    EXPECT_THAT(e.message(), HasSubstr("more than 3 runs"));
+  }
+  EXPECT_THROW(SweepReader::ReadText(text, "test.yaml", ".", PathPolicy{}, 0),
+               std::invalid_argument);
+  EXPECT_THROW(
+      SweepReader::ReadText(text, "test.yaml", ".", PathPolicy{}, SweepReader::kMaxRuns + 1),
+      std::invalid_argument);
+}
+
 TEST(SweepReaderTest, ABaseFileIsReadRelativeToTheSweepFile) {
   static const iac::testing::ScratchDir dir("sweep_reader_base");
   std::filesystem::create_directories(dir.path() / "mine");
