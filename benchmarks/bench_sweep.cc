@@ -3,7 +3,10 @@
 // LocalSweepExecutor of 1 and of 2 threads, each run its own diagram and context. Target:
 // BM_SweepFig4Ext16/1 / BM_SweepFig4Ext16/2 >= 1.8 on 2 free cores. The tables of both are
 // checked equal before timing (a parallel sweep that computes something else is no faster).
-// process_cpu_s, the CPU time of all threads, shows whether the threads add work.
+// process_cpu_s, the CPU time of all threads, shows whether the threads add work. Six
+// repetitions each; read the medians of a run with --benchmark_enable_random_interleaving=true
+// (the two interleaved, so a drift of the machine's speed, a third within seconds on a
+// virtual machine, hits both).
 // For MPI ranks instead of threads: scripts/bench-sweep-mpi.sh.
 
 #include <benchmark/benchmark.h>
@@ -69,7 +72,7 @@ BENCHMARK(BM_SweepFig4Ext16)
     ->Arg(2)
     ->ArgName("threads")
     ->Iterations(1)
-    ->Repetitions(2)
+    ->Repetitions(6)
     ->UseRealTime()
     ->Unit(benchmark::kSecond);
 

@@ -17,6 +17,10 @@ void BlockContext::ThrowForeign(const std::string& what) const {
   throw std::logic_error(what + " read from the context of block '" + path() + "'");
 }
 
+void BlockContext::ThrowForeignInput(const InputPort& port) const {
+  ThrowForeign("input '" + port.path() + "'");
+}
+
 const Eigen::VectorXd& BlockContext::ParameterValue(const Parameter& parameter) const {
   const auto& values = context_->leaves_[leaf_].parameters;
   if (parameter.index() >= static_cast<int>(values.size()) ||

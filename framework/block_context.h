@@ -47,6 +47,9 @@ class BlockContext {
   const double* discrete_data() const;
   BlockScratch* raw_scratch() const;
   [[noreturn]] void ThrowForeign(const std::string& what) const;
+  /// ThrowForeign for an input; out of line and cold, so that the inlined EvalInput (every
+  /// input read of every block) keeps no message-building code.
+  [[noreturn, gnu::cold, gnu::noinline]] void ThrowForeignInput(const InputPort& port) const;
 
   const Context* context_;
   int leaf_;

@@ -163,7 +163,7 @@ inline const Eigen::VectorXd& Context::EvalInput(int leaf, int input) const {
 }
 
 inline const Eigen::VectorXd& BlockContext::EvalInput(const InputPort& port) const {
-  if (&port.block() != owner_) ThrowForeign("input '" + port.path() + "'");
+  if (__builtin_expect(&port.block() != owner_, 0)) ThrowForeignInput(port);
   return context_->EvalInput(leaf_, port.index());
 }
 
