@@ -23,6 +23,9 @@
 //   BM_Fig4ExtRun/{simbody,mujoco}_log1ms      every signal group at 1 ms (the default)
 //   BM_Fig4ExtRun/{simbody,mujoco}_log10s      two rows
 //   BM_Fig4ExtRunNoDiagnostics/..._log1ms      1 ms without loop_gain and true_model
+//   BM_Fig4ExtRunLoopSignals/..._log1ms        1 ms of only what the loop computes anyway
+//                                              (no diagnostics, accelerations, momentum):
+//                                              the logger's own cost (CSV, Mux, summary)
 // Targets: simbody / mujoco >= 3 at 1 ms; (log1ms - log10s) / log1ms <= 5% (README:
 // Performance says what each part of the logging costs).
 //
@@ -360,20 +363,29 @@ BENCHMARK(BM_Fig2Logging100ms)->Apply(LoggingRuns);
 BENCHMARK(BM_Fig2Logging1ms)->Apply(LoggingRuns);
 BENCHMARK(BM_Fig2Logging1msNoCsv)->Apply(LoggingRuns);
 
+/// Which signal groups a fig4-ext benchmark run logs.
+enum class LoggedSignals {
+  kAll,            ///< every group (the default)
+  kNoDiagnostics,  ///< all but loop_gain and true_model (the plant's H, J and [M | b])
+  kLoopOnly,       ///< only what the control loop computes anyway
+};
+
 /// fig4-ext end to end as `iac run fig4-ext --set plant=ENGINE --set log_period=P` runs it
 /// (RunExperiment: the diagram built, 10 s simulated, the CSV streamed to a temporary
-/// directory, the summary accumulated): with the default 1 ms rows of every signal group,
-/// with 1 ms rows of every group but the two diagnostics that cost a model of their own
-/// (loop_gain, true_model: the plant's H, J and [M | b]), or with rows every 10 s (two
-/// rows: no logging to speak of). Simbody / MuJoCo at the same logging is the engines'
-/// end-to-end ratio (target >= 3 at 1 ms); 1 ms / 10 s on one engine is the cost of logging.
-void Fig4ExtRun(benchmark::State& state, PlantEngine engine, double log_period, bool diagnostics) {
+/// directory, the summary accumulated), logging the groups `signals` says; with rows every
+/// 10 s (two rows) there is no logging to speak of. Simbody / MuJoCo at the same logging is
+/// the engines' end-to-end ratio (target >= 3 at 1 ms); 1 ms / 10 s on one engine is the
+/// cost of logging.
+void Fig4ExtRun(benchmark::State& state, PlantEngine engine, double log_period,
+                LoggedSignals signals) {
   std::vector<std::string> sets = {std::string("plant.engine=") + PlantEngineName(engine),
                                    "logging.period=" + std::to_string(log_period)};
-  if (!diagnostics) {
+  if (signals == LoggedSignals::kNoDiagnostics) {
     sets.push_back(
         "logging.signals=[tracking, torques, accelerations, momentum, state, "
         "payloads, singular, estimate, innovation]");
+  } else if (signals == LoggedSignals::kLoopOnly) {
+    sets.push_back("logging.signals=[tracking, torques, state, singular, estimate, innovation]");
   }
   const Scenario config = Shipped("fig4-ext", sets);
   const std::string dir = std::filesystem::temp_directory_path().string() + "/bench_fig4ext_" +
@@ -385,10 +397,13 @@ void Fig4ExtRun(benchmark::State& state, PlantEngine engine, double log_period, 
   std::filesystem::remove_all(dir);
 }
 void BM_Fig4ExtRun(benchmark::State& state, PlantEngine engine, double log_period) {
-  Fig4ExtRun(state, engine, log_period, true);
+  Fig4ExtRun(state, engine, log_period, LoggedSignals::kAll);
 }
 void BM_Fig4ExtRunNoDiagnostics(benchmark::State& state, PlantEngine engine) {
-  Fig4ExtRun(state, engine, 1e-3, false);
+  Fig4ExtRun(state, engine, 1e-3, LoggedSignals::kNoDiagnostics);
+}
+void BM_Fig4ExtRunLoopSignals(benchmark::State& state, PlantEngine engine) {
+  Fig4ExtRun(state, engine, 1e-3, LoggedSignals::kLoopOnly);
 }
 BENCHMARK_CAPTURE(BM_Fig4ExtRun, simbody_log1ms, PlantEngine::kSimbody, 1e-3)->Apply(LoggingRuns);
 BENCHMARK_CAPTURE(BM_Fig4ExtRun, simbody_log10s, PlantEngine::kSimbody, 10.0)->Apply(LoggingRuns);
@@ -397,6 +412,10 @@ BENCHMARK_CAPTURE(BM_Fig4ExtRun, mujoco_log10s, PlantEngine::kMujoco, 10.0)->App
 BENCHMARK_CAPTURE(BM_Fig4ExtRunNoDiagnostics, simbody_log1ms, PlantEngine::kSimbody)
     ->Apply(LoggingRuns);
 BENCHMARK_CAPTURE(BM_Fig4ExtRunNoDiagnostics, mujoco_log1ms, PlantEngine::kMujoco)
+    ->Apply(LoggingRuns);
+BENCHMARK_CAPTURE(BM_Fig4ExtRunLoopSignals, simbody_log1ms, PlantEngine::kSimbody)
+    ->Apply(LoggingRuns);
+BENCHMARK_CAPTURE(BM_Fig4ExtRunLoopSignals, mujoco_log1ms, PlantEngine::kMujoco)
     ->Apply(LoggingRuns);
 
 /// LogTable::ReadCsv on fig2's CSV (10001 rows x 37 columns, 7.3 MB), written once.
