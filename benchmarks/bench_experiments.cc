@@ -23,9 +23,12 @@
 //   BM_Fig4ExtRun/{simbody,mujoco}_log1ms      every signal group at 1 ms (the default)
 //   BM_Fig4ExtRun/{simbody,mujoco}_log10s      two rows
 //   BM_Fig4ExtRunNoDiagnostics/..._log1ms      1 ms without loop_gain and true_model
-//   BM_Fig4ExtRunLoopSignals/..._log1ms        1 ms of only what the loop computes anyway
-//                                              (no diagnostics, accelerations, momentum):
-//                                              the logger's own cost (CSV, Mux, summary)
+//   BM_Fig4ExtRunLoopSignals/..._log1ms        1 ms of only what the loop computes anyway:
+//                                              no group that evaluates the plant's dynamics
+//                                              at a row (loop_gain, true_model, accelerations,
+//                                              innovation: the estimator's z is the plant's
+//                                              acceleration), no momentum. The logger's own
+//                                              cost (CSV, Mux, summary)
 // Targets: simbody / mujoco >= 3 at 1 ms; (log1ms - log10s) / log1ms <= 5% (README:
 // Performance says what each part of the logging costs).
 //
@@ -367,7 +370,7 @@ BENCHMARK(BM_Fig2Logging1msNoCsv)->Apply(LoggingRuns);
 enum class LoggedSignals {
   kAll,            ///< every group (the default)
   kNoDiagnostics,  ///< all but loop_gain and true_model (the plant's H, J and [M | b])
-  kLoopOnly,       ///< only what the control loop computes anyway
+  kLoopOnly,       ///< only what the control loop computes anyway (no plant dynamics at a row)
 };
 
 /// fig4-ext end to end as `iac run fig4-ext --set plant=ENGINE --set log_period=P` runs it
@@ -385,7 +388,7 @@ void Fig4ExtRun(benchmark::State& state, PlantEngine engine, double log_period,
         "logging.signals=[tracking, torques, accelerations, momentum, state, "
         "payloads, singular, estimate, innovation]");
   } else if (signals == LoggedSignals::kLoopOnly) {
-    sets.push_back("logging.signals=[tracking, torques, state, singular, estimate, innovation]");
+    sets.push_back("logging.signals=[tracking, torques, state, singular, estimate]");
   }
   const Scenario config = Shipped("fig4-ext", sets);
   const std::string dir = std::filesystem::temp_directory_path().string() + "/bench_fig4ext_" +
