@@ -14,6 +14,7 @@
 #include "diagrams/shipped_scenarios.h"
 #include "plant/shipped_robots.h"
 #include "tests/diagrams/shipped_scenario.h"
+#include "tests/minimal_scenario.h"
 #include "tests/scratch_dir.h"
 
 namespace iac {
@@ -22,14 +23,7 @@ namespace {
 using ::testing::HasSubstr;
 using testing::ShippedScenario;
 
-/// A valid scenario of the paper's robot: the smallest file the reader accepts.
-const char* const kMinimal = R"(robot:
-  urdf: paper
-path:
-  start: [1.5, 1.7320508075688772]
-  segments:
-    - line: {to: [1.6, 1.8], duration: 1}
-)";
+using testing::kMinimalScenario;  // a valid scenario of the paper's robot, the smallest
 
 Scenario Read(const std::string& text, const std::vector<std::string>& sets = {}) {
   YamlOverrides overrides(ScenarioReader::Aliases());
@@ -38,7 +32,7 @@ Scenario Read(const std::string& text, const std::vector<std::string>& sets = {}
 }
 
 TEST(ScenarioReaderTest, TheMinimalFileGetsEveryDefault) {
-  const Scenario s = Read(kMinimal);
+  const Scenario s = Read(kMinimalScenario);
   EXPECT_EQ(s.name, "scenario");
   EXPECT_EQ(s.robot.urdf, "paper");
   EXPECT_EQ(s.robot.initial_joints, Eigen::Vector2d::Zero());
@@ -58,14 +52,14 @@ TEST(ScenarioReaderTest, TheMinimalFileGetsEveryDefault) {
 }
 
 TEST(ScenarioReaderTest, TheExtendedLawHasItsOwnDampingDefaults) {
-  const Scenario s = Read(kMinimal, {"controller.law=extended"});
+  const Scenario s = Read(kMinimalScenario, {"controller.law=extended"});
   EXPECT_EQ(*s.controller.singular_threshold, DampedLeastSquares::Relative().threshold);
   EXPECT_EQ(*s.controller.max_damping, DampedLeastSquares::Relative().max_damping);
 }
 
 TEST(ScenarioReaderTest, OldFlatKeysAreAliasesOfKeyPaths) {
   const Scenario s = Read(
-      std::string(kMinimal) + "payloads:\n  - {mass: 0}\n",
+      std::string(kMinimalScenario) + "payloads:\n  - {mass: 0}\n",
       {"t_end=2", "k0=100", "kp=[4, 5]", "payload_mass=300", "release_time=0.5", "law=extended",
        "adaptation=integrated", "plant=mujoco", "integrator=dopri5", "log_period=0.01"});
   EXPECT_EQ(s.duration, 2.0);
@@ -80,18 +74,19 @@ TEST(ScenarioReaderTest, OldFlatKeysAreAliasesOfKeyPaths) {
   EXPECT_EQ(s.integrator.integrator, IntegrationScheme::kDormandPrince54);
   EXPECT_EQ(s.logging.period, 0.01);
   // A key path that begins with an alias's name is a key path, not the alias.
-  const Scenario t = Read(
-      kMinimal, {"adaptation.form=covariance", "plant.engine=mujoco", "integrator.scheme=dopri5"});
+  const Scenario t = Read(kMinimalScenario, {"adaptation.form=covariance", "plant.engine=mujoco",
+                                             "integrator.scheme=dopri5"});
   EXPECT_EQ(t.adaptation.form, EstimatorForm::kCovariance);
   EXPECT_EQ(t.plant, PlantEngine::kMujoco);
-  EXPECT_EQ(Read(kMinimal, {"kp=9"}).controller.kp, Eigen::Vector2d(9, 9));  // every axis
+  EXPECT_EQ(Read(kMinimalScenario, {"kp=9"}).controller.kp, Eigen::Vector2d(9, 9));  // every axis
 }
 
 TEST(ScenarioReaderTest, AnIndexIntoADefaultedListStartsFromTheDefault) {
-  EXPECT_EQ(Read(kMinimal, {"controller.gains.kp[1]=5"}).controller.kp, Eigen::Vector2d(4, 5));
+  EXPECT_EQ(Read(kMinimalScenario, {"controller.gains.kp[1]=5"}).controller.kp,
+            Eigen::Vector2d(4, 5));
   const Scenario fig8 = ShippedScenario("fig8", {"payloads[0].release_time=~"});
-  EXPECT_FALSE(fig8.payloads[0].release_time.has_value());           // ~: never released
-  EXPECT_THROW(Read(kMinimal, {"payloads[0].mass=3"}), InputError);  // no default payload
+  EXPECT_FALSE(fig8.payloads[0].release_time.has_value());                   // ~: never released
+  EXPECT_THROW(Read(kMinimalScenario, {"payloads[0].mass=3"}), InputError);  // no default payload
 }
 
 TEST(ScenarioReaderTest, EveryAliasNamesAKeyTheReaderKnows) {
@@ -128,12 +123,12 @@ TEST(ScenarioReaderTest, EveryShippedScenarioRoundTripsExactly) {
 TEST(ScenarioReaderTest, AFileWithoutANameIsNamedAfterItself) {
   const testing::ScratchDir dir("scenario_reader");
   const std::string path = (dir.path() / "my-run.yaml").string();
-  std::ofstream(path) << kMinimal;
+  std::ofstream(path) << kMinimalScenario;
   EXPECT_EQ(ScenarioReader::ReadFile(path).name, "my-run");
 }
 
 TEST(ScenarioReaderTest, ARobotPathMustStayInTheScenariosFolder) {
-  std::string text = kMinimal;
+  std::string text = kMinimalScenario;
   text.replace(text.find("paper"), 5, "../robots/paper.urdf");
   EXPECT_THROW(ScenarioReader::ReadText(text, "test.yaml", IAC_SOURCE_DIR "/scenarios"),
                InputError);
@@ -169,10 +164,10 @@ TEST_P(ScenarioReaderMalformedTest, NamesThePositionTheKeyAndWhatWasExpected) {
   }
 }
 
-/// kMinimal's robot and path with `extra` appended.
-std::string With(const std::string& extra) { return kMinimal + extra; }
+/// kMinimalScenario's robot and path with `extra` appended.
+std::string With(const std::string& extra) { return kMinimalScenario + extra; }
 
-/// kMinimal with the segment list replaced by `segments` (lines at 4 spaces).
+/// kMinimalScenario with the segment list replaced by `segments` (lines at 4 spaces).
 std::string WithSegments(const std::string& segments) {
   return "robot:\n  urdf: paper\npath:\n  start: [1.5, 1.7320508075688772]\n  segments:\n" +
          segments;

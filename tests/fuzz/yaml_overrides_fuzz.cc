@@ -2,8 +2,9 @@
 // keys as aliases, applied by ScenarioReader::ReadText to a scenario as `iac run --set` does
 // (an index into a defaulted list starts from the default). The input is the assignments,
 // one a line, then a line `---` and the scenario; without a `---` line, the whole input is
-// assignments applied to the smallest valid scenario (kMinimal). A malformed assignment is
-// rejected alone, as the CLI rejects it before reading any file. Rejections: InputError.
+// assignments applied to the smallest valid scenario (tests/minimal_scenario.h). A malformed
+// assignment is rejected alone, as the CLI rejects it before reading any file. Rejections:
+// InputError.
 
 #include <sstream>
 #include <string>
@@ -12,25 +13,14 @@
 #include "diagrams/scenario_reader.h"
 #include "diagrams/yaml_overrides.h"
 #include "tests/fuzz/fuzz_target.h"
-
-namespace {
-
-/// The smallest scenario the reader accepts: the paper's arm on a one-segment path.
-constexpr const char* kMinimal = R"(robot:
-  urdf: paper
-path:
-  start: [1.5, 1.7320508075688772]
-  segments:
-    - line: {to: [1.6, 1.8], duration: 1}
-)";
-
-}  // namespace
+#include "tests/minimal_scenario.h"
 
 IAC_FUZZ_TARGET(text, iac::InputError) {
   const std::size_t separator = text.rfind("---\n", 0) == 0 ? 0 : text.find("\n---\n");
   const std::size_t after = separator == 0 ? 4 : separator + 5;
   const std::string assignments = text.substr(0, separator);
-  const std::string document = separator == std::string::npos ? kMinimal : text.substr(after);
+  const std::string document =
+      separator == std::string::npos ? iac::testing::kMinimalScenario : text.substr(after);
   iac::YamlOverrides overrides(iac::ScenarioReader::Aliases());
   std::istringstream lines(assignments);
   for (std::string line; std::getline(lines, line);) {
