@@ -13,6 +13,7 @@
 #include "diagrams/scenario_writer.h"
 #include "diagrams/shipped_scenarios.h"
 #include "plant/shipped_robots.h"
+#include "tests/diagrams/malformed_yaml.h"
 #include "tests/diagrams/shipped_scenario.h"
 #include "tests/minimal_scenario.h"
 #include "tests/scratch_dir.h"
@@ -137,16 +138,7 @@ TEST(ScenarioReaderTest, ARobotPathMustStayInTheScenariosFolder) {
   EXPECT_EQ(s.robot.urdf, "../robots/paper.urdf");
 }
 
-/// One malformed scenario: the text, and where and what the error must say.
-struct Malformed {
-  std::string name;
-  std::string text;
-  int line, column;
-  std::string key_path;
-  std::string message;  ///< a part of the message
-};
-
-void PrintTo(const Malformed& m, std::ostream* out) { *out << m.name; }
+using Malformed = testing::MalformedYaml;
 
 class ScenarioReaderMalformedTest : public ::testing::TestWithParam<Malformed> {};
 
@@ -156,11 +148,7 @@ TEST_P(ScenarioReaderMalformedTest, NamesThePositionTheKeyAndWhatWasExpected) {
     Read(m.text);
     FAIL() << "accepted:\n" << m.text;
   } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "test.yaml");
-    EXPECT_EQ(e.line(), m.line) << e.what();
-    EXPECT_EQ(e.column(), m.column) << e.what();
-    EXPECT_EQ(e.key_path(), m.key_path) << e.what();
-    EXPECT_THAT(e.message(), HasSubstr(m.message));
+    testing::ExpectErrorAsListed(e, m);
   }
 }
 

@@ -9,6 +9,7 @@
 
 #include "diagrams/input_error.h"
 #include "diagrams/shipped_scenarios.h"
+#include "tests/diagrams/malformed_yaml.h"
 #include "tests/scratch_dir.h"
 
 namespace iac {
@@ -90,16 +91,7 @@ TEST(SweepReaderTest, ABaseFileIsReadRelativeToTheSweepFile) {
   EXPECT_EQ(plan.size(), 2);
 }
 
-/// One malformed sweep file: the text, and where and what the error must say.
-struct Malformed {
-  std::string name;
-  std::string text;
-  int line, column;
-  std::string key_path;
-  std::string message;  ///< a part of the message
-};
-
-void PrintTo(const Malformed& m, std::ostream* out) { *out << m.name; }
+using Malformed = testing::MalformedYaml;
 
 class SweepReaderMalformedTest : public ::testing::TestWithParam<Malformed> {};
 
@@ -109,11 +101,7 @@ TEST_P(SweepReaderMalformedTest, NamesThePositionTheKeyAndWhatWasExpected) {
     Read(m.text);
     FAIL() << "accepted:\n" << m.text;
   } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), "test.yaml") << e.what();
-    EXPECT_EQ(e.line(), m.line) << e.what();
-    EXPECT_EQ(e.column(), m.column) << e.what();
-    EXPECT_EQ(e.key_path(), m.key_path) << e.what();
-    EXPECT_THAT(e.message(), HasSubstr(m.message));
+    testing::ExpectErrorAsListed(e, m);
   }
 }
 
