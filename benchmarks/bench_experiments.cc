@@ -20,16 +20,20 @@
 // back (iac plot's and the tests' path).
 //
 // The engines end to end, fig4-ext as `iac run` runs it on either plant:
-//   BM_Fig4ExtRun/{simbody,mujoco}_log1ms      every signal group at 1 ms (the default)
+//   BM_Fig4ExtRun/{simbody,mujoco}_log1ms      every signal group at 1 ms (as shipped:
+//                                              `logging.signals: all`)
 //   BM_Fig4ExtRun/{simbody,mujoco}_log10s      two rows
 //   BM_Fig4ExtRunNoDiagnostics/..._log1ms      1 ms without loop_gain and true_model
-//   BM_Fig4ExtRunLoopSignals/..._log1ms        1 ms of only what the loop computes anyway:
-//                                              no group that evaluates the plant's dynamics
-//                                              at a row (loop_gain, true_model, accelerations,
+//   BM_Fig4ExtRunDefaultSignals/..._log1ms     1 ms of the default groups (a scenario that
+//                                              lists none, diagrams/signal_groups.h): only
+//                                              what the loop computes anyway, no group that
+//                                              evaluates the plant's dynamics at a row
+//                                              (loop_gain, true_model, accelerations,
 //                                              innovation: the estimator's z is the plant's
-//                                              acceleration), no momentum. The logger's own
-//                                              cost (CSV, Mux, summary)
-// Targets: simbody / mujoco >= 3 at 1 ms; (log1ms - log10s) / log1ms <= 5% (README:
+//                                              acceleration). The logger's own cost (CSV,
+//                                              Mux, summary)
+// Targets: simbody / mujoco >= 3 at 1 ms; (DefaultSignals - log10s) / DefaultSignals <= 5%
+// (README:
 // Performance says what each part of the logging costs).
 //
 // `bench_experiments --check` runs each once and fails unless both end in the same state
@@ -368,9 +372,9 @@ BENCHMARK(BM_Fig2Logging1msNoCsv)->Apply(LoggingRuns);
 
 /// Which signal groups a fig4-ext benchmark run logs.
 enum class LoggedSignals {
-  kAll,            ///< every group (the default)
+  kAll,            ///< every group (as shipped)
   kNoDiagnostics,  ///< all but loop_gain and true_model (the plant's H, J and [M | b])
-  kLoopOnly,       ///< only what the control loop computes anyway (no plant dynamics at a row)
+  kDefault,        ///< the default groups: no plant dynamics evaluated at a row
 };
 
 /// fig4-ext end to end as `iac run fig4-ext --set plant=ENGINE --set log_period=P` runs it
@@ -387,8 +391,8 @@ void Fig4ExtRun(benchmark::State& state, PlantEngine engine, double log_period,
     sets.push_back(
         "logging.signals=[tracking, torques, accelerations, momentum, state, "
         "payloads, singular, estimate, innovation]");
-  } else if (signals == LoggedSignals::kLoopOnly) {
-    sets.push_back("logging.signals=[tracking, torques, state, singular, estimate]");
+  } else if (signals == LoggedSignals::kDefault) {
+    sets.push_back("logging.signals=default");
   }
   const Scenario config = Shipped("fig4-ext", sets);
   const std::string dir = std::filesystem::temp_directory_path().string() + "/bench_fig4ext_" +
@@ -405,8 +409,8 @@ void BM_Fig4ExtRun(benchmark::State& state, PlantEngine engine, double log_perio
 void BM_Fig4ExtRunNoDiagnostics(benchmark::State& state, PlantEngine engine) {
   Fig4ExtRun(state, engine, 1e-3, LoggedSignals::kNoDiagnostics);
 }
-void BM_Fig4ExtRunLoopSignals(benchmark::State& state, PlantEngine engine) {
-  Fig4ExtRun(state, engine, 1e-3, LoggedSignals::kLoopOnly);
+void BM_Fig4ExtRunDefaultSignals(benchmark::State& state, PlantEngine engine) {
+  Fig4ExtRun(state, engine, 1e-3, LoggedSignals::kDefault);
 }
 BENCHMARK_CAPTURE(BM_Fig4ExtRun, simbody_log1ms, PlantEngine::kSimbody, 1e-3)->Apply(LoggingRuns);
 BENCHMARK_CAPTURE(BM_Fig4ExtRun, simbody_log10s, PlantEngine::kSimbody, 10.0)->Apply(LoggingRuns);
@@ -416,9 +420,9 @@ BENCHMARK_CAPTURE(BM_Fig4ExtRunNoDiagnostics, simbody_log1ms, PlantEngine::kSimb
     ->Apply(LoggingRuns);
 BENCHMARK_CAPTURE(BM_Fig4ExtRunNoDiagnostics, mujoco_log1ms, PlantEngine::kMujoco)
     ->Apply(LoggingRuns);
-BENCHMARK_CAPTURE(BM_Fig4ExtRunLoopSignals, simbody_log1ms, PlantEngine::kSimbody)
+BENCHMARK_CAPTURE(BM_Fig4ExtRunDefaultSignals, simbody_log1ms, PlantEngine::kSimbody)
     ->Apply(LoggingRuns);
-BENCHMARK_CAPTURE(BM_Fig4ExtRunLoopSignals, mujoco_log1ms, PlantEngine::kMujoco)
+BENCHMARK_CAPTURE(BM_Fig4ExtRunDefaultSignals, mujoco_log1ms, PlantEngine::kMujoco)
     ->Apply(LoggingRuns);
 
 /// LogTable::ReadCsv on fig2's CSV (10001 rows x 37 columns, 7.3 MB), written once.

@@ -133,8 +133,8 @@ struct Scenario {
 
   struct Logging {
     double period = 1e-3;  ///< s, CSV row period
-    /// Which signal groups the CSV has (diagrams/experiment_diagram.h lists them); empty:
-    /// all of them.
+    /// Which signal groups the CSV has (diagrams/signal_groups.h lists them and what each
+    /// costs); empty: DefaultSignalGroups(), those that evaluate nothing the loop does not.
     std::vector<std::string> signals;
   };
 

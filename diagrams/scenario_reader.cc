@@ -424,6 +424,11 @@ void ScenarioReader::ReadLogging(const YamlNode& node) {
   const YamlNode map = node.Map({"period", "signals"});
   if (const auto v = map.Optional("period")) scenario_.logging.period = v->Number(kPositive);
   if (const auto v = map.Optional("signals")) {
+    if (v->yaml().IsScalar()) {  // a word for a set of groups
+      scenario_.logging.signals = v->Choice<std::vector<std::string>>(
+          {{"all", SignalGroupNames()}, {"default", DefaultSignalGroups()}});
+      return;
+    }
     for (const YamlNode& item : v->Items()) {
       scenario_.logging.signals.push_back(item.Choice(SignalGroupNames()));
     }
@@ -452,7 +457,7 @@ void ScenarioReader::Resolve(const YamlNode& root) {
                                      : DampedLeastSquares::Relative();
   if (!s.controller.singular_threshold) s.controller.singular_threshold = dls.threshold;
   if (!s.controller.max_damping) s.controller.max_damping = dls.max_damping;
-  if (s.logging.signals.empty()) s.logging.signals = SignalGroupNames();
+  if (s.logging.signals.empty()) s.logging.signals = DefaultSignalGroups();
   if (s.integrator.integrator == IntegrationScheme::kRungeKutta4 &&
       s.integrator.fixed_step > s.controller.sample_period) {
     throw root.Error("integrator.fixed_step (" + NumberText(s.integrator.fixed_step) +

@@ -7,6 +7,10 @@ std::vector<std::string> SignalGroupNames() {
           "loop_gain", "singular", "estimate",      "true_model", "innovation"};
 }
 
+std::vector<std::string> DefaultSignalGroups() {
+  return {"tracking", "torques", "momentum", "state", "payloads", "singular", "estimate"};
+}
+
 std::vector<std::string> TaskPoseColumns(TaskKind kind) {
   if (kind == TaskKind::kPlanarPosition) return {"ee_x", "ee_y"};
   if (kind == TaskKind::kPosition) return {"ee_x", "ee_y", "ee_z"};

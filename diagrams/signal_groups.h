@@ -24,8 +24,16 @@ namespace iac {
 ///                  d_hat_i (the direct extended law)
 ///   true_model     M_ij, b_i, the true x of eq. (13) (costs a mass matrix and a factorization)
 ///   innovation     innov_i, the estimator's innovation (the residual of the nominal model
-///                  without adaptation), eqs. (24, 29)
+///                  without adaptation), eqs. (24, 29) (costs a forward dynamics per row with
+///                  the continuous estimator, whose z is the plant's acceleration)
 std::vector<std::string> SignalGroupNames();
+
+/// The groups a scenario logs unless it lists its own (`logging.signals`), in column order:
+/// those made of what the loop computes anyway (tracking, torques, momentum, state,
+/// payloads, singular, estimate). The diagnostics that evaluate the plant's dynamics again
+/// at each row (accelerations, loop_gain, true_model, innovation) are opted into by name
+/// or with `signals: all`; the README's Performance section says what each costs.
+std::vector<std::string> DefaultSignalGroups();
 
 /// The column names of the groups that describe the robot (the instrumentation writes
 /// them, an animation reads them back). The task pose in the task coordinates of

@@ -31,3 +31,6 @@ controller:
   model:
     payloads: [{name: target, frame: tool, mass: 0}]
 duration: 11.617993877991495
+# Every signal group, the diagnostics too: rho_G, the true [M | b], the accelerations and
+# the innovation evaluate the plant's dynamics again at each row (README, Performance).
+logging: {signals: all}

@@ -28,3 +28,6 @@ controller:
   law: paper
   model:
     payloads: [{name: payload, frame: tool, mass: 0}]
+# Every signal group, the diagnostics too: rho_G, the true [M | b], the accelerations and
+# the innovation evaluate the plant's dynamics again at each row (README, Performance).
+logging: {signals: all}

@@ -31,3 +31,6 @@ controller:
 adaptation:
   kind: integrated
   initial_estimate: identity   # xbar(0): M = I, b = 0
+# Every signal group, the diagnostics too: rho_G, the true [M | b], the accelerations and
+# the innovation evaluate the plant's dynamics again at each row (README, Performance).
+logging: {signals: all}

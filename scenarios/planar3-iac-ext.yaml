@@ -32,3 +32,6 @@ controller:
     payloads: [{name: payload, frame: tool, mass: 0}]
 adaptation:
   kind: integrated
+# Every signal group, the diagnostics too: rho_G, the true [M | b], the accelerations and
+# the innovation evaluate the plant's dynamics again at each row (README, Performance).
+logging: {signals: all}

@@ -1,5 +1,6 @@
 #include "diagrams/scenario_reader.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -12,6 +13,7 @@
 #include "diagrams/input_error.h"
 #include "diagrams/scenario_writer.h"
 #include "diagrams/shipped_scenarios.h"
+#include "diagrams/signal_groups.h"
 #include "plant/shipped_robots.h"
 #include "tests/diagrams/malformed_yaml.h"
 #include "tests/diagrams/shipped_scenario.h"
@@ -47,9 +49,30 @@ TEST(ScenarioReaderTest, TheMinimalFileGetsEveryDefault) {
   EXPECT_EQ(s.adaptation.kind, AdaptationKind::kNone);
   EXPECT_EQ(s.adaptation.k0, 50.0);
   EXPECT_EQ(s.duration, 10.0);
-  EXPECT_EQ(s.logging.signals.size(), 11u);  // every group
+  EXPECT_EQ(s.logging.signals, DefaultSignalGroups());
   EXPECT_EQ(s.path.segments.size(), 1u);
   EXPECT_EQ(s.path.segments[0].duration, 1.0);
+}
+
+TEST(ScenarioReaderTest, TheDefaultSignalsLeaveOutTheDiagnosticsThatEvaluateTheDynamics) {
+  const std::vector<std::string> costly = {"accelerations", "loop_gain", "true_model",
+                                           "innovation"};
+  std::vector<std::string> rest;
+  for (const std::string& group : SignalGroupNames()) {
+    if (std::find(costly.begin(), costly.end(), group) == costly.end()) rest.push_back(group);
+  }
+  EXPECT_EQ(DefaultSignalGroups(), rest);  // every other group, in column order
+  EXPECT_EQ(Read(kMinimalScenario, {"logging.signals=all"}).logging.signals, SignalGroupNames());
+  EXPECT_EQ(Read(kMinimalScenario, {"logging.signals=default"}).logging.signals, rest);
+  EXPECT_EQ(Read(kMinimalScenario, {"logging.signals=[loop_gain, tracking]"}).logging.signals,
+            (std::vector<std::string>{"loop_gain", "tracking"}));
+}
+
+TEST(ScenarioReaderTest, EveryShippedScenarioLogsEveryGroup) {
+  for (const std::string& name : ShippedScenarioNames()) {
+    SCOPED_TRACE(name);
+    EXPECT_EQ(ShippedScenario(name).logging.signals, SignalGroupNames());
+  }
 }
 
 TEST(ScenarioReaderTest, TheExtendedLawHasItsOwnDampingDefaults) {
@@ -210,6 +233,8 @@ const Malformed kMalformed[] = {
      "integrator", "max_step must be >= min_step"},
     {"logging_signal_unknown", With("logging:\n  signals: [tracking, colours]\n"), 8, 23,
      "logging.signals[1]", "tracking"},
+    {"logging_signals_unknown_set", With("logging:\n  signals: everything\n"), 8, 12,
+     "logging.signals", "all, default"},
     {"logging_period_zero", With("logging:\n  period: 0\n"), 8, 11, "logging.period", "> 0"},
     {"segment_two_kinds",
      WithSegments("    - line: {to: [1.6, 1.8], duration: 1}\n      hold: {duration: 1}\n"), 6, 7,
