@@ -11,8 +11,10 @@ endif()
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # -DIAC_FUZZ=ON: the libFuzzer programs of tests/fuzz (clang only; the sanitized build of
-# scripts/sanitized-build.sh, ./build-asan). Every target of that build is instrumented for coverage and built with
-# AddressSanitizer and UndefinedBehaviorSanitizer, stopping at the first report.
+# scripts/sanitized-build.sh, ./build-asan). Every target of that build is built with
+# AddressSanitizer and UndefinedBehaviorSanitizer, stopping at the first report; libFuzzer's
+# coverage instrumentation goes only into the code the fuzz targets explore
+# (tests/fuzz/coverage-allowlist.txt).
 option(IAC_FUZZ "Build the libFuzzer targets of tests/fuzz (needs clang)" OFF)
 if(IAC_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -20,7 +22,8 @@ if(IAC_FUZZ)
                         "configure with -DCMAKE_CXX_COMPILER=clang++ (see scripts/fuzz.sh)")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
-                      -fno-omit-frame-pointer)
+                      -fno-omit-frame-pointer
+                      -fsanitize-coverage-allowlist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage-allowlist.txt)
   add_link_options(-fsanitize=address,undefined)
 endif()
 # The sanitizer and fuzzing builds leave out what runs no test: the benchmark programs
@@ -68,10 +71,55 @@ add_library(iac_warnings INTERFACE)
 target_compile_options(iac_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                                               -Wnon-virtual-dtor -Wno-deprecated-copy)
 
+# Precompiled headers: Eigen and the standard library are most of what a source file here
+# parses (with GCC 12, `#include <Eigen/Core>` alone takes 2 s; GoogleTest and GoogleMock
+# together 3 s), so each target compiles them once (target_precompile_headers). Every file
+# keeps its own includes; the precompiled header only makes them cheap.
+set(IAC_STANDARD_HEADERS <algorithm> <cmath> <filesystem> <fstream> <functional> <memory>
+                         <sstream> <stdexcept> <string> <vector>)
+set(IAC_PRECOMPILED_HEADERS <Eigen/Core> <Eigen/Geometry> <algorithm> <functional> <memory>
+                            <string> <vector>)
+
+# A test program: its precompiled header (GoogleTest, GoogleMock, the standard library and,
+# unless WITHOUT_EIGEN, Eigen), and in Release -O1 for its own code (what the tests call, the
+# libraries, keeps -O3; the tests' own code is not what the benchmarks time, and -O1
+# compiles it in three quarters of the time).
+function(iac_test_program target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "WITHOUT_EIGEN" "" "")
+  set(headers <gmock/gmock.h> <gtest/gtest.h> ${IAC_STANDARD_HEADERS})
+  if(NOT arg_WITHOUT_EIGEN)
+    list(PREPEND headers <Eigen/Dense> <Eigen/Geometry>)
+  endif()
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
+  target_precompile_headers(${target} PRIVATE ${headers})
+endfunction()
+
+# In a unity build (-DCMAKE_UNITY_BUILD=ON, what scripts/build.sh and the sanitized build
+# use: about half the compile time) a translation unit is a batch of source files, so the
+# coverage allowlist's src: lines would not match it: with -DIAC_FUZZ=ON the files they name
+# are compiled alone.
+function(iac_compile_fuzzed_sources_alone)
+  file(STRINGS ${PROJECT_SOURCE_DIR}/tests/fuzz/coverage-allowlist.txt lines REGEX "^src:")
+  foreach(source IN LISTS ARGN)
+    foreach(line IN LISTS lines)
+      string(REGEX REPLACE "^src:" "" pattern "${line}")
+      string(REPLACE "." "\\." pattern "${pattern}")
+      string(REPLACE "*" ".*" pattern "${pattern}")
+      if(source MATCHES "^${pattern}$")
+        set_source_files_properties(${source} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+      endif()
+    endforeach()
+  endforeach()
+endfunction()
+
 # Sources are collected per folder; adding a block is adding its .h/.cc pair.
 function(iac_library name folder)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/${folder}/*.cc)
+  if(IAC_FUZZ)
+    iac_compile_fuzzed_sources_alone(${sources})
+  endif()
   add_library(${name} ${sources})
+  target_precompile_headers(${name} PRIVATE ${IAC_PRECOMPILED_HEADERS})
   add_library(iac::${name} ALIAS ${name})
   target_include_directories(${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

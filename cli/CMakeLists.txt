@@ -11,6 +11,7 @@ add_executable(iac iac.cc scenario_arguments.cc run_command.cc signal_guard.cc s
                    animate_command.cc)
 target_include_directories(iac PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(iac PRIVATE iac_diagrams CLI11::CLI11 Threads::Threads iac_warnings)
+target_precompile_headers(iac PRIVATE ${IAC_PRECOMPILED_HEADERS})
 if(MPI_CXX_FOUND)
   target_sources(iac PRIVATE mpi_sweep_executor.cc)
   target_link_libraries(iac PRIVATE MPI::MPI_CXX)
@@ -47,4 +48,5 @@ target_include_directories(cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(cli_tests PRIVATE IAC_PROGRAM="$<TARGET_FILE:iac>"
                                             IAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests iac)
+iac_test_program(cli_tests WITHOUT_EIGEN)  # it runs the iac program only
 gtest_discover_tests(cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -109,7 +109,7 @@ std::vector<PlacedShape> PlacedShapes(const Scene& scene, size_t k) {
 }
 
 /// A screen rectangle (m) that grows to hold points.
-struct Bounds {
+struct ScreenBox {
   Vector2d min = Vector2d::Constant(std::numeric_limits<double>::infinity());
   Vector2d max = -min;
   void Add(const Vector2d& p, double radius = 0) {
@@ -120,8 +120,8 @@ struct Bounds {
 
 /// The screen box of the whole run: all visible shapes at all frames, both paths, the
 /// obstacles and the origin.
-Bounds RunBounds(const Scene& scene, const Projection& view) {
-  Bounds bounds;
+ScreenBox RunBounds(const Scene& scene, const Projection& view) {
+  ScreenBox bounds;
   bounds.Add(Vector2d::Zero());
   for (size_t k = 0; k < scene.frames.size(); ++k) {
     for (const PlacedShape& placed : PlacedShapes(scene, k)) {
@@ -141,7 +141,7 @@ struct Mapping {
   double scale = 1;  // px per m
   Vector2d centre_m, centre_px;
 
-  Mapping(const Bounds& bounds, int width_px, int height_px) {
+  Mapping(const ScreenBox& bounds, int width_px, int height_px) {
     const Vector2d area(width_px - 2 * kMarginPx, height_px - 2 * kMarginPx - kHeaderPx);
     const Vector2d extent = (bounds.max - bounds.min).cwiseMax(1e-9);
     scale = std::min(area.x() / extent.x(), area.y() / extent.y());
@@ -332,7 +332,7 @@ std::string AnimationStill::Svg(const AnimationScene& scene, size_t frame) const
                                 std::to_string(scene.frames.size()) + " frames");
   }
   const Projection view = ViewOf(scene);
-  const Bounds bounds = RunBounds(scene, view);
+  const ScreenBox bounds = RunBounds(scene, view);
   Picture pic{scene, frame, view, Mapping(bounds, width_px_, height_px_), width_px_, ""};
   const std::string w = std::to_string(width_px_), h = std::to_string(height_px_);
   pic.svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w + "\" height=\"" + h +

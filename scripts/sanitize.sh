@@ -24,7 +24,7 @@ start=$(date +%s)
 configure_sanitized_build "$build"
 cmake --build "$build" -j "$(nproc)"
 built=$(date +%s)
-echo "sanitize: built $build ($sanitized_flags, coverage for libFuzzer) in $((built - start)) s"
+echo "sanitize: built $build ($sanitized_flags; libFuzzer coverage in the files of tests/fuzz/coverage-allowlist.txt) in $((built - start)) s"
 echo "sanitize: ASAN_OPTIONS=$ASAN_OPTIONS"
 echo "sanitize: UBSAN_OPTIONS=$UBSAN_OPTIONS"
 status=0

@@ -3,25 +3,47 @@ include(GoogleTest)
 # One test executable per folder of tests/, one test file per class or block. COST orders
 # the tests on a machine with no timings of an earlier run (a fresh CI): ctest -j starts
 # the higher costs first, so the long experiment tests do not end up running alone.
+# ONE_PROCESS_SUITES: suites that are one ctest test each (all their tests in one process)
+# instead of one per test: their tests share runs of whole experiments through a static
+# cache (each experiment is simulated once per process), so one process simulates each
+# experiment once where a process per test would simulate it again for every test that
+# reads it. Their tests' own names and results are in the suite's output.
 function(iac_test_folder name folder cost)
+  cmake_parse_arguments(PARSE_ARGV 3 arg "" "" "ONE_PROCESS_SUITES")
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc)
   if(NOT sources)
     return()
   endif()
-  foreach(library ${ARGN})
+  foreach(library ${arg_UNPARSED_ARGUMENTS})
     if(NOT TARGET ${library})
       return()
     endif()
   endforeach()
   add_executable(${name} ${sources})
-  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock iac_warnings)
+  target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} GTest::gtest_main GTest::gmock
+                                        iac_warnings)
   target_compile_definitions(${name} PRIVATE IAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 COST ${cost})
+  iac_test_program(${name})
+  set(filter "*")
+  if(arg_ONE_PROCESS_SUITES)
+    list(TRANSFORM arg_ONE_PROCESS_SUITES APPEND ".*" OUTPUT_VARIABLE patterns)
+    list(JOIN patterns ":" excluded)
+    set(filter "-${excluded}")
+  endif()
+  gtest_discover_tests(${name} TEST_FILTER "${filter}" DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 600 COST ${cost})
+  foreach(suite IN LISTS arg_ONE_PROCESS_SUITES)
+    add_test(NAME ${suite}.all COMMAND ${name} --gtest_filter=${suite}.*)
+    # A suite renamed or gone would otherwise pass, running nothing.
+    set_tests_properties(${suite}.all PROPERTIES TIMEOUT 1200 COST 100
+                                                 FAIL_REGULAR_EXPRESSION "Running 0 tests")
+  endforeach()
 endfunction()
 
 iac_test_folder(framework_tests framework 0 iac_framework)
 iac_test_folder(plant_tests plant 1 iac_plant)
 iac_test_folder(blocks_tests blocks 1 iac_blocks)
-iac_test_folder(diagrams_tests diagrams 5 iac_diagrams)
+iac_test_folder(diagrams_tests diagrams 5 iac_diagrams
+                ONE_PROCESS_SUITES SpatialExperiments ExperimentRunnerTest)
 add_subdirectory(browser)
 add_subdirectory(fuzz)

@@ -26,14 +26,14 @@ using ::testing::HasSubstr;
 using testing::IacOutput;
 using ::testing::StartsWith;
 
-const testing::ScratchDir& Scratch() {
+const testing::ScratchDir& TableScratch() {
   static const testing::ScratchDir dir("cli_table_test");
   return dir;
 }
 
 /// Runs the iac program (IAC_PROGRAM) with `args` to its end.
 IacOutput RunIac(const std::vector<std::string>& args) {
-  const IacOutput output = testing::RunIac(args, Scratch().path());
+  const IacOutput output = testing::RunIac(args, TableScratch().path());
   if (output.status == -1) ADD_FAILURE() << "iac did not exit normally: " << output.err;
   return output;
 }
@@ -50,7 +50,7 @@ std::string EditedOnce(const std::string& text, const std::string& from, const s
 }
 
 std::string WriteFile(const std::string& name, const std::string& text) {
-  const std::string path = (Scratch().path() / name).string();
+  const std::string path = (TableScratch().path() / name).string();
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }
@@ -464,7 +464,7 @@ const std::vector<BadFile> kMalformedFiles = {
 TEST(CliTable, MalformedScenarioFilesExitTwoNamingFilePositionAndField) {
   const std::vector<BadFile>& cases = scenario::kMalformedFiles;
   EXPECT_GE(cases.size(), 30u);
-  const std::string out = (Scratch().path() / "scenario_out").string();
+  const std::string out = (TableScratch().path() / "scenario_out").string();
   ExpectEveryFileRejected({"run", "--out", out}, kBaseScenario, "yaml", cases);
 }
 
@@ -541,7 +541,7 @@ TEST(CliTable, MalformedSetValuesExitTwoNamingSetAndKeyPath) {
   const std::vector<BadSet>& cases = kMalformedSetValues;
   EXPECT_GE(cases.size(), 30u);
   const std::string base = WriteFile("set_base.yaml", kBaseScenario);
-  const std::string out = (Scratch().path() / "set_out").string();
+  const std::string out = (TableScratch().path() / "set_out").string();
   ASSERT_EQ(RunIac({"run", "--out", out, base, "--set", "duration=0.02"}).status, 0);
   std::filesystem::remove_all(out);
   for (const BadSet& bad : cases) {

@@ -38,15 +38,15 @@ using testing::IacOutput;
 using testing::IacProcess;
 using testing::ReadBytes;
 
-const testing::ScratchDir& Scratch() {
+const testing::ScratchDir& RunScratch() {
   static const testing::ScratchDir dir("run_files_test");
   return dir;
 }
 
-fs::path Dir(const std::string& name) { return Scratch().path() / name; }
+fs::path Dir(const std::string& name) { return RunScratch().path() / name; }
 
 IacOutput RunToTheEnd(const std::vector<std::string>& args) {
-  const IacOutput output = testing::RunIac(args, Scratch().path());
+  const IacOutput output = testing::RunIac(args, RunScratch().path());
   EXPECT_EQ(output.status, 0) << output.err;
   return output;
 }
@@ -170,7 +170,7 @@ bool WaitForPartialCsv(const fs::path& dir, std::uintmax_t bytes) {
 
 TEST(RunFiles, SigtermStopsAtTheNextStepWithTheFilesSoFar) {
   const fs::path dir = Dir("sigterm");
-  IacProcess run({"run", "fig2", "--set", "t_end=600", "--out", dir.string()}, Scratch().path());
+  IacProcess run({"run", "fig2", "--set", "t_end=600", "--out", dir.string()}, RunScratch().path());
   ASSERT_TRUE(run.started());
   ASSERT_TRUE(WaitForPartialCsv(dir, 100000)) << "the run wrote no rows";
   run.Signal(SIGTERM);
@@ -191,7 +191,7 @@ TEST(RunFiles, SigtermStopsAtTheNextStepWithTheFilesSoFar) {
 
 TEST(RunFiles, SigkillMidRunLeavesNoFileUnderAFinalName) {
   const fs::path dir = Dir("sigkill");
-  IacProcess run({"run", "fig2", "--set", "t_end=600", "--out", dir.string()}, Scratch().path());
+  IacProcess run({"run", "fig2", "--set", "t_end=600", "--out", dir.string()}, RunScratch().path());
   ASSERT_TRUE(run.started());
   ASSERT_TRUE(WaitForPartialCsv(dir, 100000)) << "the run wrote no rows";
   run.Signal(SIGKILL);
@@ -208,7 +208,7 @@ TEST(RunFiles, SigkillMidRunKeepsTheCompleteFilesOfTheRunBefore) {
   for (const std::string suffix : {".csv", ".scenario.yaml", ".summary.json"}) {
     before.push_back(ReadBytes(dir / ("fig2" + suffix)));
   }
-  IacProcess run({"run", "fig2", "--set", "t_end=600", "--out", dir.string()}, Scratch().path());
+  IacProcess run({"run", "fig2", "--set", "t_end=600", "--out", dir.string()}, RunScratch().path());
   ASSERT_TRUE(WaitForPartialCsv(dir, 100000)) << "the run wrote no rows";
   run.Signal(SIGKILL);
   run.Wait();
@@ -225,7 +225,8 @@ TEST(RunFiles, SigkillAtAnyMomentLeavesOnlyCompleteFiles) {
   for (int k = 0; k < 16; ++k) {
     SCOPED_TRACE("killed after " + std::to_string(25 * k) + " ms");
     const fs::path dir = Dir("kill_" + std::to_string(k));
-    IacProcess run({"run", "fig2", "--set", "t_end=0.3", "--out", dir.string()}, Scratch().path());
+    IacProcess run({"run", "fig2", "--set", "t_end=0.3", "--out", dir.string()},
+                   RunScratch().path());
     std::this_thread::sleep_for(std::chrono::milliseconds(25 * k));
     run.Signal(SIGKILL);
     run.Wait();

@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using testing::IacOutput;
 
-const testing::ScratchDir& Scratch() {
+const testing::ScratchDir& PathsScratch() {
   static const testing::ScratchDir dir("scenario_paths_test");
   return dir;
 }
@@ -58,7 +58,7 @@ fs::path ScenarioIn(const fs::path& folder, const std::string& urdf) {
 IacOutput Show(const fs::path& scenario, const std::vector<std::string>& more = {}) {
   std::vector<std::string> args{"show", scenario.string()};
   args.insert(args.end(), more.begin(), more.end());
-  return testing::RunIac(args, Scratch().path());
+  return testing::RunIac(args, PathsScratch().path());
 }
 
 void ExpectOutside(const IacOutput& output, const std::string& urdf) {
@@ -68,7 +68,7 @@ void ExpectOutside(const IacOutput& output, const std::string& urdf) {
 }
 
 TEST(ScenarioPaths, ARobotInTheScenariosFolderOrBelowIsRead) {
-  const fs::path root = Scratch().path() / "below";
+  const fs::path root = PathsScratch().path() / "below";
   Write(root / "robots" / "arm.urdf", ArmWithMesh("meshes/link1.stl"));
   const IacOutput output = Show(ScenarioIn(root, "robots/arm.urdf"));
   EXPECT_EQ(output.status, 0) << output.err;
@@ -76,7 +76,7 @@ TEST(ScenarioPaths, ARobotInTheScenariosFolderOrBelowIsRead) {
 }
 
 TEST(ScenarioPaths, ARobotAboveTheFolderIsRefusedUnlessAllowed) {
-  const fs::path root = Scratch().path() / "above";
+  const fs::path root = PathsScratch().path() / "above";
   Write(root / "arm.urdf", ArmWithMesh("link1.stl"));
   const fs::path scenario = ScenarioIn(root / "mine", "../arm.urdf");
   ExpectOutside(Show(scenario), "../arm.urdf");
@@ -84,7 +84,7 @@ TEST(ScenarioPaths, ARobotAboveTheFolderIsRefusedUnlessAllowed) {
 }
 
 TEST(ScenarioPaths, AnAbsolutePathIsRefusedEvenInsideTheFolder) {
-  const fs::path root = Scratch().path() / "absolute";
+  const fs::path root = PathsScratch().path() / "absolute";
   Write(root / "arm.urdf", ArmWithMesh("link1.stl"));
   const std::string absolute = fs::absolute(root / "arm.urdf").string();
   ExpectOutside(Show(ScenarioIn(root, absolute)), absolute);
@@ -92,7 +92,7 @@ TEST(ScenarioPaths, AnAbsolutePathIsRefusedEvenInsideTheFolder) {
 }
 
 TEST(ScenarioPaths, ASymbolicLinkOutOfTheFolderIsRefused) {
-  const fs::path root = Scratch().path() / "link";
+  const fs::path root = PathsScratch().path() / "link";
   Write(root / "elsewhere" / "arm.urdf", ArmWithMesh("link1.stl"));
   fs::create_directories(root / "mine");
   fs::create_symlink(fs::absolute(root / "elsewhere" / "arm.urdf"), root / "mine" / "arm.urdf");
@@ -101,7 +101,7 @@ TEST(ScenarioPaths, ASymbolicLinkOutOfTheFolderIsRefused) {
 
 TEST(ScenarioPaths, MeshFilesAreNamesNeverOpened) {
   // Files that do not exist, one outside every folder, one a URL: the URDF loads all the same.
-  const fs::path root = Scratch().path() / "meshes";
+  const fs::path root = PathsScratch().path() / "meshes";
   for (const std::string mesh : {"/nonexistent/secret.stl", "package://arm/meshes/link1.dae",
                                  "https://example.invalid/link1.stl", "../../../etc/shadow"}) {
     SCOPED_TRACE(mesh);

@@ -26,7 +26,7 @@ namespace {
 using testing::ShippedScenario;
 
 /// A directory of this test process's own (ctest runs the tests in parallel processes).
-std::string OutDir() {
+std::string RunsDir() {
   static const testing::ScratchDir dir("iac_runs");
   return dir.path().string();
 }
@@ -36,7 +36,7 @@ const ExperimentRun& Cached(const std::string& name) {
   static std::map<std::string, ExperimentRun> runs;
   auto it = runs.find(name);
   if (it == runs.end()) {
-    ExperimentRun run = RunExperiment(ShippedScenario(name), RunOptions::WritingTo(OutDir()));
+    ExperimentRun run = RunExperiment(ShippedScenario(name), RunOptions::WritingTo(RunsDir()));
     const RunSummary& s = run.summary;
     std::printf(
         "%-10s rms %.4f max %.4f final %.4f clearance %.4f torque %.1f param %.3g rho %.3f %s\n",
@@ -183,7 +183,7 @@ TEST(ExperimentRunnerTest, TheStreamedCsvHoldsExactlyTheLoggedValues) {
 
 TEST(ExperimentRunnerTest, NoTemporaryFileIsLeft) {
   Cached("fig2");
-  for (const auto& entry : std::filesystem::directory_iterator(OutDir())) {
+  for (const auto& entry : std::filesystem::directory_iterator(RunsDir())) {
     EXPECT_EQ(entry.path().string().find(".partial-"), std::string::npos) << entry.path();
   }
 }
@@ -191,7 +191,7 @@ TEST(ExperimentRunnerTest, NoTemporaryFileIsLeft) {
 TEST(ExperimentRunnerTest, AWriteErrorStopsTheRunAndNamesTheFile) {
   Scenario c = ShippedScenario("fig2");
   c.name = "fig2-disk-full";
-  const std::string dir = OutDir() + "/full";
+  const std::string dir = RunsDir() + "/full";
   std::filesystem::create_directories(dir);
   try {
     const testing::FileSizeLimit limit(256 * 1024);  // about 0.3 s of rows
@@ -207,7 +207,7 @@ TEST(ExperimentRunnerTest, AWriteErrorStopsTheRunAndNamesTheFile) {
 TEST(ExperimentRunnerTest, DivergenceStopsCleanlyWithAReport) {
   Scenario c = ShippedScenario("fig3", {"divergence_error=0.05"});
   c.name = "fig3-weak-bound";
-  const ExperimentRun run = RunExperiment(c, RunOptions::WritingTo(OutDir()));
+  const ExperimentRun run = RunExperiment(c, RunOptions::WritingTo(RunsDir()));
   EXPECT_TRUE(run.summary.diverged);
   EXPECT_LT(run.summary.diverged_at_s, 10.0);
   EXPECT_NE(run.summary.stop_reason.find("passed divergence.error"), std::string::npos);
@@ -220,7 +220,7 @@ TEST(ExperimentRunnerTest, NumericalFailureStopsCleanlyWithAReport) {
   Scenario c = ShippedScenario("fig4", {"integrator.scheme=dopri5", "adaptation.form=covariance",
                                         "integrator.min_step=1e-5", "duration=1"});
   c.name = "fig4-stiff-covariance";
-  const ExperimentRun run = RunExperiment(c, RunOptions::WritingTo(OutDir()));
+  const ExperimentRun run = RunExperiment(c, RunOptions::WritingTo(RunsDir()));
   EXPECT_TRUE(run.summary.diverged);
   EXPECT_NE(run.summary.stop_reason.find("below min_step"), std::string::npos)
       << run.summary.stop_reason;

@@ -23,7 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
-std::string OutDir() {
+std::string AnimationsDir() {
   static const testing::ScratchDir dir("run_animation");
   return dir.path().string();
 }
@@ -31,7 +31,7 @@ std::string OutDir() {
 /// fig8 for 0.8 s: past its release at 0.5 s.
 const ExperimentRun& Fig8() {
   static const ExperimentRun run = RunExperiment(testing::ShippedScenario("fig8", {"duration=0.8"}),
-                                                 RunOptions::WritingTo(OutDir()));
+                                                 RunOptions::WritingTo(AnimationsDir()));
   return run;
 }
 
@@ -39,7 +39,7 @@ const ExperimentRun& Fig8() {
 const ExperimentRun& Ets7() {
   static const ExperimentRun run =
       RunExperiment(testing::ShippedScenario("ets7-release-iac", {"duration=3"}),
-                    RunOptions::WritingTo(OutDir()));
+                    RunOptions::WritingTo(AnimationsDir()));
   return run;
 }
 
@@ -49,7 +49,7 @@ Eigen::Vector3d Vec(const AnimationScene::Vec3& v) { return {v[0], v[1], v[2]}; 
 /// their own, with `edit` applied to the CSV's lines (line 1 the header); the CSV's path.
 template <typename Edit>
 std::string CopiedRun(const ExperimentRun& run, const std::string& folder, Edit edit) {
-  const fs::path dir = fs::path(OutDir()) / folder;
+  const fs::path dir = fs::path(AnimationsDir()) / folder;
   fs::create_directories(dir);
   const fs::path csv = dir / fs::path(run.csv_path).filename();
   fs::copy_file(run.scenario_path, dir / fs::path(run.scenario_path).filename(),
@@ -194,13 +194,13 @@ TEST(RunAnimationTest, AScenarioOfAnotherTaskPointFailsAtTheFirstRow) {
 
 TEST(RunAnimationTest, MissingFilesAreNamed) {
   try {
-    RunAnimation::Read(OutDir() + "/nosuch.csv");
+    RunAnimation::Read(AnimationsDir() + "/nosuch.csv");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(e.file(), OutDir() + "/nosuch.csv");
+    EXPECT_EQ(e.file(), AnimationsDir() + "/nosuch.csv");
     EXPECT_THAT(e.message(), HasSubstr("no such file"));
   }
-  const fs::path lonely = fs::path(OutDir()) / "lonely";
+  const fs::path lonely = fs::path(AnimationsDir()) / "lonely";
   fs::create_directories(lonely);
   fs::copy_file(Fig8().csv_path, lonely / "fig8.csv", fs::copy_options::overwrite_existing);
   try {

@@ -28,14 +28,14 @@ using testing::ShippedScenario;
 
 using testing::kMinimalScenario;  // a valid scenario of the paper's robot, the smallest
 
-Scenario Read(const std::string& text, const std::vector<std::string>& sets = {}) {
+Scenario ReadScenario(const std::string& text, const std::vector<std::string>& sets = {}) {
   YamlOverrides overrides(ScenarioReader::Aliases());
   for (const std::string& set : sets) overrides.Add(set);
   return ScenarioReader::ReadText(text, "test.yaml", IAC_SOURCE_DIR "/scenarios", overrides);
 }
 
 TEST(ScenarioReaderTest, TheMinimalFileGetsEveryDefault) {
-  const Scenario s = Read(kMinimalScenario);
+  const Scenario s = ReadScenario(kMinimalScenario);
   EXPECT_EQ(s.name, "scenario");
   EXPECT_EQ(s.robot.urdf, "paper");
   EXPECT_EQ(s.robot.initial_joints, Eigen::Vector2d::Zero());
@@ -62,10 +62,12 @@ TEST(ScenarioReaderTest, TheDefaultSignalsLeaveOutTheDiagnosticsThatEvaluateTheD
     if (std::find(costly.begin(), costly.end(), group) == costly.end()) rest.push_back(group);
   }
   EXPECT_EQ(DefaultSignalGroups(), rest);  // every other group, in column order
-  EXPECT_EQ(Read(kMinimalScenario, {"logging.signals=all"}).logging.signals, SignalGroupNames());
-  EXPECT_EQ(Read(kMinimalScenario, {"logging.signals=default"}).logging.signals, rest);
-  EXPECT_EQ(Read(kMinimalScenario, {"logging.signals=[loop_gain, tracking]"}).logging.signals,
-            (std::vector<std::string>{"loop_gain", "tracking"}));
+  EXPECT_EQ(ReadScenario(kMinimalScenario, {"logging.signals=all"}).logging.signals,
+            SignalGroupNames());
+  EXPECT_EQ(ReadScenario(kMinimalScenario, {"logging.signals=default"}).logging.signals, rest);
+  EXPECT_EQ(
+      ReadScenario(kMinimalScenario, {"logging.signals=[loop_gain, tracking]"}).logging.signals,
+      (std::vector<std::string>{"loop_gain", "tracking"}));
 }
 
 TEST(ScenarioReaderTest, EveryShippedScenarioLogsEveryGroup) {
@@ -76,13 +78,13 @@ TEST(ScenarioReaderTest, EveryShippedScenarioLogsEveryGroup) {
 }
 
 TEST(ScenarioReaderTest, TheExtendedLawHasItsOwnDampingDefaults) {
-  const Scenario s = Read(kMinimalScenario, {"controller.law=extended"});
+  const Scenario s = ReadScenario(kMinimalScenario, {"controller.law=extended"});
   EXPECT_EQ(*s.controller.singular_threshold, DampedLeastSquares::Relative().threshold);
   EXPECT_EQ(*s.controller.max_damping, DampedLeastSquares::Relative().max_damping);
 }
 
 TEST(ScenarioReaderTest, OldFlatKeysAreAliasesOfKeyPaths) {
-  const Scenario s = Read(
+  const Scenario s = ReadScenario(
       std::string(kMinimalScenario) + "payloads:\n  - {mass: 0}\n",
       {"t_end=2", "k0=100", "kp=[4, 5]", "payload_mass=300", "release_time=0.5", "law=extended",
        "adaptation=integrated", "plant=mujoco", "integrator=dopri5", "log_period=0.01"});
@@ -98,19 +100,22 @@ TEST(ScenarioReaderTest, OldFlatKeysAreAliasesOfKeyPaths) {
   EXPECT_EQ(s.integrator.integrator, IntegrationScheme::kDormandPrince54);
   EXPECT_EQ(s.logging.period, 0.01);
   // A key path that begins with an alias's name is a key path, not the alias.
-  const Scenario t = Read(kMinimalScenario, {"adaptation.form=covariance", "plant.engine=mujoco",
-                                             "integrator.scheme=dopri5"});
+  const Scenario t = ReadScenario(
+      kMinimalScenario,
+      {"adaptation.form=covariance", "plant.engine=mujoco", "integrator.scheme=dopri5"});
   EXPECT_EQ(t.adaptation.form, EstimatorForm::kCovariance);
   EXPECT_EQ(t.plant, PlantEngine::kMujoco);
-  EXPECT_EQ(Read(kMinimalScenario, {"kp=9"}).controller.kp, Eigen::Vector2d(9, 9));  // every axis
+  EXPECT_EQ(ReadScenario(kMinimalScenario, {"kp=9"}).controller.kp,
+            Eigen::Vector2d(9, 9));  // every axis
 }
 
 TEST(ScenarioReaderTest, AnIndexIntoADefaultedListStartsFromTheDefault) {
-  EXPECT_EQ(Read(kMinimalScenario, {"controller.gains.kp[1]=5"}).controller.kp,
+  EXPECT_EQ(ReadScenario(kMinimalScenario, {"controller.gains.kp[1]=5"}).controller.kp,
             Eigen::Vector2d(4, 5));
   const Scenario fig8 = ShippedScenario("fig8", {"payloads[0].release_time=~"});
-  EXPECT_FALSE(fig8.payloads[0].release_time.has_value());                   // ~: never released
-  EXPECT_THROW(Read(kMinimalScenario, {"payloads[0].mass=3"}), InputError);  // no default payload
+  EXPECT_FALSE(fig8.payloads[0].release_time.has_value());  // ~: never released
+  EXPECT_THROW(ReadScenario(kMinimalScenario, {"payloads[0].mass=3"}),
+               InputError);  // no default payload
 }
 
 TEST(ScenarioReaderTest, EveryAliasNamesAKeyTheReaderKnows) {
@@ -168,7 +173,7 @@ class ScenarioReaderMalformedTest : public ::testing::TestWithParam<Malformed> {
 TEST_P(ScenarioReaderMalformedTest, NamesThePositionTheKeyAndWhatWasExpected) {
   const Malformed& m = GetParam();
   try {
-    Read(m.text);
+    ReadScenario(m.text);
     FAIL() << "accepted:\n" << m.text;
   } catch (const InputError& e) {
     testing::ExpectErrorAsListed(e, m);
@@ -189,7 +194,7 @@ std::string Ets7(const std::string& path) {
   return "robot:\n  urdf: ets7\ntask:\n  kind: pose\npath:\n" + path;
 }
 
-const Malformed kMalformed[] = {
+const Malformed kMalformedScenarios[] = {
     {"unknown_top_key", With("colour: red\n"), 7, 1, "colour",
      "unknown key 'colour'; valid keys: name, description, robot"},
     {"unknown_key_lists_valid", With("controller:\n  gain: 1\n"), 8, 3, "controller.gain",
@@ -284,7 +289,8 @@ const Malformed kMalformed[] = {
      7, 19, "path.start_attitude", "unit quaternion"},
 };
 
-INSTANTIATE_TEST_SUITE_P(AllCases, ScenarioReaderMalformedTest, ::testing::ValuesIn(kMalformed),
+INSTANTIATE_TEST_SUITE_P(AllCases, ScenarioReaderMalformedTest,
+                         ::testing::ValuesIn(kMalformedScenarios),
                          [](const ::testing::TestParamInfo<Malformed>& param) {
                            return param.param.name;
                          });

@@ -11,14 +11,14 @@
 namespace iac {
 namespace {
 
-SweepPlan Read(const std::string& text) { return SweepReader::ReadText(text, "test.yaml", "."); }
+SweepPlan PlanOf(const std::string& text) { return SweepReader::ReadText(text, "test.yaml", "."); }
 
 const char* const kTwoKeyGrid =
     "base: fig4\ngrid:\n  controller.law: [paper, extended]\n"
     "  payloads[0].mass: [0, 100, 200]\n";
 
 TEST(SweepPlanTest, ATwoKeyGridIsTheCartesianProductLastKeyFastest) {
-  const SweepPlan plan = Read(kTwoKeyGrid);
+  const SweepPlan plan = PlanOf(kTwoKeyGrid);
   ASSERT_EQ(plan.size(), 6);
   const std::vector<std::vector<std::string>> expected{{"paper", "0"},      {"paper", "100"},
                                                        {"paper", "200"},    {"extended", "0"},
@@ -35,14 +35,15 @@ TEST(SweepPlanTest, ATwoKeyGridIsTheCartesianProductLastKeyFastest) {
 }
 
 TEST(SweepPlanTest, EachRunsSeedIsDerivedFromTheSweepSeedAndItsIndexAlone) {
-  const SweepPlan plan = Read("base: fig4\nrandom: {samples: 5, seed: 99}\n");
+  const SweepPlan plan = PlanOf("base: fig4\nrandom: {samples: 5, seed: 99}\n");
   const SweepPoint late = plan.Point(4);  // asked first: nothing depends on order
   for (int i = 0; i < plan.size(); ++i) {
     EXPECT_EQ(plan.Point(i).seed, SplitMix64::Derive(99, static_cast<std::uint64_t>(i)));
   }
   EXPECT_EQ(late.seed, plan.Point(4).seed);
   EXPECT_NE(plan.Point(0).seed, plan.Point(1).seed);
-  EXPECT_NE(plan.Point(0).seed, Read("base: fig4\nrandom: {samples: 5, seed: 98}\n").Point(0).seed);
+  EXPECT_NE(plan.Point(0).seed,
+            PlanOf("base: fig4\nrandom: {samples: 5, seed: 98}\n").Point(0).seed);
 }
 
 const char* const kRandom =
@@ -51,7 +52,7 @@ const char* const kRandom =
     "    adaptation.k0: {normal: {mean: 50, sd: 20, min: 10, max: 90}}\n";
 
 TEST(SweepPlanTest, RandomDrawsAreInBoundsAndReproducible) {
-  const SweepPlan plan = Read(kRandom), again = Read(kRandom);
+  const SweepPlan plan = PlanOf(kRandom), again = PlanOf(kRandom);
   for (int i = 0; i < plan.size(); ++i) {
     const SweepPoint point = plan.Point(i);
     const double mass = std::stod(point.labels[0]), k0 = std::stod(point.labels[1]);
@@ -71,7 +72,7 @@ TEST(SweepPlanTest, RandomDrawsAreInBoundsAndReproducible) {
 }
 
 TEST(SweepPlanTest, AGridWithRandomDrawsRunsEverySampleAtEveryGridPoint) {
-  const SweepPlan plan = Read(
+  const SweepPlan plan = PlanOf(
       "base: fig4\ngrid: {controller.law: [paper, extended]}\n"
       "random: {samples: 3, draws: {'payloads[0].mass': {uniform: [0, 600]}}}\n");
   ASSERT_EQ(plan.size(), 6);
@@ -81,12 +82,12 @@ TEST(SweepPlanTest, AGridWithRandomDrawsRunsEverySampleAtEveryGridPoint) {
 }
 
 TEST(SweepPlanTest, TheFingerprintChangesWithWhatDecidesTheRuns) {
-  const std::uint64_t print = Read(kTwoKeyGrid).fingerprint();
-  EXPECT_EQ(Read(kTwoKeyGrid).fingerprint(), print);
-  EXPECT_EQ(Read(std::string(kTwoKeyGrid) + "retention: all\n").fingerprint(), print);
-  EXPECT_NE(Read(std::string(kTwoKeyGrid) + "set: {duration: 2}\n").fingerprint(), print);
-  EXPECT_NE(Read("base: fig4\ngrid:\n  controller.law: [paper, extended]\n"
-                 "  payloads[0].mass: [0, 100, 201]\n")
+  const std::uint64_t print = PlanOf(kTwoKeyGrid).fingerprint();
+  EXPECT_EQ(PlanOf(kTwoKeyGrid).fingerprint(), print);
+  EXPECT_EQ(PlanOf(std::string(kTwoKeyGrid) + "retention: all\n").fingerprint(), print);
+  EXPECT_NE(PlanOf(std::string(kTwoKeyGrid) + "set: {duration: 2}\n").fingerprint(), print);
+  EXPECT_NE(PlanOf("base: fig4\ngrid:\n  controller.law: [paper, extended]\n"
+                   "  payloads[0].mass: [0, 100, 201]\n")
                 .fingerprint(),
             print);
 }

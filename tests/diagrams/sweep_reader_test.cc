@@ -17,7 +17,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-SweepPlan Read(const std::string& text, const std::string& directory = ".") {
+SweepPlan ReadSweep(const std::string& text, const std::string& directory = ".") {
   return SweepReader::ReadText(text, "test.yaml", directory);
 }
 
@@ -38,7 +38,7 @@ TEST(SweepReaderTest, TheShippedPayloadSweepIsLawTimesAdaptationTimesThirteenMas
 }
 
 TEST(SweepReaderTest, SetValuesAndOldFlatKeysApplyToEveryRun) {
-  const SweepPlan plan = Read(
+  const SweepPlan plan = ReadSweep(
       "base: fig4\nset: {t_end: 0.5, 'controller.gains.kp[1]': 5}\n"
       "grid: {k0: [10, 100]}\nretention: failed\n");
   EXPECT_EQ(plan.spec().name, "test");  // the file's stem
@@ -51,7 +51,7 @@ TEST(SweepReaderTest, SetValuesAndOldFlatKeysApplyToEveryRun) {
 }
 
 TEST(SweepReaderTest, RandomDrawsHaveSamplesSeedAndDistributions) {
-  const SweepPlan plan = Read(
+  const SweepPlan plan = ReadSweep(
       "name: robust\nbase: fig4\nrandom:\n  samples: 8\n  seed: 18446744073709551615\n"
       "  draws:\n    payloads[0].mass: {normal: {mean: 200, sd: 50, min: 0}}\n"
       "    adaptation.k0: {log_uniform: [10, 1000]}\n");
@@ -86,7 +86,7 @@ TEST(SweepReaderTest, ABaseFileIsReadRelativeToTheSweepFile) {
   std::filesystem::copy_file(ShippedScenarioDirectory() + "/fig2.yaml",
                              dir.path() / "mine" / "plain.yaml");
   const SweepPlan plan =
-      Read("base: mine/plain.yaml\ngrid: {duration: [1, 2]}\n", dir.path().string());
+      ReadSweep("base: mine/plain.yaml\ngrid: {duration: [1, 2]}\n", dir.path().string());
   EXPECT_EQ(plan.base().name, "fig2");  // the file names itself
   EXPECT_EQ(plan.size(), 2);
 }
@@ -98,7 +98,7 @@ class SweepReaderMalformedTest : public ::testing::TestWithParam<Malformed> {};
 TEST_P(SweepReaderMalformedTest, NamesThePositionTheKeyAndWhatWasExpected) {
   const Malformed& m = GetParam();
   try {
-    Read(m.text);
+    ReadSweep(m.text);
     FAIL() << "accepted:\n" << m.text;
   } catch (const InputError& e) {
     testing::ExpectErrorAsListed(e, m);
@@ -111,7 +111,7 @@ std::string Draw(const std::string& distribution) {
   return kBase + "random:\n  samples: 3\n  draws:\n    duration: " + distribution + "\n";
 }
 
-const Malformed kMalformed[] = {
+const Malformed kMalformedSweeps[] = {
     {"unknown_top_key", "bsae: fig4\n", 1, 1, "bsae",
      "unknown key 'bsae'; valid keys: name, description, base, set, grid, random, retention"},
     {"missing_base", "grid: {duration: [1]}\n", 1, 1, "", "missing required key 'base'"},
@@ -185,7 +185,7 @@ const Malformed kMalformed[] = {
      "duplicate key 'grid'"},
 };
 
-INSTANTIATE_TEST_SUITE_P(AllCases, SweepReaderMalformedTest, ::testing::ValuesIn(kMalformed),
+INSTANTIATE_TEST_SUITE_P(AllCases, SweepReaderMalformedTest, ::testing::ValuesIn(kMalformedSweeps),
                          [](const ::testing::TestParamInfo<Malformed>& param) {
                            return param.param.name;
                          });

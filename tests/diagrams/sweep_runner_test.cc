@@ -16,14 +16,16 @@ using ::testing::HasSubstr;
 
 namespace fs = std::filesystem;
 
-SweepPlan Read(const std::string& text) { return SweepReader::ReadText(text, "test.yaml", "."); }
+SweepPlan ReadPlan(const std::string& text) {
+  return SweepReader::ReadText(text, "test.yaml", ".");
+}
 
 /// The fields of a row.
 std::vector<std::string> Fields(const SweepRow& row) { return *SweepTable::Split(row.line); }
 
 TEST(SweepRunnerTest, ARunsRowHasItsValuesFiguresAndStatus) {
   const SweepPlan plan =
-      Read("base: fig4\nset: {duration: 0.05}\ngrid: {divergence.error: [2, 1e-9]}\n");
+      ReadPlan("base: fig4\nset: {duration: 0.05}\ngrid: {divergence.error: [2, 1e-9]}\n");
   const SweepRunner runner(plan, "unused", nullptr, {});
   const SweepRow ok = runner.Run(0);
   EXPECT_EQ(ok.index, 0);
@@ -43,7 +45,7 @@ TEST(SweepRunnerTest, ARunsRowHasItsValuesFiguresAndStatus) {
 
 TEST(SweepRunnerTest, RetentionFailedKeepsTheFilesOfTheRunsThatDidNotEndWell) {
   static const iac::testing::ScratchDir dir("sweep_runner_retention");
-  const SweepPlan plan = Read(
+  const SweepPlan plan = ReadPlan(
       "base: fig4\nset: {duration: 0.05}\ngrid: {divergence.error: [2, 1e-9]}\n"
       "retention: failed\n");
   const SweepRunner runner(plan, dir.path().string(), nullptr, {});
@@ -59,7 +61,7 @@ TEST(SweepRunnerTest, ARunThatCannotRunIsAFailedRowWithItsReason) {
   static const iac::testing::ScratchDir dir("sweep_runner_failed");
   { std::ofstream(dir.path() / "runs") << "a file where the runs' folder should go"; }
   const SweepPlan plan =
-      Read("base: fig4\nset: {duration: 0.05}\ngrid: {k0: [10]}\nretention: all\n");
+      ReadPlan("base: fig4\nset: {duration: 0.05}\ngrid: {k0: [10]}\nretention: all\n");
   const SweepRow row = SweepRunner(plan, dir.path().string(), nullptr, {}).Run(0);
   EXPECT_EQ(row.status, SweepStatus::kFailed);
   const std::vector<std::string> fields = Fields(row);
@@ -70,7 +72,7 @@ TEST(SweepRunnerTest, ARunThatCannotRunIsAFailedRowWithItsReason) {
 
 TEST(SweepRunnerTest, AnInterruptedRunIsMarkedSoAndLeavesNoFiles) {
   static const iac::testing::ScratchDir dir("sweep_runner_interrupted");
-  const SweepPlan plan = Read("base: fig4\ngrid: {k0: [10]}\nretention: all\n");
+  const SweepPlan plan = ReadPlan("base: fig4\ngrid: {k0: [10]}\nretention: all\n");
   const std::atomic<bool> interrupt{true};
   const SweepRow row = SweepRunner(plan, dir.path().string(), &interrupt, {}).Run(0);
   EXPECT_EQ(row.status, SweepStatus::kInterrupted);

@@ -188,7 +188,7 @@ const std::vector<Malformed>& MalformedInputs() {
   return cases;
 }
 
-class YamlNodeMalformedTest : public testing::TestWithParam<Malformed> {};
+class YamlNodeMalformedTest : public ::testing::TestWithParam<Malformed> {};
 
 TEST_P(YamlNodeMalformedTest, ThrowsAtTheExactPositionAndPath) {
   const Malformed& c = GetParam();
@@ -200,12 +200,12 @@ TEST_P(YamlNodeMalformedTest, ThrowsAtTheExactPositionAndPath) {
     EXPECT_EQ(e.line(), c.line) << e.what();
     EXPECT_EQ(e.column(), c.column) << e.what();
     EXPECT_EQ(e.key_path(), c.path) << e.what();
-    for (const std::string& word : c.words) EXPECT_THAT(e.message(), testing::HasSubstr(word));
+    for (const std::string& word : c.words) EXPECT_THAT(e.message(), ::testing::HasSubstr(word));
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllCases, YamlNodeMalformedTest, testing::ValuesIn(MalformedInputs()),
-                         [](const testing::TestParamInfo<Malformed>& param) {
+INSTANTIATE_TEST_SUITE_P(AllCases, YamlNodeMalformedTest, ::testing::ValuesIn(MalformedInputs()),
+                         [](const ::testing::TestParamInfo<Malformed>& param) {
                            return std::string(param.param.name);
                          });
 
@@ -337,7 +337,7 @@ TEST(YamlNodeTest, AKeyNotDeclaredByMapIsAProgrammingError) {
 }
 
 TEST(YamlNodeTest, ParseFileNamesTheFile) {
-  const std::string path = testing::TempDir() + "yaml_node_test.yaml";
+  const std::string path = ::testing::TempDir() + "yaml_node_test.yaml";
   std::ofstream(path) << "controller:\n  law: paper\n  gains: {kp: [4, 4], kv: [4, -4]}\n";
   try {
     example::ReadScenario(YamlNode(YamlNode::ParseFile(path), path));
@@ -352,9 +352,9 @@ TEST(YamlNodeTest, ParseFileNamesTheFile) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), path + ".missing");
     EXPECT_EQ(e.line(), 0);
-    EXPECT_THAT(e.what(), testing::HasSubstr(": cannot open the file: No such file"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr(": cannot open the file: No such file"));
   }
-  EXPECT_THROW(YamlNode::ParseFile(testing::TempDir()), InputError);  // a directory
+  EXPECT_THROW(YamlNode::ParseFile(::testing::TempDir()), InputError);  // a directory
 }
 
 }  // namespace

@@ -17,8 +17,8 @@ using example::kController;
 using example::Scenario;
 
 /// Parses `yaml` as "test.yaml", applies `sets` and reads the example scenario.
-Scenario Read(const std::string& yaml, const std::vector<std::string>& sets,
-              const std::map<std::string, std::string>& aliases = {}) {
+Scenario ReadWith(const std::string& yaml, const std::vector<std::string>& sets,
+                  const std::map<std::string, std::string>& aliases = {}) {
   YAML::Node tree = YamlNode::ParseText(yaml, "test.yaml");
   YamlOverrides overrides(aliases);
   for (const std::string& set : sets) overrides.Add(set);
@@ -30,7 +30,7 @@ Scenario Read(const std::string& yaml, const std::vector<std::string>& sets,
 InputError ErrorOf(const std::string& yaml, const std::vector<std::string>& sets,
                    const std::map<std::string, std::string>& aliases = {}) {
   try {
-    Read(yaml, sets, aliases);
+    ReadWith(yaml, sets, aliases);
   } catch (const InputError& e) {
     return e;
   }
@@ -39,22 +39,22 @@ InputError ErrorOf(const std::string& yaml, const std::vector<std::string>& sets
 }
 
 TEST(YamlOverridesTest, SetsExistingValuesAndCreatesMissingMaps) {
-  const Scenario s = Read("duration: 10\nspacecraft:\n" + kController,
-                          {"duration=20", "spacecraft.mass=3", "name=fig2", "duration=30"});
+  const Scenario s = ReadWith("duration: 10\nspacecraft:\n" + kController,
+                              {"duration=20", "spacecraft.mass=3", "name=fig2", "duration=30"});
   EXPECT_EQ(s.duration, 30.0);  // the last one wins
   EXPECT_EQ(s.spacecraft_mass, 3.0);
   EXPECT_EQ(s.name, "fig2");
-  const Scenario t = Read(
+  const Scenario t = ReadWith(
       kController, {"spacecraft.inertia=[[2, 0, 0], [0, 2, 0], [0, 0, 2]]", "spacecraft.mass=1e3"});
   EXPECT_EQ(t.inertia, 2 * Eigen::Matrix3d::Identity());
   EXPECT_EQ(t.spacecraft_mass, 1000.0);
 }
 
 TEST(YamlOverridesTest, IndexesIntoSequencesAndParsesValuesAsYaml) {
-  const Scenario s = Read(kController + "payloads: [{mass: 1}, {mass: 2}]\n",
-                          {"controller.gains.kp[1]=7", "payloads[1].mass=5",
-                           "payloads[0]={mass: 3, position: [1, 2, 3]}", "controller.law=extended",
-                           "controller.gains.kv=[1, 2]"});
+  const Scenario s = ReadWith(kController + "payloads: [{mass: 1}, {mass: 2}]\n",
+                              {"controller.gains.kp[1]=7", "payloads[1].mass=5",
+                               "payloads[0]={mass: 3, position: [1, 2, 3]}",
+                               "controller.law=extended", "controller.gains.kv=[1, 2]"});
   EXPECT_EQ(s.controller.kp, Eigen::Vector2d(4, 7));
   EXPECT_EQ(s.controller.kv, Eigen::Vector2d(1, 2));
   EXPECT_EQ(s.controller.law, example::Law::kExtended);
@@ -74,10 +74,10 @@ TEST(YamlOverridesTest, SetValuesAreCheckedLikeFileValuesAndReportedAsSet) {
   EXPECT_STREQ(ErrorOf(kController, {"controller.gains.kp[0]=x"}).what(),
                "--set controller.gains.kp[0]: expected a number > 0, got 'x'");
   EXPECT_THAT(ErrorOf(kController, {"controller.gainz=1"}).what(),
-              testing::StartsWith("--set controller.gainz: unknown key 'gainz' in 'controller' "
-                                  "(did you mean 'gains'?)"));
+              ::testing::StartsWith("--set controller.gainz: unknown key 'gainz' in 'controller' "
+                                    "(did you mean 'gains'?)"));
   EXPECT_THAT(ErrorOf(kController, {"spacecraft.inertia=[[1, 0, 0], [0, 1, 0], [0, 0, 1]]"}).what(),
-              testing::StartsWith("--set spacecraft: missing required key 'mass'"));
+              ::testing::StartsWith("--set spacecraft: missing required key 'mass'"));
   // A file value next to a set one keeps its own position.
   EXPECT_STREQ(ErrorOf("spacecraft:\n  mass: -1\n" + kController, {"spacecraft.inertia=[]"}).what(),
                "test.yaml:2:9: spacecraft.mass: expected a number > 0, got -1");
@@ -118,18 +118,19 @@ TEST(YamlOverridesTest, MalformedAssignmentsAreRejectedWhenAdded) {
   }
   EXPECT_EQ(what("name="),
             "--set name: expected a value after '=' (write \"\" for an empty string)");
-  EXPECT_THAT(what("kp=[1, 2"),
-              testing::StartsWith("--set kp: invalid value '[1, 2': invalid YAML: end of sequence "
-                                  "flow not found"));
+  EXPECT_THAT(
+      what("kp=[1, 2"),
+      ::testing::StartsWith("--set kp: invalid value '[1, 2': invalid YAML: end of sequence "
+                            "flow not found"));
   EXPECT_THAT(what("gains={kp: 1, kp: 2}"),
-              testing::HasSubstr("duplicate key 'kp' (first at 1:2)"));
+              ::testing::HasSubstr("duplicate key 'kp' (first at 1:2)"));
   EXPECT_EQ(what(" duration = 5 "), "no error");  // spaces around the path are trimmed
 }
 
 TEST(YamlOverridesTest, AliasesRewriteOldFlatKeys) {
   const std::map<std::string, std::string> aliases = {
       {"t_end", "duration"}, {"kp", "controller.gains.kp"}, {"k", "nowhere"}};
-  const Scenario s = Read(kController, {"t_end=20", "kp[0]=9", "kp[1]=8"}, aliases);
+  const Scenario s = ReadWith(kController, {"t_end=20", "kp[0]=9", "kp[1]=8"}, aliases);
   EXPECT_EQ(s.duration, 20.0);
   EXPECT_EQ(s.controller.kp, Eigen::Vector2d(9, 8));  // "k" did not match "kp"
   EXPECT_STREQ(ErrorOf(kController, {"t_end=0"}, aliases).what(),

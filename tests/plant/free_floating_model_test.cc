@@ -7,10 +7,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "tests/allocation_counter.h"  // the one file of plant_tests that includes it
 #include "plant/planar_setup.h"
 #include "plant/urdf_loader.h"
+#include "tests/allocation_counter.h"  // the one file of plant_tests that includes it
 #include "tests/plant/closed_form_planar_robot.h"
+#include "tests/relative_error.h"
 
 namespace iac {
 namespace {
@@ -18,9 +19,7 @@ namespace {
 using testing::ClosedFormPlanarRobot;
 using testing::OddRobot;
 
-double RelativeError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).norm() / std::max(b.norm(), 1e-300);
-}
+using testing::RelativeError;
 
 struct RandomState {
   Eigen::VectorXd q, v;
@@ -389,16 +388,15 @@ TEST_P(TaskKinematicsOfEveryRobot, JacobianAndBiasMatchFiniteDifferences) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Robots, TaskKinematicsOfEveryRobot,
-    ::testing::Values(RobotTask{"paper.urdf", TaskKind::kPlanarPosition},
-                      RobotTask{"paper.urdf", TaskKind::kPosition},
-                      RobotTask{"paper.urdf", TaskKind::kPose},
-                      RobotTask{"planar3.urdf", TaskKind::kPlanarPosition},
-                      RobotTask{"planar3.urdf", TaskKind::kPose},
-                      RobotTask{"ets7.urdf", TaskKind::kPosition},
-                      RobotTask{"ets7.urdf", TaskKind::kPose},
-                      RobotTask{"ets7.urdf", TaskKind::kPlanarPosition}));
+INSTANTIATE_TEST_SUITE_P(Robots, TaskKinematicsOfEveryRobot,
+                         ::testing::Values(RobotTask{"paper.urdf", TaskKind::kPlanarPosition},
+                                           RobotTask{"paper.urdf", TaskKind::kPosition},
+                                           RobotTask{"paper.urdf", TaskKind::kPose},
+                                           RobotTask{"planar3.urdf", TaskKind::kPlanarPosition},
+                                           RobotTask{"planar3.urdf", TaskKind::kPose},
+                                           RobotTask{"ets7.urdf", TaskKind::kPosition},
+                                           RobotTask{"ets7.urdf", TaskKind::kPose},
+                                           RobotTask{"ets7.urdf", TaskKind::kPlanarPosition}));
 
 /// The paper's robot on a free base: the same bodies, joints and frames.
 RobotModel WithFreeBase(const RobotModel& planar) {
@@ -462,8 +460,8 @@ TEST(FreeFloatingModelSpatial, PaperUrdfBuildsTodaysSystem) {
     const Eigen::VectorXd v = Eigen::VectorXd::NullaryExpr(5, [&] { return d(rng); });
     urdf.CalcReducedDynamics(q, v, &a);
     parameters.CalcReducedDynamics(q, v, &b);
-    for (const auto& [x, y] : {std::pair{&a.H_ss, &b.H_ss}, std::pair{&a.H_sm, &b.H_sm},
-                               std::pair{&a.H_mm, &b.H_mm}}) {
+    for (const auto& [x, y] :
+         {std::pair{&a.H_ss, &b.H_ss}, std::pair{&a.H_sm, &b.H_sm}, std::pair{&a.H_mm, &b.H_mm}}) {
       EXPECT_LT((*x - *y).norm(), 1e-12 * y->norm()) << trial;
     }
     EXPECT_LT((a.V_s - b.V_s).norm(), 1e-12 * std::max(1.0, b.V_s.norm())) << trial;

@@ -18,6 +18,7 @@
 #include "plant/task_kinematics.h"
 #include "plant/urdf_loader.h"
 #include "tests/plant/closed_form_planar_robot.h"
+#include "tests/relative_error.h"
 
 namespace iac {
 namespace {
@@ -25,9 +26,7 @@ namespace {
 using testing::ClosedFormPlanarRobot;
 using testing::OddRobot;
 
-double RelativeError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).norm() / std::max(b.norm(), 1e-300);
-}
+using testing::RelativeError;
 
 /// Today's planar robot of `parameters` as a plant, started at its initial joint angles.
 std::unique_ptr<FreeFloatingPlant> PlanarPlant(const RobotParameters& parameters,

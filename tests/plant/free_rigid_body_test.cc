@@ -8,6 +8,7 @@
 #include "plant/coordinates.h"
 #include "plant/mujoco_model.h"
 #include "plant/urdf_loader.h"
+#include "tests/relative_error.h"
 
 namespace iac {
 namespace {
@@ -15,9 +16,7 @@ namespace {
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Vector7d = Eigen::Matrix<double, 7, 1>;
 
-double RelativeError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).norm() / std::max(b.norm(), 1e-300);
-}
+using testing::RelativeError;
 
 // Tumbling debris: its centre of mass off its frame's origin, a full inertia.
 Payload Debris() {
@@ -32,14 +31,14 @@ Payload Debris() {
   return debris;
 }
 
-struct State {
+struct BodyState {
   Vector7d pose;
   Vector6d twist;
 };
 
-State RandomState(std::mt19937& rng) {
+BodyState RandomState(std::mt19937& rng) {
   std::normal_distribution<double> normal;
-  State s;
+  BodyState s;
   for (int i = 0; i < 7; ++i) s.pose[i] = normal(rng);
   for (int i = 0; i < 6; ++i) s.twist[i] = normal(rng);
   s.pose.head<4>().normalize();
@@ -53,7 +52,7 @@ TEST(FreeRigidBody, DerivativesAreMujocosFreeBody) {
   const FreeRigidBody body(Debris().mass_properties, false);
   std::mt19937 rng(3);
   for (int trial = 0; trial < 10; ++trial) {
-    const State s = RandomState(rng);
+    const BodyState s = RandomState(rng);
     Eigen::VectorXd q(20), v = Eigen::VectorXd::Zero(18), vdot(18);
     q << ets7.DefaultQ(), s.pose;
     v.tail<6>() = s.twist;
@@ -77,18 +76,18 @@ TEST(FreeRigidBody, DerivativesAreMujocosFreeBody) {
 }
 
 // RK4 at `dt` for `steps` steps.
-State Integrate(const FreeRigidBody& body, State s, double dt, int steps) {
-  const auto f = [&](const State& x) {
+BodyState Integrate(const FreeRigidBody& body, BodyState s, double dt, int steps) {
+  const auto f = [&](const BodyState& x) {
     Eigen::VectorXd pose_dot(7), twist_dot(6);
     body.CalcDerivatives(x.pose, x.twist, pose_dot, twist_dot);
-    return State{pose_dot, twist_dot};
+    return BodyState{pose_dot, twist_dot};
   };
-  const auto plus = [](const State& x, double h, const State& d) {
-    return State{x.pose + h * d.pose, x.twist + h * d.twist};
+  const auto plus = [](const BodyState& x, double h, const BodyState& d) {
+    return BodyState{x.pose + h * d.pose, x.twist + h * d.twist};
   };
   for (int i = 0; i < steps; ++i) {
-    const State k1 = f(s), k2 = f(plus(s, dt / 2, k1)), k3 = f(plus(s, dt / 2, k2)),
-                k4 = f(plus(s, dt, k3));
+    const BodyState k1 = f(s), k2 = f(plus(s, dt / 2, k1)), k3 = f(plus(s, dt / 2, k2)),
+                    k4 = f(plus(s, dt, k3));
     s.pose += dt / 6 * (k1.pose + 2 * k2.pose + 2 * k3.pose + k4.pose);
     s.twist += dt / 6 * (k1.twist + 2 * k2.twist + 2 * k3.twist + k4.twist);
   }
@@ -98,8 +97,8 @@ State Integrate(const FreeRigidBody& body, State s, double dt, int steps) {
 TEST(FreeRigidBody, TumblingConservesMomentumAndEnergy) {
   const FreeRigidBody body(Debris().mass_properties, false);
   std::mt19937 rng(5);
-  const State start = RandomState(rng);
-  const State end = Integrate(body, start, 1e-3, 10000);
+  const BodyState start = RandomState(rng);
+  const BodyState end = Integrate(body, start, 1e-3, 10000);
   const SystemMomentum h0 = body.CalcMomentum(start.pose, start.twist);
   const SystemMomentum h1 = body.CalcMomentum(end.pose, end.twist);
   EXPECT_LT(RelativeError(h1.angular, h0.angular), 1e-9);
@@ -113,7 +112,7 @@ TEST(FreeRigidBody, TumblingConservesMomentumAndEnergy) {
 
 TEST(FreeRigidBody, APlanarBodyTurnsAtAConstantRate) {
   const FreeRigidBody body(Debris().mass_properties, true);
-  State s;
+  BodyState s;
   s.pose << std::cos(0.2), 0.0, 0.0, std::sin(0.2), 1.0, -2.0, 0.5;
   s.twist << 0.0, 0.0, 1.3, 0.4, -0.2, 0.0;
   Eigen::VectorXd pose_dot(7), twist_dot(6);
@@ -124,7 +123,7 @@ TEST(FreeRigidBody, APlanarBodyTurnsAtAConstantRate) {
   const Eigen::Matrix3d R = QuaternionFromWxyz(s.pose.head<4>()).toRotationMatrix();
   const Eigen::Vector3d w = s.twist.head<3>(), r = R * Debris().mass_properties.center_of_mass;
   EXPECT_LT(RelativeError(twist_dot.tail<3>(), -w.cross(w.cross(r))), 1e-15);
-  const State end = Integrate(body, s, 1e-3, 2000);
+  const BodyState end = Integrate(body, s, 1e-3, 2000);
   EXPECT_EQ(end.twist.head<3>(), s.twist.head<3>());
   EXPECT_LT(RelativeError(body.CalcMomentum(end.pose, end.twist).linear,
                           body.CalcMomentum(s.pose, s.twist).linear),

@@ -6,14 +6,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/plant/diagonal.h"
+
 namespace iac {
 namespace {
 
 using ::testing::HasSubstr;
 
-Eigen::Matrix3d Diagonal(double a, double b, double c) {
-  return Eigen::Vector3d(a, b, c).asDiagonal();
-}
+using testing::Diagonal;
 
 TEST(MassProperties, CombinedFollowsTheParallelAxisTheoremByHand) {
   // 2 kg at the origin with inertia 1, 2 kg at (1, 1, 0) with diag(2, 1.5, 3): the centre is

@@ -18,6 +18,7 @@
 #include "tests/allocation_count.h"
 
 #include "plant/planar_setup.h"
+#include "tests/relative_error.h"
 
 namespace iac {
 namespace {
@@ -29,9 +30,7 @@ std::string RobotPath(const std::string& name) {
   return std::string(IAC_SOURCE_DIR) + "/robots/" + name;
 }
 
-double RelativeError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).norm() / std::max(b.norm(), 1e-300);
-}
+using testing::RelativeError;
 
 // Prints the worst relative error of a test when it ends (for the README's agreement table).
 class WorstError {
@@ -480,8 +479,8 @@ void PrintTo(const ShippedCase& c, std::ostream* os) {
 class MujocoVsSimbodyPlant : public ::testing::TestWithParam<ShippedCase> {};
 
 TEST_P(MujocoVsSimbodyPlant, AccelerationsAgreeForEveryShippedRobot) {
-  RobotSetup setup{LoadUrdfFile(std::string(IAC_SOURCE_DIR) + "/robots/" + GetParam().file), {},
-                   {}};
+  RobotSetup setup{
+      LoadUrdfFile(std::string(IAC_SOURCE_DIR) + "/robots/" + GetParam().file), {}, {}};
   if (GetParam().with_payload) {
     Payload box = HeldBox();
     if (setup.robot.base_kind() == BaseKind::kPlanar) {  // stays in the plane
@@ -511,13 +510,11 @@ TEST_P(MujocoVsSimbodyPlant, AccelerationsAgreeForEveryShippedRobot) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Robots, MujocoVsSimbodyPlant,
-                         ::testing::Values(ShippedCase{"paper.urdf", false},
-                                           ShippedCase{"paper.urdf", true},
-                                           ShippedCase{"planar3.urdf", false},
-                                           ShippedCase{"planar3.urdf", true},
-                                           ShippedCase{"ets7.urdf", false},
-                                           ShippedCase{"ets7.urdf", true}));
+INSTANTIATE_TEST_SUITE_P(
+    Robots, MujocoVsSimbodyPlant,
+    ::testing::Values(ShippedCase{"paper.urdf", false}, ShippedCase{"paper.urdf", true},
+                      ShippedCase{"planar3.urdf", false}, ShippedCase{"planar3.urdf", true},
+                      ShippedCase{"ets7.urdf", false}, ShippedCase{"ets7.urdf", true}));
 
 }  // namespace
 }  // namespace iac

@@ -30,6 +30,7 @@
 #include "plant/planar_setup.h"
 #include "plant/urdf_loader.h"
 #include "tests/allocation_count.h"
+#include "tests/relative_error.h"
 
 namespace iac {
 namespace {
@@ -41,9 +42,7 @@ std::string RobotPath(const std::string& name) {
   return std::string(IAC_SOURCE_DIR) + "/robots/" + name + ".urdf";
 }
 
-double RelativeError(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).norm() / std::max(b.norm(), 1e-300);
-}
+using testing::RelativeError;
 
 Eigen::VectorXd Uniform(int size, double bound, std::mt19937& rng) {
   std::uniform_real_distribution<double> uniform(-bound, bound);

@@ -8,6 +8,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/plant/diagonal.h"
+
 namespace iac {
 namespace {
 
@@ -15,9 +17,7 @@ using ::testing::HasSubstr;
 using ::testing::StrEq;
 using ::testing::ThrowsMessage;
 
-Eigen::Matrix3d Diagonal(double a, double b, double c) {
-  return Eigen::Vector3d(a, b, c).asDiagonal();
-}
+using testing::Diagonal;
 
 TEST(RobotModel, FromParametersIsThePaperRobot) {
   const RobotModel model = RobotModel::FromParameters(RobotParameters::Paper());

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "plant/robot_parameters.h"
+#include "tests/plant/diagonal.h"
 
 namespace iac {
 namespace {
@@ -23,9 +24,7 @@ std::string RobotFile(const std::string& name) {
   return std::string(IAC_SOURCE_DIR) + "/robots/" + name;
 }
 
-Eigen::Matrix3d Diagonal(double a, double b, double c) {
-  return Eigen::Vector3d(a, b, c).asDiagonal();
-}
+using testing::Diagonal;
 
 // URDF's origin: translation xyz, then R = Rz(yaw) Ry(pitch) Rx(roll).
 Eigen::Isometry3d Origin(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
