@@ -8,7 +8,7 @@ std::vector<std::string> SignalGroupNames() {
 }
 
 std::vector<std::string> DefaultSignalGroups() {
-  return {"tracking", "torques", "momentum", "state", "payloads", "singular", "estimate"};
+  return {"tracking", "torques", "state", "payloads", "singular", "estimate"};
 }
 
 std::vector<std::string> TaskPoseColumns(TaskKind kind) {

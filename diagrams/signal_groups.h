@@ -14,6 +14,7 @@ namespace iac {
 ///   accelerations  qdd_i, the joint accelerations (costs a forward dynamics per row unless
 ///                  the controller reads them at its samples too)
 ///   momentum       L_z, p_x, p_y (planar base) or L_x..L_z, p_x..p_z: about the centre of mass
+///                  (costs the system's momentum per row)
 ///   state          q_i, the joint coordinates, and the base's q (theta_s, x_s, y_s; or
 ///                  qw_s, qx_s, qy_s, qz_s, x_s, y_s, z_s): what an animation needs
 ///   payloads       each payload's pose: <name>_qw, .., <name>_x, <name>_y, <name>_z
@@ -29,10 +30,11 @@ namespace iac {
 std::vector<std::string> SignalGroupNames();
 
 /// The groups a scenario logs unless it lists its own (`logging.signals`), in column order:
-/// those made of what the loop computes anyway (tracking, torques, momentum, state,
-/// payloads, singular, estimate). The diagnostics that evaluate the plant's dynamics again
-/// at each row (accelerations, loop_gain, true_model, innovation) are opted into by name
-/// or with `signals: all`; the README's Performance section says what each costs.
+/// those made of what the loop computes anyway (tracking, torques, state, payloads,
+/// singular, estimate). The diagnostics that compute more at each row (accelerations,
+/// loop_gain, true_model and innovation evaluate the plant's dynamics again, momentum the
+/// system's momentum) are opted into by name or with `signals: all`; the README's
+/// Performance section says what each costs.
 std::vector<std::string> DefaultSignalGroups();
 
 /// The column names of the groups that describe the robot (the instrumentation writes

@@ -96,11 +96,11 @@ AnimationScene::Vec3 Rotate(const AnimationScene::Quat& q, const AnimationScene:
 }
 
 TEST(AnimationSceneTest, SegmentRunsItsAxisFromJointToJoint) {
-  using Kind = AnimationScene::ShapeKind;
   for (const AnimationScene::Vec3& to :
        {AnimationScene::Vec3{2, 0, 0}, {0, 0, 3}, {0, 0, -1}, {1, -2, 2}}) {
-    const AnimationScene::Shape s = AnimationScene::Shape::Segment(
-        Kind::kCylinder, {1, 1, 1}, {1 + to[0], 1 + to[1], 1 + to[2]}, 0.1, "#102030");
+    const AnimationScene::Shape s =
+        AnimationScene::Shape::Segment(AnimationScene::ShapeKind::kCylinder, {1, 1, 1},
+                                       {1 + to[0], 1 + to[1], 1 + to[2]}, 0.1, "#102030");
     const double length = std::sqrt(to[0] * to[0] + to[1] * to[1] + to[2] * to[2]);
     EXPECT_EQ(s.size[0], 0.1);
     EXPECT_NEAR(s.size[1], length, 1e-15);

@@ -54,9 +54,9 @@ TEST(ScenarioReaderTest, TheMinimalFileGetsEveryDefault) {
   EXPECT_EQ(s.path.segments[0].duration, 1.0);
 }
 
-TEST(ScenarioReaderTest, TheDefaultSignalsLeaveOutTheDiagnosticsThatEvaluateTheDynamics) {
-  const std::vector<std::string> costly = {"accelerations", "loop_gain", "true_model",
-                                           "innovation"};
+TEST(ScenarioReaderTest, TheDefaultSignalsLeaveOutTheDiagnosticsThatComputeMoreAtEachRow) {
+  const std::vector<std::string> costly = {"accelerations", "momentum", "loop_gain",
+                                           "true_model", "innovation"};
   std::vector<std::string> rest;
   for (const std::string& group : SignalGroupNames()) {
     if (std::find(costly.begin(), costly.end(), group) == costly.end()) rest.push_back(group);

@@ -36,7 +36,7 @@ struct BodyState {
   Vector6d twist;
 };
 
-BodyState RandomState(std::mt19937& rng) {
+BodyState RandomBodyState(std::mt19937& rng) {
   std::normal_distribution<double> normal;
   BodyState s;
   for (int i = 0; i < 7; ++i) s.pose[i] = normal(rng);
@@ -52,7 +52,7 @@ TEST(FreeRigidBody, DerivativesAreMujocosFreeBody) {
   const FreeRigidBody body(Debris().mass_properties, false);
   std::mt19937 rng(3);
   for (int trial = 0; trial < 10; ++trial) {
-    const BodyState s = RandomState(rng);
+    const BodyState s = RandomBodyState(rng);
     Eigen::VectorXd q(20), v = Eigen::VectorXd::Zero(18), vdot(18);
     q << ets7.DefaultQ(), s.pose;
     v.tail<6>() = s.twist;
@@ -97,7 +97,7 @@ BodyState Integrate(const FreeRigidBody& body, BodyState s, double dt, int steps
 TEST(FreeRigidBody, TumblingConservesMomentumAndEnergy) {
   const FreeRigidBody body(Debris().mass_properties, false);
   std::mt19937 rng(5);
-  const BodyState start = RandomState(rng);
+  const BodyState start = RandomBodyState(rng);
   const BodyState end = Integrate(body, start, 1e-3, 10000);
   const SystemMomentum h0 = body.CalcMomentum(start.pose, start.twist);
   const SystemMomentum h1 = body.CalcMomentum(end.pose, end.twist);
