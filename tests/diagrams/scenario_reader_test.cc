@@ -55,8 +55,8 @@ TEST(ScenarioReaderTest, TheMinimalFileGetsEveryDefault) {
 }
 
 TEST(ScenarioReaderTest, TheDefaultSignalsLeaveOutTheDiagnosticsThatComputeMoreAtEachRow) {
-  const std::vector<std::string> costly = {"accelerations", "momentum", "loop_gain",
-                                           "true_model", "innovation"};
+  const std::vector<std::string> costly = {"accelerations", "momentum", "loop_gain", "true_model",
+                                           "innovation"};
   std::vector<std::string> rest;
   for (const std::string& group : SignalGroupNames()) {
     if (std::find(costly.begin(), costly.end(), group) == costly.end()) rest.push_back(group);
