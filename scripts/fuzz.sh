@@ -3,7 +3,8 @@
 # in the sanitized build (scripts/sanitized-build.sh, ./build-asan: after scripts/sanitize.sh
 # there is nothing left to build) and runs each for a bounded time, from its seed corpus tests/corpus/NAME/.
 # Prints, per target, how long it ran, how many inputs it executed (per second), its seed
-# corpus, how many new inputs it found, the corpus it ended with, and whether it found a
+# corpus, how many new inputs it found, the corpus it ended with, the edges it covered (none
+# fails: the code is not instrumented), and whether it found a
 # crash, leak, timeout or out-of-memory; fails if any did. A finding is copied into tests/corpus/NAME/ (commit it once fixed: the ctest
 # fuzz_corpus_NAME replays it in every build) and printed in base64 for CI logs.
 #
@@ -73,8 +74,8 @@ for i in "${!names[@]}"; do wait "${pids[$i]}" || true; done
 
 final_stat() { sed -n "s/^stat::$2: *//p" "$1" | tail -n 1; }
 echo
-echo "| fuzz target | seconds | executions | exec/s | seeds + regressions | new inputs | corpus at the end | peak RSS (MB) | result |"
-echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- |"
+echo "| fuzz target | seconds | executions | exec/s | seeds + regressions | new inputs | corpus at the end | coverage (edges) | peak RSS (MB) | result |"
+echo "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"
 for name in "${names[@]}"; do
   dir=$work/$name log=$work/$name/log.txt
   runs=$(final_stat "$log" number_of_executed_units) speed=$(final_stat "$log" average_exec_per_sec)
@@ -82,17 +83,24 @@ for name in "${names[@]}"; do
   seeds=$(find "tests/corpus/$name" -type f 2>/dev/null | wc -l)
   corpus=$((seeds + $(find "$dir/corpus" -type f | wc -l)))
   findings=$(find "$dir/artifacts" -type f | wc -l)
+  # Edges covered after the seeds and at the end: none means the code under test is not
+  # instrumented (tests/fuzz/coverage-allowlist.txt must name its files).
+  start=$(grep -m1 -oE 'INITED cov: [0-9]+' "$log" | grep -oE '[0-9]+$' || true)
+  end=$(grep -oE ' cov: [0-9]+' "$log" | tail -n 1 | grep -oE '[0-9]+$' || true)
   if [ "$findings" -gt 0 ]; then
     result="FOUND $findings: $(grep -m1 -oE 'ERROR: [A-Za-z]+: [a-z-]+|fuzz target: .{0,60}|ERROR: libFuzzer: [a-z-]+|SUMMARY: [A-Za-z]+: [^ ]+ [^ ]+' "$log" | head -n 1)"
     status=1
   elif ! grep -q '^Done [0-9]* runs' "$log"; then
     result="FAILED (see $log)"
     status=1
+  elif [ "${start:-0}" -eq 0 ]; then
+    result="FAILED: no coverage (is the code it tests in tests/fuzz/coverage-allowlist.txt?)"
+    status=1
   else
     result="nothing found"
   fi
-  echo "| $name | $seconds | ${runs:-?} | ${speed:-?} | $seeds | ${added:-?} | $corpus | ${rss:-?} |" \
-    "$result |"
+  echo "| $name | $seconds | ${runs:-?} | ${speed:-?} | $seeds | ${added:-?} | $corpus |" \
+    "${start:-0} -> ${end:-0} | ${rss:-?} | $result |"
 done
 for name in "${names[@]}"; do
   for artifact in "$work/$name"/artifacts/*; do
