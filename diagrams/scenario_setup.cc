@@ -29,14 +29,26 @@ bool IsShippedName(const std::string& urdf) {
   return false;
 }
 
+/// `path` made absolute and weakly canonical; a path the system cannot resolve (a name too
+/// long, say) is an invalid robot.urdf, not a filesystem error.
+fs::path ResolvedPath(const fs::path& path, const std::string& urdf) {
+  std::error_code error;
+  fs::path resolved = fs::absolute(path, error);
+  if (!error) resolved = fs::weakly_canonical(resolved, error);
+  if (error) {
+    throw std::invalid_argument("robot.urdf: cannot resolve '" + urdf + "': " + error.message());
+  }
+  return resolved;
+}
+
 }  // namespace
 
 std::string ScenarioRobotFile(const Scenario& scenario, const PathPolicy& policy) {
   const std::string& urdf = scenario.robot.urdf;
   if (IsShippedName(urdf)) return RobotFile(urdf);
   const fs::path given(urdf);
-  const fs::path directory = fs::weakly_canonical(fs::absolute(scenario.directory));
-  const fs::path resolved = fs::weakly_canonical(directory / given);
+  const fs::path directory = ResolvedPath(scenario.directory, urdf);
+  const fs::path resolved = ResolvedPath(directory / given, urdf);
   if (!policy.allow_any_path) {
     const auto [end, ignored] =
         std::mismatch(directory.begin(), directory.end(), resolved.begin(), resolved.end());
