@@ -58,10 +58,13 @@ std::optional<std::string> FileText(const std::string& path) {
   return text.str();
 }
 
-/// Whether `path` (already resolved) lies inside folder `directory`.
-bool Inside(const fs::path& directory, const fs::path& path) {
-  const fs::path folder = fs::weakly_canonical(fs::absolute(directory));
-  const fs::path resolved = fs::weakly_canonical(fs::absolute(path));
+/// Whether `path` (already resolved) lies inside folder `directory`; `error` says why a path
+/// could not be resolved (a name too long, say), and the answer is then false.
+bool Inside(const fs::path& directory, const fs::path& path, std::error_code& error) {
+  const fs::path folder = fs::weakly_canonical(fs::absolute(directory), error);
+  if (error) return false;
+  const fs::path resolved = fs::weakly_canonical(fs::absolute(path), error);
+  if (error) return false;
   return std::mismatch(folder.begin(), folder.end(), resolved.begin(), resolved.end()).first ==
          folder.end();
 }
@@ -153,7 +156,10 @@ void SweepReader::ReadBase(const YamlNode& node) {
                        given.extension() == ".yml";
   if (is_path) {
     const fs::path file = given.is_absolute() ? given : fs::path(directory_) / given;
-    if (!policy_.allow_any_path && (given.is_absolute() || !Inside(directory_, file))) {
+    std::error_code error;
+    const bool inside = !given.is_absolute() && Inside(directory_, file, error);
+    if (error) throw node.Error("cannot resolve '" + name + "': " + error.message());
+    if (!policy_.allow_any_path && !inside) {
       throw node.Error("'" + name + "' is outside the sweep file's folder '" + directory_ +
                        "' (sweep files may only read files in their own folder; pass "
                        "--allow-any-path to allow it)");

@@ -121,6 +121,8 @@ const Malformed kMalformedSweeps[] = {
      "outside the sweep file's folder"},
     {"missing_base_file", "base: none.yaml\ngrid: {duration: [1]}\n", 1, 7, "base",
      "cannot read the scenario file"},
+    {"base_name_too_long", "base: " + std::string(300, 'a') + ".yaml\ngrid: {duration: [1]}\n", 1,
+     7, "base", "cannot resolve 'aaa"},
     {"nothing_dispersed", kBase, 1, 1, "", "a sweep needs a grid, random draws or both"},
     {"grid_value_not_a_list", kBase + "grid:\n  duration: 5\n", 3, 13, "grid.duration",
      "expected a sequence"},
