@@ -1,10 +1,12 @@
 #include "diagrams/scenario_path.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "blocks/circular_arc.h"
 #include "blocks/dwell.h"
 #include "blocks/trapezoidal_line.h"
+#include "framework/number_text.h"
 
 namespace iac {
 
@@ -14,8 +16,11 @@ std::shared_ptr<const TrajectorySegment> MakeScenarioSegment(const Scenario::Seg
   using Kind = Scenario::Segment::Kind;
   switch (s.kind) {
     case Kind::kLine:
-      if (s.from && (*s.from - from).norm() > 1e-9 * (1.0 + from.norm())) {
-        throw std::invalid_argument("line: 'from' is " + std::to_string((*s.from - from).norm()) +
+      // EndEffectorTrajectory's continuity tolerance, 1e-9 m times the largest coordinate
+      // of its path (at least 1), is at least this one: a path the reader accepts flies.
+      if (s.from &&
+          !((*s.from - from).norm() <= 1e-9 * std::max(1.0, from.cwiseAbs().maxCoeff()))) {
+        throw std::invalid_argument("line: 'from' is " + NumberText((*s.from - from).norm()) +
                                     " m from where the path is (it must be continuous)");
       }
       return std::make_shared<TrapezoidalLine>(s.from.value_or(from), s.to, s.duration, s.accel,
