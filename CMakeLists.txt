@@ -75,10 +75,8 @@ target_compile_options(iac_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
 # parses (with GCC 12, `#include <Eigen/Core>` alone takes 2 s; GoogleTest and GoogleMock
 # together 3 s), so each target compiles them once (target_precompile_headers). Every file
 # keeps its own includes; the precompiled header only makes them cheap.
-set(IAC_STANDARD_HEADERS <algorithm> <cmath> <filesystem> <fstream> <functional> <memory>
-                         <sstream> <stdexcept> <string> <vector>)
-set(IAC_PRECOMPILED_HEADERS <Eigen/Core> <Eigen/Geometry> <algorithm> <functional> <memory>
-                            <string> <vector>)
+set(IAC_STANDARD_HEADERS <algorithm> <functional> <memory> <string> <vector>)
+set(IAC_PRECOMPILED_HEADERS <Eigen/Core> <Eigen/Geometry> ${IAC_STANDARD_HEADERS})
 
 # A test program: its precompiled header (GoogleTest, GoogleMock, the standard library and,
 # unless WITHOUT_EIGEN, Eigen), and in Release -O1 for its own code (what the tests call, the
@@ -86,7 +84,8 @@ set(IAC_PRECOMPILED_HEADERS <Eigen/Core> <Eigen/Geometry> <algorithm> <functiona
 # compiles it in three quarters of the time).
 function(iac_test_program target)
   cmake_parse_arguments(PARSE_ARGV 1 arg "WITHOUT_EIGEN" "" "")
-  set(headers <gmock/gmock.h> <gtest/gtest.h> ${IAC_STANDARD_HEADERS})
+  set(headers <gmock/gmock.h> <gtest/gtest.h> ${IAC_STANDARD_HEADERS} <cmath> <filesystem>
+              <fstream> <sstream> <stdexcept>)
   if(NOT arg_WITHOUT_EIGEN)
     list(PREPEND headers <Eigen/Dense> <Eigen/Geometry>)
   endif()

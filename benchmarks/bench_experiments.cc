@@ -33,8 +33,7 @@
 //                                              acceleration). The logger's own cost (CSV,
 //                                              Mux, summary)
 // Targets: simbody / mujoco >= 3 at 1 ms; (DefaultSignals - log10s) / DefaultSignals <= 5%
-// (README:
-// Performance says what each part of the logging costs).
+// (README: Performance says what each part of the logging costs).
 //
 // `bench_experiments --check` runs each once and fails unless both end in the same state
 // (it is a ctest test, so the fused loop cannot drift from what the diagram computes).

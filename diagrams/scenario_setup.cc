@@ -1,5 +1,6 @@
 #include "diagrams/scenario_setup.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <stdexcept>
 
@@ -29,19 +30,20 @@ bool IsShippedName(const std::string& urdf) {
   return false;
 }
 
-/// `path` made absolute and weakly canonical; a path the system cannot resolve (a name too
-/// long, say) is an invalid robot.urdf, not a filesystem error.
-fs::path ResolvedPath(const fs::path& path, const std::string& urdf) {
+}  // namespace
+
+fs::path ResolvedPath(const fs::path& path, const std::string& given) {
   std::error_code error;
   fs::path resolved = fs::absolute(path, error);
   if (!error) resolved = fs::weakly_canonical(resolved, error);
-  if (error) {
-    throw std::invalid_argument("robot.urdf: cannot resolve '" + urdf + "': " + error.message());
-  }
+  if (error) throw std::invalid_argument("cannot resolve '" + given + "': " + error.message());
   return resolved;
 }
 
-}  // namespace
+bool IsInside(const fs::path& directory, const fs::path& path) {
+  return std::mismatch(directory.begin(), directory.end(), path.begin(), path.end()).first ==
+         directory.end();
+}
 
 std::string ScenarioRobotFile(const Scenario& scenario, const PathPolicy& policy) {
   const std::string& urdf = scenario.robot.urdf;
@@ -50,9 +52,7 @@ std::string ScenarioRobotFile(const Scenario& scenario, const PathPolicy& policy
   const fs::path directory = ResolvedPath(scenario.directory, urdf);
   const fs::path resolved = ResolvedPath(directory / given, urdf);
   if (!policy.allow_any_path) {
-    const auto [end, ignored] =
-        std::mismatch(directory.begin(), directory.end(), resolved.begin(), resolved.end());
-    if (given.is_absolute() || end != directory.end()) {
+    if (given.is_absolute() || !IsInside(directory, resolved)) {
       throw std::invalid_argument("robot.urdf: '" + urdf + "' is outside the scenario's folder '" +
                                   directory.string() +
                                   "' (scenario files may only read files in their own folder; "

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include <Eigen/Core>
@@ -18,6 +19,14 @@ namespace iac {
 struct PathPolicy {
   bool allow_any_path = false;
 };
+
+/// `path` made absolute and weakly canonical (`..` and links resolved as far as it exists).
+/// Throws std::invalid_argument "cannot resolve '<given>': <reason>" when the system cannot
+/// (a file name over 255 bytes, say): a bad path in a file is an input error.
+std::filesystem::path ResolvedPath(const std::filesystem::path& path, const std::string& given);
+
+/// Whether `path` lies in the folder `directory`, both resolved (ResolvedPath).
+bool IsInside(const std::filesystem::path& directory, const std::filesystem::path& path);
 
 /// The URDF file of a scenario's robot (plant/shipped_robots.h for a name). Throws
 /// std::invalid_argument "robot.urdf: '<path>' is outside the scenario's folder '<dir>' ..."

@@ -13,6 +13,7 @@
 
 #include "diagrams/input_error.h"
 #include "diagrams/scenario_reader.h"
+#include "diagrams/scenario_setup.h"
 #include "diagrams/scenario_writer.h"
 #include "diagrams/shipped_scenarios.h"
 #include "diagrams/yaml_overrides.h"
@@ -56,17 +57,6 @@ std::optional<std::string> FileText(const std::string& path) {
   std::ostringstream text;
   if (!in || !(text << in.rdbuf())) return std::nullopt;
   return text.str();
-}
-
-/// Whether `path` (already resolved) lies inside folder `directory`; `error` says why a path
-/// could not be resolved (a name too long, say), and the answer is then false.
-bool Inside(const fs::path& directory, const fs::path& path, std::error_code& error) {
-  const fs::path folder = fs::weakly_canonical(fs::absolute(directory), error);
-  if (error) return false;
-  const fs::path resolved = fs::weakly_canonical(fs::absolute(path), error);
-  if (error) return false;
-  return std::mismatch(folder.begin(), folder.end(), resolved.begin(), resolved.end()).first ==
-         folder.end();
 }
 
 /// Seeds are 64-bit: YamlNode::Integer stops at int.
@@ -156,9 +146,13 @@ void SweepReader::ReadBase(const YamlNode& node) {
                        given.extension() == ".yml";
   if (is_path) {
     const fs::path file = given.is_absolute() ? given : fs::path(directory_) / given;
-    std::error_code error;
-    const bool inside = !given.is_absolute() && Inside(directory_, file, error);
-    if (error) throw node.Error("cannot resolve '" + name + "': " + error.message());
+    bool inside = false;
+    try {
+      inside = !given.is_absolute() &&
+               IsInside(ResolvedPath(directory_, name), ResolvedPath(file, name));
+    } catch (const std::invalid_argument& e) {
+      throw node.Error(e.what());
+    }
     if (!policy_.allow_any_path && !inside) {
       throw node.Error("'" + name + "' is outside the sweep file's folder '" + directory_ +
                        "' (sweep files may only read files in their own folder; pass "
