@@ -30,8 +30,10 @@
 //                                              evaluates the plant's dynamics at a row
 //                                              (loop_gain, true_model, accelerations,
 //                                              innovation: the estimator's z is the plant's
-//                                              acceleration). The logger's own cost (CSV,
-//                                              Mux, summary)
+//                                              acceleration): the logger's own cost (the
+//                                              Mux and the logged values on the
+//                                              simulation's thread; the summary and the CSV
+//                                              on its LogObserverThread)
 // Targets: simbody / mujoco >= 3 at 1 ms; (DefaultSignals - log10s) / DefaultSignals <= 5%
 // (README: Performance says what each part of the logging costs).
 //

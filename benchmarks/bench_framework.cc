@@ -2,7 +2,9 @@
 // (three cascaded pass-throughs of 7 elements: change the input, evaluate the output);
 // Drake publishes about 492 ns on its machine; our target is at most 100 ns.
 // BM_CsvLogWriterRow is the CSV side of logging: one row of 36 full-precision doubles
-// (fig2's width) formatted and buffered, its share of the 64 KiB writes included.
+// (fig2's width) formatted and buffered, its share of the 64 KiB writes and of the syncs
+// every MiB included: the work of the thread a run's LogObserverThread gives it to.
+// BM_LogObserverThreadRow is what a row costs the simulation's thread instead.
 
 #include <unistd.h>
 
@@ -14,6 +16,7 @@
 
 #include "framework/csv_log_writer.h"
 #include "framework/diagram_builder.h"
+#include "framework/log_observer_thread.h"
 #include "framework/primitives/integrator.h"
 #include "framework/primitives/pass_through.h"
 #include "framework/primitives/zero_order_hold.h"
@@ -73,20 +76,44 @@ void BM_CsvLogWriterRow(benchmark::State& state) {
   for (int c = 0; c < columns; ++c) row[c] = value(random);
   const std::string path = std::filesystem::temp_directory_path().string() + "/bench_csv_" +
                            std::to_string(getpid()) + ".csv";
-  {
-    CsvLogWriter csv(path, std::vector<std::string>(columns, "x"));
-    double t = 0.0;
-    for (auto _ : state) {
-      t += 1e-3;
-      row[0] = t;
-      csv.OnRow(t, row);
-    }
-    state.SetBytesProcessed(
-        static_cast<int64_t>(std::filesystem::file_size(csv.file().temporary_path())));
-  }  // not committed: the temporary is removed
+  CsvLogWriter csv(path, std::vector<std::string>(columns, "x"));
+  double t = 0.0;
+  for (auto _ : state) {
+    t += 1e-3;
+    row[0] = t;
+    csv.OnRow(t, row);
+  }
+  csv.Commit();
+  state.SetBytesProcessed(static_cast<int64_t>(std::filesystem::file_size(path)));
   state.SetItemsProcessed(state.iterations());
+  std::filesystem::remove(path);
 }
 BENCHMARK(BM_CsvLogWriterRow);
+
+/// Counts its rows (the least an observer can do).
+struct RowCount : LogObserver {
+  void OnRow(double, const Eigen::Ref<const Eigen::VectorXd>&) override { ++rows; }
+  long rows = 0;
+};
+
+/// What a row costs the simulation's thread when its observers run on a LogObserverThread:
+/// the copy into the queue and its share of the batch hand-overs (the observer is trivial,
+/// so the thread never holds the caller back). fig4-ext's default width (41 columns).
+void BM_LogObserverThreadRow(benchmark::State& state) {
+  const int columns = 41;
+  Eigen::VectorXd row = Eigen::VectorXd::LinSpaced(columns, -1.0, 1.0);
+  RowCount count;
+  LogObserverThread thread(columns, {&count});
+  double t = 0.0;
+  for (auto _ : state) {
+    t += 1e-3;
+    thread.OnRow(t, row);
+  }
+  thread.Finish();
+  if (count.rows != state.iterations()) state.SkipWithError("rows were lost");
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_LogObserverThreadRow);
 
 }  // namespace
 }  // namespace iac

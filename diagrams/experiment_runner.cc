@@ -10,6 +10,7 @@
 #include "diagrams/scenario_writer.h"
 #include "framework/atomic_file_writer.h"
 #include "framework/csv_log_writer.h"
+#include "framework/log_observer_thread.h"
 #include "framework/number_text.h"
 #include "framework/simulator.h"
 
@@ -39,9 +40,9 @@ Monitor RunMonitor(const ExperimentDiagram& experiment, const CsvLogWriter* csv,
     } else if (peak > divergence.torque) {
       verdict.stop = true;
       verdict.reason = "joint torque " + NumberText(peak) + " N m passed divergence.torque";
-    } else if (csv != nullptr && csv->file().failed()) {
+    } else if (csv != nullptr && csv->failed()) {
       verdict.stop = true;
-      verdict.reason = "writing '" + csv->file().path() + "' failed: " + csv->file().error();
+      verdict.reason = "writing '" + csv->path() + "' failed: " + csv->error();
     }
     if (progress && context.time() >= next_progress) {
       progress(context.time());
@@ -84,15 +85,19 @@ ExperimentRun RunExperiment(const Scenario& scenario, const RunOptions& options)
   RunSummaryAccumulator accumulator(
       experiment.column_names(),
       SummarySpec::Of(scenario, TrueSetup(scenario, experiment.robot())));
+  // The summary and the CSV are made on a thread of their own (LogObserverThread).
+  std::vector<LogObserver*> observers = {&accumulator};
+  if (csv) observers.push_back(csv.get());
+  LogObserverThread observer_thread(static_cast<int>(experiment.column_names().size()), observers);
   Simulator simulator(experiment.diagram(), nullptr, scenario.integrator);
-  experiment.logger().AddObserver(simulator.mutable_context(), accumulator);
-  if (csv) experiment.logger().AddObserver(simulator.mutable_context(), *csv);
+  experiment.logger().AddObserver(simulator.mutable_context(), observer_thread);
   simulator.set_monitor(RunMonitor(experiment, csv.get(), options.progress));
   simulator.set_interrupt_flag(options.interrupt);
 
   // Every numerical failure (non-finite values, the adaptive step below min_step, a
   // factorization that fails) ends the run with its outcome; what was logged is kept.
   run.simulation = simulator.AdvanceTo(scenario.duration);
+  observer_thread.Finish();
   run.summary = accumulator.summary();
   Finish(run.simulation, simulator, &run.summary);
   run.summary.wall_time_s =
@@ -106,7 +111,7 @@ ExperimentRun RunExperiment(const Scenario& scenario, const RunOptions& options)
     std::filesystem::remove(run.summary_path);
     csv->Commit();
     WriteFile(WriteScenarioYaml(scenario), run.scenario_path);
-    run.csv_path = csv->file().path();
+    run.csv_path = csv->path();
     std::ostringstream json;
     run.summary.WriteJson(json, scenario.name);
     WriteFile(json.str(), run.summary_path);

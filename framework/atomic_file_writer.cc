@@ -32,8 +32,11 @@ int CreateTemporary(const std::string& path, std::string& temporary) {
 
 }  // namespace
 
-AtomicFileWriter::AtomicFileWriter(std::string path, std::size_t buffer_bytes)
-    : path_(std::move(path)), buffer_(std::max<std::size_t>(buffer_bytes, 1)) {
+AtomicFileWriter::AtomicFileWriter(std::string path, std::size_t buffer_bytes,
+                                   std::size_t sync_bytes)
+    : path_(std::move(path)),
+      buffer_(std::max<std::size_t>(buffer_bytes, 1)),
+      sync_bytes_(sync_bytes) {
   fd_ = CreateTemporary(path_, temporary_path_);
   if (fd_ < 0) {
     throw std::runtime_error("cannot write '" + path_ + "': cannot create '" + temporary_path_ +
@@ -86,7 +89,15 @@ void AtomicFileWriter::WriteBuffer() {
     }
     data += n;
     left -= static_cast<std::size_t>(n);
+    written_ += static_cast<std::size_t>(n);
   }
+  SyncAsItGoes();
+}
+
+void AtomicFileWriter::SyncAsItGoes() {
+  if (sync_bytes_ == 0 || written_ - synced_ < sync_bytes_ || failed()) return;
+  if (::fdatasync(fd_) != 0) Fail("fdatasync");
+  synced_ = written_;
 }
 
 void AtomicFileWriter::Fail(const char* operation) {

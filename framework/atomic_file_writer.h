@@ -25,8 +25,11 @@ class AtomicFileWriter {
   static constexpr std::size_t kDefaultBufferBytes = 64 * 1024;
 
   /// Creates the temporary; throws std::runtime_error naming PATH and the errno text if it
-  /// cannot (a missing or unwritable directory).
-  explicit AtomicFileWriter(std::string path, std::size_t buffer_bytes = kDefaultBufferBytes);
+  /// cannot (a missing or unwritable directory). With `sync_bytes` > 0 the data is also
+  /// synced (fdatasync) each time that many more bytes have been written, so that Commit()
+  /// waits only for the last of them: for a long file written on a thread that can wait.
+  explicit AtomicFileWriter(std::string path, std::size_t buffer_bytes = kDefaultBufferBytes,
+                            std::size_t sync_bytes = 0);
   ~AtomicFileWriter();
   AtomicFileWriter(const AtomicFileWriter&) = delete;
   AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
@@ -47,6 +50,8 @@ class AtomicFileWriter {
  private:
   /// Writes the buffer's contents (one write call unless the kernel takes less).
   void WriteBuffer();
+  /// With sync_bytes > 0: fdatasync once sync_bytes more have been written.
+  void SyncAsItGoes();
   /// Keeps the first error: `operation` and the text of errno.
   void Fail(const char* operation);
 
@@ -55,6 +60,9 @@ class AtomicFileWriter {
   int fd_ = -1;
   std::vector<char> buffer_;
   std::size_t used_ = 0;
+  std::size_t sync_bytes_;
+  std::size_t written_ = 0;  ///< bytes written to the file
+  std::size_t synced_ = 0;   ///< bytes known to be on disk (SyncAsItGoes)
   std::string error_;
 };
 

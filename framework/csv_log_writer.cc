@@ -16,7 +16,7 @@ constexpr std::size_t kMaxCellChars = 25;
 
 CsvLogWriter::CsvLogWriter(const std::string& path, const std::vector<std::string>& column_names,
                            std::size_t buffer_bytes)
-    : file_(path, buffer_bytes), num_columns_(static_cast<int>(column_names.size())) {
+    : file_(path, buffer_bytes, kSyncBytes), num_columns_(static_cast<int>(column_names.size())) {
   line_ = "t";
   for (const std::string& name : column_names) line_ += "," + name;
   line_ += '\n';
@@ -39,6 +39,7 @@ void CsvLogWriter::OnRow(double t, const Eigen::Ref<const Eigen::VectorXd>& valu
   }
   line_ += '\n';
   file_.Append(line_);
+  if (file_.failed()) failed_.store(true, std::memory_order_release);
 }
 
 }  // namespace iac

@@ -3,8 +3,8 @@
 // Test helper for the allocation tests: counts every heap allocation of the whole test
 // executable, through operator new and through malloc/calloc/realloc (Eigen allocates
 // dynamic-size matrices with malloc directly), forwarding to glibc's allocator, so every
-// other test in the executable is unaffected. Under AddressSanitizer the same allocations
-// are counted through ASan's allocator hook (below).
+// other test in the executable is unaffected. Under AddressSanitizer or ThreadSanitizer the
+// same allocations are counted through the sanitizer's allocator hook (below).
 //
 // Include this header from exactly ONE .cc file per test executable: a replacement
 // operator new/delete must be defined once in the program and must not be inline, so it
@@ -29,20 +29,20 @@ std::atomic<long>& allocation_count() {
 
 }  // namespace iac::testing
 
-#if defined(__SANITIZE_ADDRESS__)
-#define IAC_ALLOCATION_COUNTER_ASAN 1
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define IAC_ALLOCATION_COUNTER_SANITIZER_HEAP 1
 #elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define IAC_ALLOCATION_COUNTER_ASAN 1
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define IAC_ALLOCATION_COUNTER_SANITIZER_HEAP 1
 #endif
 #endif
 
-#ifdef IAC_ALLOCATION_COUNTER_ASAN
-// Under AddressSanitizer (scripts/sanitize.sh) the heap is ASan's, and nothing is
-// interposed (the dynamic loader calls malloc while ASan sets up its interceptors, before
-// its shadow memory exists, so a malloc of ours crashes there): ASan's allocator calls a
-// hook for every allocation it makes (malloc, calloc, realloc, operator new), installed
-// here before main.
+#ifdef IAC_ALLOCATION_COUNTER_SANITIZER_HEAP
+// Under AddressSanitizer (scripts/sanitize.sh) or ThreadSanitizer (scripts/tsan.sh) the heap
+// is the sanitizer's, and nothing is interposed (the dynamic loader calls malloc while ASan
+// sets up its interceptors, before its shadow memory exists, so a malloc of ours crashes
+// there; TSan defines operator new itself): the sanitizer's allocator calls a hook for every
+// allocation it makes (malloc, calloc, realloc, operator new), installed here before main.
 #include <sanitizer/allocator_interface.h>
 
 namespace iac::testing {

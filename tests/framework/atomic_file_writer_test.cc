@@ -1,12 +1,14 @@
 #include "framework/atomic_file_writer.h"
 
 #include <signal.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
+
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -15,7 +17,22 @@
 #include <gtest/gtest.h>
 
 #include "tests/file_size_limit.h"
+#include "tests/file_text.h"
 #include "tests/scratch_dir.h"
+
+namespace {
+
+/// fdatasync calls of this test program (counted by the fdatasync below).
+std::atomic<int> data_syncs{0};
+
+}  // namespace
+
+// fdatasync, interposed for this test program (it is defined in the executable, so the
+// library's calls come here): counts the call and makes the system call itself.
+extern "C" int fdatasync(int fd) {
+  ++data_syncs;
+  return static_cast<int>(::syscall(SYS_fdatasync, fd));
+}
 
 namespace iac {
 namespace {
@@ -34,13 +51,6 @@ fs::path TestDir() {
   return dir;
 }
 
-std::string Contents(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST(AtomicFileWriterTest, TheFileHasItsNameOnlyAfterCommit) {
   const fs::path path = TestDir() / "run.csv";
   AtomicFileWriter file(path.string());
@@ -51,7 +61,7 @@ TEST(AtomicFileWriterTest, TheFileHasItsNameOnlyAfterCommit) {
   EXPECT_FALSE(fs::exists(path));
   EXPECT_TRUE(fs::exists(file.temporary_path()));
   file.Commit();
-  EXPECT_EQ(Contents(path), "a,b\n1,2\n");
+  EXPECT_EQ(testing::FileText(path), "a,b\n1,2\n");
   EXPECT_FALSE(fs::exists(file.temporary_path()));
   EXPECT_FALSE(file.failed());
 }
@@ -61,11 +71,37 @@ TEST(AtomicFileWriterTest, EachFullBufferIsWrittenAsItFills) {
   AtomicFileWriter file(path.string(), 8);
   file.Append("abc");
   file.Append("defgh");  // fills the buffer exactly
-  EXPECT_EQ(Contents(file.temporary_path()), "abcdefgh");
+  EXPECT_EQ(testing::FileText(file.temporary_path()), "abcdefgh");
   file.Append("ijklmnopqrstu");  // crosses one more boundary, 5 bytes stay buffered
-  EXPECT_EQ(Contents(file.temporary_path()), "abcdefghijklmnop");
+  EXPECT_EQ(testing::FileText(file.temporary_path()), "abcdefghijklmnop");
   file.Commit();
-  EXPECT_EQ(Contents(path), "abcdefghijklmnopqrstu");
+  EXPECT_EQ(testing::FileText(path), "abcdefghijklmnopqrstu");
+}
+
+TEST(AtomicFileWriterTest, WithSyncBytesTheDataIsSyncedAsItGoesAndAtCommit) {
+  const fs::path path = TestDir() / "long.txt";
+  AtomicFileWriter file(path.string(), 10, 25);
+  const int before = data_syncs.load();
+  file.Append("0123456789abcdefghijklmn");  // 20 bytes written, 4 buffered: under 25
+  EXPECT_EQ(data_syncs.load() - before, 0);
+  file.Append("opqrst");  // 30 written: synced
+  EXPECT_EQ(data_syncs.load() - before, 1);
+  file.Append("uvwxyzABCDEFGHIJKLMNOPQRSTUVWX");  // 60 written, 30 since: synced again
+  EXPECT_EQ(data_syncs.load() - before, 2);
+  file.Commit();  // nothing left to write; synced once more
+  EXPECT_EQ(data_syncs.load() - before, 3);
+  EXPECT_EQ(testing::FileText(path),
+            "0123456789abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWX");
+}
+
+TEST(AtomicFileWriterTest, WithoutSyncBytesOnlyCommitSyncs) {
+  const fs::path path = TestDir() / "short.txt";
+  AtomicFileWriter file(path.string(), 10);
+  const int before = data_syncs.load();
+  file.Append(std::string(1000, 'x'));
+  EXPECT_EQ(data_syncs.load() - before, 0);
+  file.Commit();
+  EXPECT_EQ(data_syncs.load() - before, 1);
 }
 
 TEST(AtomicFileWriterTest, CommitReplacesAnOldFileOnlyWhenComplete) {
@@ -73,9 +109,9 @@ TEST(AtomicFileWriterTest, CommitReplacesAnOldFileOnlyWhenComplete) {
   std::ofstream(path) << "old\n";
   AtomicFileWriter file(path.string(), 2);
   file.Append("new contents\n");
-  EXPECT_EQ(Contents(path), "old\n");
+  EXPECT_EQ(testing::FileText(path), "old\n");
   file.Commit();
-  EXPECT_EQ(Contents(path), "new contents\n");
+  EXPECT_EQ(testing::FileText(path), "new contents\n");
 }
 
 TEST(AtomicFileWriterTest, AnAbandonedWriterLeavesNoFile) {
@@ -118,7 +154,7 @@ TEST(AtomicFileWriterTest, WritersOfOnePathHaveTheirOwnTemporaries) {
   b.Append("b\n");
   a.Commit();
   b.Commit();
-  EXPECT_EQ(Contents(path), "b\n");
+  EXPECT_EQ(testing::FileText(path), "b\n");
 }
 
 TEST(AtomicFileWriterTest, AnUncreatableFileIsNamedWithTheReason) {

@@ -6,7 +6,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
@@ -20,6 +19,7 @@
 #include "framework/signal_logger.h"
 #include "framework/simulator.h"
 #include "tests/file_size_limit.h"
+#include "tests/file_text.h"
 #include "tests/scratch_dir.h"
 
 namespace iac {
@@ -32,16 +32,9 @@ std::string TestPath(const std::string& name) {
   return (dir.path() / name).string();
 }
 
-std::string Contents(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 /// Every cell of every line after the header, read back with strtod.
 std::vector<double> ReadCells(const std::string& path) {
-  std::istringstream lines(Contents(path));
+  std::istringstream lines(testing::FileText(path));
   std::string line, cell;
   std::getline(lines, line);
   std::vector<double> cells;
@@ -60,7 +53,7 @@ TEST(CsvLogWriterTest, WritesTheHeaderAndShortestDigits) {
   csv.OnRow(0.0, Eigen::Vector3d(0.1, -0.0, 1e-12));
   csv.OnRow(0.001, Eigen::Vector3d(2.5e20, 1.0 / 3.0, -7.0));
   csv.Commit();
-  EXPECT_EQ(Contents(path),
+  EXPECT_EQ(testing::FileText(path),
             "t,a,b,c\n"
             "0,0.1,-0,1e-12\n"
             "0.001,2.5e+20,0.3333333333333333,-7\n");
@@ -119,7 +112,8 @@ TEST(CsvLogWriterTest, AWriteErrorWaitsForCommit) {
     const testing::FileSizeLimit limit(1000);
     for (int k = 0; k < 1000; ++k) csv.OnRow(k, Eigen::VectorXd::Constant(1, M_PI));
   }
-  EXPECT_TRUE(csv.file().failed());
+  EXPECT_TRUE(csv.failed());
+  EXPECT_EQ(csv.error(), "write: File too large");
   EXPECT_THROW(csv.Commit(), std::runtime_error);
   EXPECT_FALSE(fs::exists(path));
 }
@@ -139,7 +133,7 @@ TEST(CsvLogWriterTest, StreamsALoggedRunAndCompletesAtCommit) {
   EXPECT_FALSE(fs::exists(path));
   csv.Commit();
   EXPECT_EQ(
-      Contents(path),
+      testing::FileText(path),
       "t,a,b\n0,0,0\n0.25,0.25,0.025\n0.5,0.5,0.05\n0.75,0.75,0.07500000000000001\n1,1,0.1\n");
 }
 

@@ -10,6 +10,7 @@
 
 #include "framework/csv_log_writer.h"
 #include "framework/diagram_builder.h"
+#include "framework/log_observer_thread.h"
 #include "framework/primitives/adder.h"
 #include "framework/primitives/gain.h"
 #include "framework/primitives/integrator.h"
@@ -71,26 +72,32 @@ TEST(SimulatorAllocationTest, LoggingToACsvFileDoesNotAllocate) {
   auto diagram = builder.Build();
   const std::string path =
       ::testing::TempDir() + "/allocation_" + std::to_string(getpid()) + ".csv";
-  CsvLogWriter csv(path, logger.column_names(), 4096);  // about ten writes in the second
+  CsvLogWriter csv(path, logger.column_names(), 4096);  // about ten writes a second
+  LogObserverThread thread(2, {&csv});                  // as RunExperiment logs
   SimulatorConfig config;
   config.fixed_step = 2.5e-4;
   Simulator sim(*diagram, nullptr, config);
-  logger.AddObserver(sim.mutable_context(), csv);
+  logger.AddObserver(sim.mutable_context(), thread);
   ASSERT_TRUE(sim.AdvanceTo(0.01).reached_end());
+  // 39990 rows are four batches of the thread's queue (10922 rows each): the count covers
+  // the formatting thread's work too, every row of which is done when Finish() returns.
   const long before = testing::allocation_count().load();
-  ASSERT_TRUE(sim.AdvanceTo(1.0).reached_end());
-  EXPECT_EQ(testing::allocation_count().load() - before, 0) << "heap allocations in 990 rows";
+  ASSERT_TRUE(sim.AdvanceTo(40.0).reached_end());
+  thread.Finish();
   csv.Commit();
-  EXPECT_GT(std::filesystem::file_size(path), 990u * 10u);
+  EXPECT_EQ(testing::allocation_count().load() - before, 0) << "heap allocations in 39990 rows";
+  EXPECT_GT(std::filesystem::file_size(path), 39990u * 10u);
   std::filesystem::remove(path);
 }
 
 TEST(SimulatorAllocationTest, TheCounterSeesAllocations) {
   const long before = testing::allocation_count().load();
   auto p = std::make_unique<int>(3);
+  asm volatile("" : : "r"(p.get()) : "memory");  // the int escapes: clang may not elide it
   EXPECT_EQ(testing::allocation_count().load() - before, 1);
   Eigen::VectorXd v(100);  // Eigen allocates with malloc, not operator new
   v.setZero();
+  asm volatile("" : : "r"(v.data()) : "memory");
   EXPECT_EQ(testing::allocation_count().load() - before, 2);
 }
 
