@@ -31,6 +31,7 @@
 #include "framework/csv_log_writer.h"
 #include "framework/diagram_builder.h"
 #include "framework/dot_export.h"
+#include "framework/log_observer_thread.h"
 #include "framework/primitives/mux.h"
 #include "framework/primitives/zero_order_hold.h"
 #include "framework/signal_logger.h"
@@ -119,14 +120,17 @@ int main(int argc, char** argv) {
   builder.Connect(signals.output("y"), logger.input("u"));
 
   // The logger keeps no rows: it hands each one to its observers (declared before the
-  // simulator, so they outlive its context). The CSV appears, complete, at Commit().
+  // simulator, so they outlive its context), here through a LogObserverThread, which runs
+  // them on a thread of its own so that formatting the CSV does not slow the simulation.
+  // Read them only after its Finish(). The CSV appears, complete, at Commit().
   const std::unique_ptr<iac::Diagram> diagram = builder.Build();
   iac::CsvLogWriter csv(csv_path, columns);
   TrackingStatistics statistics;
+  iac::LogObserverThread observers(static_cast<int>(columns.size()), {&csv, &statistics});
   iac::Simulator simulator(*diagram);
-  logger.AddObserver(simulator.mutable_context(), csv);
-  logger.AddObserver(simulator.mutable_context(), statistics);
+  logger.AddObserver(simulator.mutable_context(), observers);
   const iac::SimulationResult result = simulator.AdvanceTo(kEndTime);
+  observers.Finish();
   if (!result.reached_end()) {
     std::cerr << "custom_diagram: stopped at t = " << result.time << " s: " << result.message
               << "\n";
