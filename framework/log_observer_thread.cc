@@ -37,6 +37,9 @@ LogObserverThread::LogObserverThread(int num_columns, std::vector<LogObserver*> 
 LogObserverThread::~LogObserverThread() { Stop(); }
 
 void LogObserverThread::OnRow(double t, const Eigen::Ref<const Eigen::VectorXd>& values) {
+  if (!thread_.joinable()) {
+    throw std::logic_error("LogObserverThread: a row after Finish() (no thread takes it)");
+  }
   if (values.size() != queue_.width()) {
     throw std::invalid_argument("LogObserverThread: a row of " + std::to_string(values.size()) +
                                 " values for " + std::to_string(queue_.width()) + " columns");

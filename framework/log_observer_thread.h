@@ -34,7 +34,8 @@ class LogObserverThread : public LogObserver {
   LogObserverThread(const LogObserverThread&) = delete;
   LogObserverThread& operator=(const LogObserverThread&) = delete;
 
-  /// Queues the row; throws std::invalid_argument unless it has num_columns values.
+  /// Queues the row; throws std::invalid_argument unless it has num_columns values, and
+  /// std::logic_error after Finish().
   void OnRow(double t, const Eigen::Ref<const Eigen::VectorXd>& values) override;
   /// Waits until every row has been given to every observer and stops the thread; then
   /// rethrows the first exception an observer threw (the rows after it were not given).

@@ -155,6 +155,8 @@ TEST(LogObserverThreadTest, MisuseIsRejected) {
   EXPECT_THROW(LogObserverThread(2, {&recorder, nullptr}), std::invalid_argument);
   LogObserverThread thread(2, {&recorder});
   EXPECT_THROW(thread.OnRow(0.0, Eigen::Vector3d::Zero()), std::invalid_argument);
+  thread.Finish();
+  EXPECT_THROW(thread.OnRow(0.0, Eigen::Vector2d::Zero()), std::logic_error);  // not a hang
 }
 
 }  // namespace
