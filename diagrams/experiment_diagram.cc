@@ -1,5 +1,6 @@
 #include "diagrams/experiment_diagram.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "diagrams/controller_diagram.h"
@@ -11,6 +12,13 @@
 namespace iac {
 
 namespace {
+
+/// The root diagram's name: the scenario's, each '.' (allowed in a scenario's name, a file
+/// name, but a block name's separator of ports in a path) written '_'.
+std::string DiagramName(std::string scenario_name) {
+  std::replace(scenario_name.begin(), scenario_name.end(), '.', '_');
+  return scenario_name;
+}
 
 /// Connects every exported input of `consumer` to the signal of the same name.
 void ConnectByName(DiagramBuilder& builder, const Block& consumer,
@@ -64,7 +72,7 @@ ExperimentDiagram::ExperimentDiagram(const Scenario& scenario, const PathPolicy&
   const RobotSetup nominal = NominalSetup(scenario_, *robot_);
   const Eigen::VectorXd q0 = InitialQ(scenario_, *robot_), v0 = InitialV(scenario_, *robot_);
 
-  DiagramBuilder b(scenario_.name);
+  DiagramBuilder b(DiagramName(scenario_.name));
   auto& trajectory = b.AddBlock(MakeScenarioTrajectory(scenario_, "trajectory"));
   auto& controller = b.AddBlock(MakeControllerDiagram(scenario_, nominal, q0, v0));
   auto& plant = b.AddBlock(MakePlant(scenario_.plant, "plant", truth, q0, v0));

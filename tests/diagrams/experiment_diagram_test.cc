@@ -76,5 +76,15 @@ TEST(ExperimentDiagram, Fig4ExtDrawsTheExtendedLawWithoutTheXddsLoop) {
   EXPECT_EQ(labels.count("Xdd"), 1u);  // the direct form measures the task acceleration
 }
 
+TEST(ExperimentDiagram, AScenarioNameWithDotsNamesTheDiagramWithUnderscores) {
+  // '.' is allowed in a scenario's name (a file name) but separates ports in a block path;
+  // the fuzzer's tests/corpus/scenario/crash-6ba98c81... was such a name.
+  Scenario scenario = testing::ShippedScenario("fig8");
+  scenario.name = "fig8.run.2";
+  const ExperimentDiagram experiment(scenario);
+  EXPECT_EQ(experiment.diagram().name(), "fig8_run_2");
+  EXPECT_EQ(experiment.scenario().name, "fig8.run.2");
+}
+
 }  // namespace
 }  // namespace iac
