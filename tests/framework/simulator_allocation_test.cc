@@ -4,7 +4,10 @@
 
 #include <unistd.h>
 
+#include <atomic>
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -64,6 +67,16 @@ TEST(SimulatorAllocationTest, AdaptiveStepsDoNotAllocate) {
   ExpectNoAllocationPerStep(IntegrationScheme::kDormandPrince54);
 }
 
+/// Counts the rows the LogObserverThread has given (read from the simulation's thread).
+struct RowsGiven : LogObserver {
+  void OnRow(double, const Eigen::Ref<const Eigen::VectorXd>&) override { ++rows; }
+  /// Waits until `count` rows have been given.
+  void WaitFor(long count) const {
+    while (rows.load() < count) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  std::atomic<long> rows{0};
+};
+
 TEST(SimulatorAllocationTest, LoggingToACsvFileDoesNotAllocate) {
   DiagramBuilder builder("logged");
   auto& osc = builder.Add<testing::HarmonicOscillator>("osc", 3.0, 1.0, 0.0);
@@ -73,20 +86,25 @@ TEST(SimulatorAllocationTest, LoggingToACsvFileDoesNotAllocate) {
   const std::string path =
       ::testing::TempDir() + "/allocation_" + std::to_string(getpid()) + ".csv";
   CsvLogWriter csv(path, logger.column_names(), 4096);  // about ten writes a second
-  LogObserverThread thread(2, {&csv});                  // as RunExperiment logs
+  RowsGiven given;
+  LogObserverThread thread(2, {&csv, &given});  // as RunExperiment logs
   SimulatorConfig config;
   config.fixed_step = 2.5e-4;
   Simulator sim(*diagram, nullptr, config);
   logger.AddObserver(sim.mutable_context(), thread);
-  ASSERT_TRUE(sim.AdvanceTo(0.01).reached_end());
-  // 39990 rows are four batches of the thread's queue (10922 rows each): the count covers
-  // the formatting thread's work too, every row of which is done when Finish() returns.
+  // Batches of 10922 rows. The thread's first batch is done before the count starts (a new
+  // thread's first steps may allocate, e.g. its dynamic TLS) and the count ends before the
+  // thread does: the count covers 40000 rows logged and three batches formatted and written.
+  const long batch = 10922;
+  ASSERT_TRUE(sim.AdvanceTo(12.0).reached_end());  // 12001 rows
+  given.WaitFor(batch);
   const long before = testing::allocation_count().load();
-  ASSERT_TRUE(sim.AdvanceTo(40.0).reached_end());
+  ASSERT_TRUE(sim.AdvanceTo(52.0).reached_end());  // 52001 rows: 4 full batches
+  given.WaitFor(4 * batch);
+  EXPECT_EQ(testing::allocation_count().load() - before, 0) << "heap allocations in 40000 rows";
   thread.Finish();
   csv.Commit();
-  EXPECT_EQ(testing::allocation_count().load() - before, 0) << "heap allocations in 39990 rows";
-  EXPECT_GT(std::filesystem::file_size(path), 39990u * 10u);
+  EXPECT_GT(std::filesystem::file_size(path), 52001u * 10u);
   std::filesystem::remove(path);
 }
 
