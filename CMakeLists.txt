@@ -43,7 +43,7 @@ find_package(benchmark REQUIRED)
 find_package(CLI11 CONFIG QUIET)
 find_package(yaml-cpp 0.7 CONFIG REQUIRED)     # scenario files; the imported target is yaml-cpp
 find_package(mujoco 2.2 CONFIG REQUIRED)       # Debian libmujoco-dev 2.2.2; the target is mujoco::mujoco
-find_package(Threads REQUIRED)                 # the CSV writer's formatting thread
+find_package(Threads REQUIRED)                 # LogObserverThread (the summary and the CSV)
 
 # Debian's Simbody was built without NDEBUG and StateImpl.h changes layout under NDEBUG:
 # the targets whose sources include Simbody's headers (iac_plant, and the benchmarks that

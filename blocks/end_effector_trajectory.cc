@@ -109,7 +109,7 @@ void EndEffectorTrajectory::ValidatePath(double start_time) const {
     }
     if (k > 0) {
       const double gap = (s.start_point() - segments_[k - 1]->end_point()).norm();
-      if (!(gap <= 1e-9 * scale)) {
+      if (!(gap <= kContinuityTolerance * scale)) {
         throw std::invalid_argument(SegmentText(k) + " starts " + NumberText(gap) +
                                     " m away from where segment " + std::to_string(k - 1) +
                                     " ends; the path must be continuous");

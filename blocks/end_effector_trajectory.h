@@ -38,8 +38,13 @@ struct PoseSegment {
 /// integrators end a step exactly on each discontinuity of Xd_d or Xdd_d.
 class EndEffectorTrajectory : public LeafBlock {
  public:
+  /// How far (m) a segment may start from where the one before it ends, per metre of the
+  /// path's size (its largest coordinate, at least 1 m).
+  static constexpr double kContinuityTolerance = 1e-9;
+
   /// A position path. Requires at least one segment, all of one dimension, each starting
-  /// where the previous one ends (to 1e-9 of the path's size), start_time >= 0; throws
+  /// where the previous one ends (to kContinuityTolerance of the path's size),
+  /// start_time >= 0; throws
   /// std::invalid_argument naming the offending segment.
   EndEffectorTrajectory(std::string name,
                         std::vector<std::shared_ptr<const TrajectorySegment>> segments,

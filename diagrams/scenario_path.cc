@@ -5,6 +5,7 @@
 
 #include "blocks/circular_arc.h"
 #include "blocks/dwell.h"
+#include "blocks/end_effector_trajectory.h"
 #include "blocks/trapezoidal_line.h"
 #include "framework/number_text.h"
 
@@ -16,10 +17,10 @@ std::shared_ptr<const TrajectorySegment> MakeScenarioSegment(const Scenario::Seg
   using Kind = Scenario::Segment::Kind;
   switch (s.kind) {
     case Kind::kLine:
-      // EndEffectorTrajectory's continuity tolerance, 1e-9 m times the largest coordinate
-      // of its path (at least 1), is at least this one: a path the reader accepts flies.
-      if (s.from &&
-          !((*s.from - from).norm() <= 1e-9 * std::max(1.0, from.cwiseAbs().maxCoeff()))) {
+      // EndEffectorTrajectory's rule on the point alone: its scale, the whole path's largest
+      // coordinate, is never smaller, so a path the reader accepts flies.
+      if (s.from && !((*s.from - from).norm() <= EndEffectorTrajectory::kContinuityTolerance *
+                                                     std::max(1.0, from.cwiseAbs().maxCoeff()))) {
         throw std::invalid_argument("line: 'from' is " + NumberText((*s.from - from).norm()) +
                                     " m from where the path is (it must be continuous)");
       }

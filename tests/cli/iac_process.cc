@@ -1,4 +1,5 @@
 #include "tests/cli/iac_process.h"
+#include "tests/file_text.h"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -6,8 +7,6 @@
 #include <unistd.h>
 
 #include <csignal>
-#include <fstream>
-#include <sstream>
 
 extern char** environ;
 
@@ -50,20 +49,13 @@ IacOutput IacProcess::Wait() {
   pid_ = -1;
   output.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   output.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
-  output.out = ReadBytes(out_path_);
-  output.err = ReadBytes(err_path_);
+  output.out = FileText(out_path_);
+  output.err = FileText(err_path_);
   return output;
 }
 
 IacOutput RunIac(const std::vector<std::string>& args, const std::filesystem::path& dir) {
   return IacProcess(args, dir).Wait();
-}
-
-std::string ReadBytes(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 }  // namespace iac::testing

@@ -43,7 +43,4 @@ class IacProcess {
 /// Runs `iac ARGS...` to its end (IacProcess(args, dir).Wait()).
 IacOutput RunIac(const std::vector<std::string>& args, const std::filesystem::path& dir);
 
-/// The bytes of the file at `path` (empty if it cannot be read).
-std::string ReadBytes(const std::filesystem::path& path);
-
 }  // namespace iac::testing

@@ -17,7 +17,6 @@
 #include <cmath>
 #include <csignal>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -27,16 +26,17 @@
 #include <gtest/gtest.h>
 
 #include "tests/cli/iac_process.h"
+#include "tests/file_text.h"
 #include "tests/scratch_dir.h"
 
 namespace iac {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::FileText;
 using ::testing::HasSubstr;
 using testing::IacOutput;
 using testing::IacProcess;
-using testing::ReadBytes;
 
 const testing::ScratchDir& RunScratch() {
   static const testing::ScratchDir dir("run_files_test");
@@ -66,13 +66,13 @@ std::string WithoutWallTime(const std::string& json) {
 /// for their wall_time_s).
 void ExpectSameFiles(const fs::path& a, const fs::path& b, const std::string& name) {
   SCOPED_TRACE(name);
-  const std::string csv = ReadBytes(a / (name + ".csv"));
+  const std::string csv = FileText(a / (name + ".csv"));
   ASSERT_GT(csv.size(), 1000u);
-  EXPECT_TRUE(csv == ReadBytes(b / (name + ".csv"))) << "the CSVs differ";
-  EXPECT_EQ(ReadBytes(a / (name + ".scenario.yaml")), ReadBytes(b / (name + ".scenario.yaml")));
-  const std::string summary = ReadBytes(a / (name + ".summary.json"));
+  EXPECT_TRUE(csv == FileText(b / (name + ".csv"))) << "the CSVs differ";
+  EXPECT_EQ(FileText(a / (name + ".scenario.yaml")), FileText(b / (name + ".scenario.yaml")));
+  const std::string summary = FileText(a / (name + ".summary.json"));
   ASSERT_THAT(summary, HasSubstr("\"wall_time_s\""));
-  EXPECT_EQ(WithoutWallTime(summary), WithoutWallTime(ReadBytes(b / (name + ".summary.json"))));
+  EXPECT_EQ(WithoutWallTime(summary), WithoutWallTime(FileText(b / (name + ".summary.json"))));
 }
 
 TEST(RunFiles, TheSameScenarioTwiceGivesTheSameBytes) {
@@ -125,7 +125,7 @@ double JsonNumber(const std::string& json, const std::string& key) {
 void ExpectCompleteOrAbsent(const fs::path& dir, const std::string& name, double end_time) {
   const fs::path csv = dir / (name + ".csv"), summary = dir / (name + ".summary.json");
   if (fs::exists(csv)) {
-    const std::string text = ReadBytes(csv);
+    const std::string text = FileText(csv);
     ASSERT_FALSE(text.empty());
     EXPECT_EQ(text.back(), '\n') << csv << " does not end with a whole row";
     const std::vector<std::string> lines = Lines(text);
@@ -138,7 +138,7 @@ void ExpectCompleteOrAbsent(const fs::path& dir, const std::string& name, double
   if (fs::exists(summary)) {
     EXPECT_TRUE(fs::exists(csv)) << "a summary without its CSV";
     EXPECT_TRUE(fs::exists(dir / (name + ".scenario.yaml"))) << "a summary without its scenario";
-    EXPECT_NEAR(JsonNumber(ReadBytes(summary), "end_time_s"), LastTime(ReadBytes(csv)), 1e-9);
+    EXPECT_NEAR(JsonNumber(FileText(summary), "end_time_s"), LastTime(FileText(csv)), 1e-9);
   }
 }
 
@@ -178,7 +178,7 @@ TEST(RunFiles, SigtermStopsAtTheNextStepWithTheFilesSoFar) {
   EXPECT_EQ(output.status, 143) << output.err;
   EXPECT_THAT(output.out, HasSubstr("fig2: rms "));
   EXPECT_THAT(output.out, HasSubstr("interrupted at "));
-  const std::string summary = ReadBytes(dir / "fig2.summary.json");
+  const std::string summary = FileText(dir / "fig2.summary.json");
   EXPECT_THAT(summary, HasSubstr("\"interrupted\": true"));
   const double reached = JsonNumber(summary, "end_time_s");
   EXPECT_GT(reached, 0.0);
@@ -206,7 +206,7 @@ TEST(RunFiles, SigkillMidRunKeepsTheCompleteFilesOfTheRunBefore) {
   RunToTheEnd({"run", "fig2", "--set", "t_end=0.2", "--out", dir.string()});
   std::vector<std::string> before;
   for (const std::string suffix : {".csv", ".scenario.yaml", ".summary.json"}) {
-    before.push_back(ReadBytes(dir / ("fig2" + suffix)));
+    before.push_back(FileText(dir / ("fig2" + suffix)));
   }
   IacProcess run({"run", "fig2", "--set", "t_end=600", "--out", dir.string()}, RunScratch().path());
   ASSERT_TRUE(WaitForPartialCsv(dir, 100000)) << "the run wrote no rows";
@@ -214,7 +214,7 @@ TEST(RunFiles, SigkillMidRunKeepsTheCompleteFilesOfTheRunBefore) {
   run.Wait();
   int k = 0;
   for (const std::string suffix : {".csv", ".scenario.yaml", ".summary.json"}) {
-    EXPECT_TRUE(ReadBytes(dir / ("fig2" + suffix)) == before[k++]) << suffix << " changed";
+    EXPECT_TRUE(FileText(dir / ("fig2" + suffix)) == before[k++]) << suffix << " changed";
   }
   ExpectCompleteOrAbsent(dir, "fig2", 0.2);
 }

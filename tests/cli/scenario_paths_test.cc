@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/cli/iac_process.h"
+#include "tests/file_text.h"
 #include "tests/scratch_dir.h"
 
 namespace iac {
@@ -36,7 +37,7 @@ void Write(const fs::path& path, const std::string& text) {
 /// The paper's arm (robots/paper.urdf) with a mesh visual on its first link, whose file
 /// `mesh` need not exist.
 std::string ArmWithMesh(const std::string& mesh) {
-  std::string urdf = testing::ReadBytes(IAC_SOURCE_DIR "/robots/paper.urdf");
+  std::string urdf = testing::FileText(IAC_SOURCE_DIR "/robots/paper.urdf");
   const std::string box = R"(<geometry><box size="2 0.1 0.1"/></geometry>)";
   const std::size_t at = urdf.find(box);
   EXPECT_NE(at, std::string::npos);

@@ -12,6 +12,7 @@
 #include "diagrams/animation_json.h"
 #include "tests/diagrams/animation_test_scene.h"
 #include "tests/diagrams/json_reader.h"
+#include "tests/file_text.h"
 
 namespace iac {
 namespace {
@@ -21,13 +22,6 @@ using ::testing::HasSubstr;
 
 const fs::path kPlayerDir = fs::path(IAC_SOURCE_DIR) / "scripts" / "animate";
 const fs::path kThreeDir = "/usr/share/javascript/three";
-
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 AnimationPage::Options PlayerOptions() {
   AnimationPage::Options options;
@@ -58,7 +52,7 @@ TEST_F(AnimationPageTest, InlinesEveryScriptAndTheStyleSheet) {
   for (const fs::path& file :
        {kThreeDir / "three.min.js", kThreeDir / "examples/js/controls/OrbitControls.js",
         kPlayerDir / "player.js", kPlayerDir / "error_guard.js", kPlayerDir / "player.css"}) {
-    const std::string text = ReadFile(file);
+    const std::string text = testing::FileText(file);
     ASSERT_GT(text.size(), 100u) << file;
     EXPECT_NE(html.find(text), std::string::npos) << file << " is not inlined";
   }
@@ -72,7 +66,7 @@ TEST_F(AnimationPageTest, RefersToNoOtherFile) {
   // comments; everything else in the page must name no address at all.
   for (const fs::path& file :
        {kThreeDir / "three.min.js", kThreeDir / "examples/js/controls/OrbitControls.js"}) {
-    const std::string text = ReadFile(file);
+    const std::string text = testing::FileText(file);
     html.erase(html.find(text), text.size());
   }
   for (const char* reference : {"src=", "href=", "http:", "https:", "file:", "url(", "@import"})
@@ -150,7 +144,7 @@ TEST_F(AnimationPageTest, TenSecondsLoggedEveryMillisecondStaySmall) {
   const AnimationScene scene = TestScene(10001, 1e-3);
   const std::string json = AnimationJson::Write(scene, PlayerOptions().max_frame_rate_hz);
   const std::string html = AnimationPage(PlayerOptions()).Html(scene);
-  const size_t libraries = ReadFile(kThreeDir / "three.min.js").size();
+  const size_t libraries = testing::FileText(kThreeDir / "three.min.js").size();
   EXPECT_LT(json.size(), 150'000u);  // 590 frames of 2 bodies
   EXPECT_LT(html.size(), libraries + 250'000u);
   EXPECT_EQ(JsonReader::Parse(json)["t"].items.size(), 590u);

@@ -8,6 +8,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "tests/file_text.h"
 #include "tests/scratch_dir.h"
 
 namespace iac {
@@ -25,13 +26,6 @@ SweepRow Row(int index, SweepStatus status = SweepStatus::kOk) {
   row.line = std::to_string(index) + ",7,v" + std::to_string(index) + ",0.5," +
              SweepStatusName(status) + ",";
   return row;
-}
-
-std::string Text(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 class SweepJournalTest : public ::testing::Test {
@@ -52,11 +46,11 @@ TEST_F(SweepJournalTest, RowsWrittenInAnyOrderMakeATableByIndex) {
     EXPECT_EQ(journal.count(SweepStatus::kFailed), 1);
     journal.WriteTable(Path("sweep.csv"), Path("times.csv"));
   }
-  EXPECT_EQ(Text(Path("sweep.csv")), kHeader + "\n" + Row(0, SweepStatus::kDiverged).line + "\n" +
-                                         Row(1, SweepStatus::kFailed).line + "\n" + Row(2).line +
-                                         "\n");
-  EXPECT_EQ(Text(Path("times.csv")), "index,wall_time_s\n0,0.25\n1,0.5\n2,0.75\n");
-  EXPECT_THAT(Text(Path("journal.csv")),
+  EXPECT_EQ(testing::FileText(Path("sweep.csv")),
+            kHeader + "\n" + Row(0, SweepStatus::kDiverged).line + "\n" +
+                Row(1, SweepStatus::kFailed).line + "\n" + Row(2).line + "\n");
+  EXPECT_EQ(testing::FileText(Path("times.csv")), "index,wall_time_s\n0,0.25\n1,0.5\n2,0.75\n");
+  EXPECT_THAT(testing::FileText(Path("journal.csv")),
               HasSubstr("# iac sweep journal 1, fingerprint 0000000000000abc\nwall_time_s," +
                         kHeader + "\n0.75,2,7,v2,"));
 }
@@ -79,8 +73,9 @@ TEST_F(SweepJournalTest, ResumingReadsTheFinishedRowsAndDropsAPartialLastLine) {
   journal.Append(Row(2));
   journal.Append(Row(0));
   journal.WriteTable(Path("sweep.csv"), Path("times.csv"));
-  EXPECT_EQ(Text(Path("sweep.csv")), kHeader + "\n" + Row(0).line + "\n" + Row(1).line + "\n" +
-                                         Row(2).line + "\n" + Row(3).line + "\n");
+  EXPECT_EQ(testing::FileText(Path("sweep.csv")), kHeader + "\n" + Row(0).line + "\n" +
+                                                      Row(1).line + "\n" + Row(2).line + "\n" +
+                                                      Row(3).line + "\n");
 }
 
 TEST_F(SweepJournalTest, AJournalKilledBeforeItsHeaderWasCompleteStartsAgain) {

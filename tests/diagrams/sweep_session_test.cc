@@ -12,6 +12,7 @@
 #include "diagrams/split_mix64.h"
 #include "diagrams/sweep_reader.h"
 #include "diagrams/sweep_table.h"
+#include "tests/file_text.h"
 #include "tests/scratch_dir.h"
 
 namespace iac {
@@ -25,13 +26,6 @@ const char* const kSweep =
     "grid:\n  controller.law: [paper, extended]\n  payloads[0].mass: [0, 300]\n"
     "random: {samples: 2, seed: 11, draws: {adaptation.k0: {uniform: [10, 100]}}}\n";
 
-std::string Text(const fs::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 class SweepSessionTest : public ::testing::Test {
  protected:
   /// Runs the sweep in folder `name` on `threads` threads; `interrupt` may stop it.
@@ -44,7 +38,7 @@ class SweepSessionTest : public ::testing::Test {
   }
   std::string Folder(const std::string& name) const { return (dir_.path() / name).string(); }
   std::string Table(const std::string& name) const {
-    return Text(fs::path(Folder(name)) / "sweep.csv");
+    return testing::FileText(fs::path(Folder(name)) / "sweep.csv");
   }
 
   iac::testing::ScratchDir dir_{
@@ -73,7 +67,7 @@ TEST_F(SweepSessionTest, WritesOneRowPerRunByIndexAndTheFilesBeside) {
   }
   EXPECT_FALSE(std::getline(lines, line));
   EXPECT_TRUE(fs::exists(fs::path(Folder("one")) / "wall_times.csv"));
-  EXPECT_THAT(Text(fs::path(Folder("one")) / "base.scenario.yaml"),
+  EXPECT_THAT(testing::FileText(fs::path(Folder("one")) / "base.scenario.yaml"),
               ::testing::HasSubstr("duration: 0.1\n"));
 }
 
@@ -81,8 +75,9 @@ TEST_F(SweepSessionTest, TheTableIsTheSameOnOneAndTwoThreads) {
   Run("one", 1);
   Run("two", 2);
   EXPECT_EQ(Table("one"), Table("two"));
-  EXPECT_NE(Text(fs::path(Folder("one")) / "journal.csv"),
-            Text(fs::path(Folder("two")) / "journal.csv"));  // wall times, perhaps order
+  EXPECT_NE(
+      testing::FileText(fs::path(Folder("one")) / "journal.csv"),
+      testing::FileText(fs::path(Folder("two")) / "journal.csv"));  // wall times, perhaps order
 }
 
 TEST_F(SweepSessionTest, AnInterruptedSweepResumedGivesTheUninterruptedTable) {
@@ -106,7 +101,7 @@ TEST_F(SweepSessionTest, AnInterruptedSweepResumedGivesTheUninterruptedTable) {
 TEST_F(SweepSessionTest, AJournalCutMidRowResumesToTheUninterruptedTable) {
   Run("whole", 2);
   const fs::path journal = fs::path(Folder("whole")) / "journal.csv";
-  const std::string text = Text(journal);
+  const std::string text = testing::FileText(journal);
   std::size_t cut = 0;  // after the header lines and three rows, and half of the fourth
   for (int line = 0; line < 5; ++line) cut = text.find('\n', cut) + 1;
   cut += (text.find('\n', cut) - cut) / 2;
@@ -115,7 +110,7 @@ TEST_F(SweepSessionTest, AJournalCutMidRowResumesToTheUninterruptedTable) {
   const SweepOutcome outcome = Run("cut", 1, true);
   EXPECT_EQ(outcome.ran, 5);
   EXPECT_EQ(Table("cut"), Table("whole"));
-  const std::string resumed = Text(fs::path(Folder("cut")) / "journal.csv");
+  const std::string resumed = testing::FileText(fs::path(Folder("cut")) / "journal.csv");
   EXPECT_EQ(std::count(resumed.begin(), resumed.end(), '\n'), 2 + 8);  // no duplicates
 }
 
