@@ -2,11 +2,13 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <set>
 #include <utility>
 
 #include <tinyxml.h>
+#include <boost/locale/utf.hpp>
 
 #include "plant/robot_model_error.h"
 
@@ -71,6 +73,7 @@ bool IsJointType(const std::string& type) {
 
 UrdfDocument::UrdfDocument(const std::string& xml, std::string source)
     : source_(std::move(source)) {
+  CheckUtf8(xml);
   TiXmlDocument document;
   document.Parse(xml.c_str());
   if (document.Error()) {
@@ -105,6 +108,32 @@ void UrdfDocument::Fail(const std::string& where, const std::string& problem) co
 
 std::string UrdfDocument::Prefix(int line) const {
   return source_ + (line > 0 ? ":" + std::to_string(line) : "") + ": ";
+}
+
+void UrdfDocument::CheckUtf8(const std::string& xml) const {
+  using Utf8 = boost::locale::utf::utf_traits<char>;
+  int line = 1;
+  auto line_start = xml.begin();
+  for (auto p = xml.begin(); p != xml.end();) {
+    const auto character = p;
+    const boost::locale::utf::code_point c = Utf8::decode(p, xml.end());
+    if (c == boost::locale::utf::illegal || c == boost::locale::utf::incomplete || c == 0) {
+      char byte[8];
+      std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(*character));
+      const std::string at =
+          " at byte " + std::to_string(character - line_start + 1) + " of the line";
+      Fail(Prefix(line), "the text must be UTF-8 without NUL bytes, got " +
+                             (c == 0 ? "a NUL byte" + at
+                                     : "byte " + std::string(byte) + at +
+                                           (c == boost::locale::utf::incomplete
+                                                ? ", which begins a character the text ends inside"
+                                                : ", which begins no UTF-8 character")));
+    }
+    if (c == '\n') {
+      ++line;
+      line_start = p;
+    }
+  }
 }
 
 void UrdfDocument::Add(const std::string& kind, const TiXmlElement& element) {

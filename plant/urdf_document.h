@@ -15,6 +15,9 @@ class UrdfDocument {
  public:
   /// Parses `xml` (`source` names it in messages: a file name) and checks, throwing
   /// RobotModelError("source:line: joint 'name': <field> must be ..., got ..."):
+  ///  - UTF-8 text without NUL bytes (at the line and byte of the first bad byte), before
+  ///    TinyXML sees it: in UTF-8 it steps over a character's bytes at once, so a character
+  ///    cut short at the end would make it read past the text;
   ///  - XML syntax (at the parser's line) and a root element <robot name="...">;
   ///  - links and joints named, each name once; materials named;
   ///  - every numeric attribute (origin xyz, inertia ixx, limit effort, box size, ...) the
@@ -49,6 +52,7 @@ class UrdfDocument {
 
   [[noreturn]] void Fail(const std::string& where, const std::string& problem) const;
   std::string Prefix(int line) const;
+  void CheckUtf8(const std::string& xml) const;
   void Add(const std::string& kind, const TiXmlElement& element);
   void Index(const std::string& kind, const std::string& name, const TiXmlElement& element,
              const std::string& path, Entry& entry) const;

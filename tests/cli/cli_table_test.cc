@@ -295,6 +295,9 @@ const std::vector<BadFile> kMalformedFiles = {
      {"is required, none found"}},
     {"xml_syntax_error", "  </joint>\n  <link name=\"tool\"/>", "  <link name=\"tool\"/>", "69",
      "", "XML syntax error", {"end tag"}},
+    {"not_utf8", R"(<link name="tool"/>)", "<link name=\"tool\"/>\n<!-- \xCE", "70", "",
+     "the text must be UTF-8 without NUL bytes",
+     {"got byte 0xCE at byte 6 of the line, which begins no UTF-8 character"}},
 };
 // clang-format on
 

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "plant/robot_parameters.h"
+#include "tests/file_text.h"
 #include "tests/plant/diagonal.h"
 
 namespace iac {
@@ -25,6 +26,7 @@ std::string RobotFile(const std::string& name) {
 }
 
 using testing::Diagonal;
+using testing::FileText;
 
 // URDF's origin: translation xyz, then R = Rz(yaw) Ry(pitch) Rx(roll).
 Eigen::Isometry3d Origin(const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
@@ -530,6 +532,49 @@ TEST(UrdfErrors, DocumentEditsNameFileAndLine) {
        "arm.urdf:10: link 'link1': urdfdom could not read it: Geometry tag contains no child "
        "element.; Could not parse visual element for Link [link1]"},
   });
+}
+
+// TinyXML steps over a UTF-8 character's bytes at once: a character cut short at the end made
+// it read past the text (a fuzzer's finding, tests/corpus/urdf/crash-578c2dc...).
+TEST(UrdfErrors, TextThatIsNotUtf8NamesLineAndByte) {
+  const std::string prefix = "arm.urdf:10: the text must be UTF-8 without NUL bytes, got ";
+  ExpectArmEditsRejected({
+      {"</robot>", "</robot>\n<\xCE",
+       "arm.urdf:17: the text must be UTF-8 without NUL bytes, got byte 0xCE at byte 2 of the "
+       "line, which begins a character the text ends inside"},
+      {R"(<link name="link1">)", "<link name=\"link\xFF\">",
+       prefix + "byte 0xFF at byte 19 of the line, which begins no UTF-8 character"},
+      {R"(<link name="link1">)", "<link name=\"\xCE\xCE\">",
+       prefix + "byte 0xCE at byte 15 of the line, which begins no UTF-8 character"},
+      {R"(<link name="link1">)", "<link name=\"\xC0\xAF\">",  // '/' written in two bytes
+       prefix + "byte 0xC0 at byte 15 of the line, which begins no UTF-8 character"},
+      {R"(<link name="link1">)", "<link name=\"\xED\xA0\x80\">",  // a UTF-16 surrogate
+       prefix + "byte 0xED at byte 15 of the line, which begins no UTF-8 character"},
+      {R"(<link name="link1">)", std::string("<link name=\"link1\0\">", 20),
+       prefix + "a NUL byte at byte 20 of the line"},
+  });
+}
+
+// The fuzzer's input: not UTF-8 from line 40 on, and it ends inside a character (0xCE), which
+// makes Debian's TinyXML 2.6.2 read past the text (it faults with a guard page after it). The
+// loader rejects it before the parser sees it.
+TEST(UrdfErrors, TheFuzzersInputIsRejectedBeforeTheXmlParser) {
+  const std::string xml =
+      FileText(std::string(IAC_SOURCE_DIR) +
+               "/tests/corpus/urdf/crash-578c2dc9ff80daf1afcc72f27c1aad5df7c31d8c");
+  EXPECT_THAT([&] { LoadUrdfString(xml, "fuzz.urdf"); },
+              ThrowsMessage<RobotModelError>(
+                  StrEq("fuzz.urdf:40: the text must be UTF-8 without NUL bytes, got byte 0x80 at "
+                        "byte 8 of the line, which begins no UTF-8 character")));
+}
+
+TEST(UrdfLoader, Utf8CommentsAndNamesAreRead) {
+  const std::string xml = Edited(
+      Edited(kArm, "<robot name=\"r\">", "<robot name=\"r\"><!-- \xC2\xB5, \xE2\x80\x94 -->"),
+      "link1", "link_\xC3\xA9");
+  const RobotModel model = LoadUrdfString(xml, "arm.urdf");
+  EXPECT_EQ(model.total_mass(), LoadUrdfString(kArm, "arm.urdf").total_mass());
+  EXPECT_EQ(model.BodyIndex("link_\xC3\xA9"), 1);
 }
 
 TEST(UrdfErrors, RejectsTheEts7PublishedLinkInertia) {
