@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
-# The thread-sanitizer stage: the framework's tests (framework_tests: the LogObserverThread
-# that every run's summary and CSV go through, its RowBatchQueue, the CSV writer behind it,
-# the simulator) built with clang++ and ThreadSanitizer into ./build-tsan and run; any data
-# race or lock-order report fails the stage. Only the framework: the other threads (the
-# sweep's local executor, `iac run --jobs`) are checked by their results, equal byte for byte
-# to a sequential run's, not under TSan (building the plant, blocks and diagrams with it
-# would add minutes of CI time for code whose threads share only a work queue and the rows).
-# Run without address-space randomization (setarch -R): clang 14's TSan cannot map its
-# shadow memory under some kernels' ASLR.
+# The thread-sanitizer stage: built with clang++ and ThreadSanitizer into ./build-tsan and
+# run, every thread of the project:
+#  - the framework's tests (framework_tests: the LogObserverThread that every run's summary
+#    and CSV go through, its RowBatchQueue, the CSV writer behind it, the simulator);
+#  - the sweep's tests that start threads (diagrams_tests: LocalSweepExecutor, and
+#    SweepSession's sweep of real runs on two threads, each run with its LogObserverThread);
+#  - `iac run` of four experiments with --jobs 2 (cli/run_command.cc's workers), 1 s each.
+# Any data race or lock-order report fails the stage. Run without address-space
+# randomization (setarch -R): clang 14's TSan cannot map its shadow memory under some
+# kernels' ASLR.
 #
 #   scripts/tsan.sh [GTEST ARGS...]     e.g. scripts/tsan.sh --gtest_filter='LogObserver*'
+#                                       (given arguments: framework_tests only, with them)
 #   env: TSAN_BUILD=build-tsan
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -23,14 +25,35 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=cl
   -DCMAKE_CXX_FLAGS="-fsanitize=thread" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
   -DIAC_BUILD_BENCHMARKS=OFF -DCMAKE_DISABLE_FIND_PACKAGE_MPI=ON -DCMAKE_UNITY_BUILD=ON >/dev/null
-cmake --build "$build" -j "$(nproc)" --target framework_tests
-echo "tsan: built $build/tests/framework_tests in $(($(date +%s) - start)) s"
+cmake --build "$build" -j "$(nproc)" --target framework_tests diagrams_tests iac
+echo "tsan: built framework_tests, diagrams_tests and iac in $build in $(($(date +%s) - start)) s"
 export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 ${TSAN_OPTIONS:-}"
+log=$build/tsan.log
+: >"$log"
 status=0
-setarch "$(uname -m)" -R "$build/tests/framework_tests" "$@" 2>&1 | tee "$build/tsan.log" ||
-  status=$?
-if grep -q "WARNING: ThreadSanitizer" "$build/tsan.log"; then
-  echo "tsan: ThreadSanitizer reports in the output above" >&2
+# One program under TSan, its output kept in $log; the first failure is the stage's status.
+under_tsan() {
+  echo "tsan: $*"
+  local code=0
+  setarch "$(uname -m)" -R "$@" >>"$log" 2>&1 || code=$?
+  if [ "$code" -ne 0 ]; then
+    tail -n 40 "$log"
+    echo "tsan: FAILED (exit $code): $*" >&2
+    [ "$status" -ne 0 ] || status=$code
+  fi
+}
+if [ $# -gt 0 ]; then
+  under_tsan "$build/tests/framework_tests" "$@"
+else
+  under_tsan "$build/tests/framework_tests"
+  under_tsan "$build/tests/diagrams_tests" --gtest_filter='LocalSweepExecutor*:SweepSession*'
+  rm -rf "$build/tsan-run"
+  under_tsan "$build/cli/iac" run fig2 fig3 fig4-ext fig8 --jobs 2 --set t_end=1 \
+    --out "$build/tsan-run"
+fi
+grep -E "^\[  (PASSED|FAILED)  \]|ThreadSanitizer|^results in" "$log" || true
+if grep -q "WARNING: ThreadSanitizer" "$log"; then
+  echo "tsan: ThreadSanitizer reports in $log" >&2
   [ "$status" -ne 0 ] || status=1
 fi
 exit "$status"
