@@ -5,7 +5,8 @@
 #    and CSV go through, its RowBatchQueue, the CSV writer behind it, the simulator);
 #  - the sweep's tests that start threads (diagrams_tests: LocalSweepExecutor, and
 #    SweepSession's sweep of real runs on two threads, each run with its LogObserverThread);
-#  - `iac run` of four experiments with --jobs 2 (cli/run_command.cc's workers), 1 s each.
+#  - `iac run` of four experiments with --jobs 2 --animate (cli/run_command.cc's workers,
+#    sharing one animation page), 1 s each.
 # Any data race or lock-order report fails the stage. Run without address-space
 # randomization (setarch -R): clang 14's TSan cannot map its shadow memory under some
 # kernels' ASLR.
@@ -48,7 +49,7 @@ else
   under_tsan "$build/tests/framework_tests"
   under_tsan "$build/tests/diagrams_tests" --gtest_filter='LocalSweepExecutor*:SweepSession*'
   rm -rf "$build/tsan-run"
-  under_tsan "$build/cli/iac" run fig2 fig3 fig4-ext fig8 --jobs 2 --set t_end=1 \
+  under_tsan "$build/cli/iac" run fig2 fig3 fig4-ext fig8 --jobs 2 --set t_end=1 --animate \
     --out "$build/tsan-run"
 fi
 grep -E "^\[  (PASSED|FAILED)  \]|ThreadSanitizer|^results in" "$log" || true
