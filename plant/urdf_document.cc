@@ -111,28 +111,28 @@ std::string UrdfDocument::Prefix(int line) const {
 }
 
 void UrdfDocument::CheckUtf8(const std::string& xml) const {
-  using Utf8 = boost::locale::utf::utf_traits<char>;
+  namespace utf = boost::locale::utf;
   int line = 1;
   auto line_start = xml.begin();
   for (auto p = xml.begin(); p != xml.end();) {
     const auto character = p;
-    const boost::locale::utf::code_point c = Utf8::decode(p, xml.end());
-    if (c == boost::locale::utf::illegal || c == boost::locale::utf::incomplete || c == 0) {
-      char byte[8];
-      std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(*character));
-      const std::string at =
-          " at byte " + std::to_string(character - line_start + 1) + " of the line";
-      Fail(Prefix(line), "the text must be UTF-8 without NUL bytes, got " +
-                             (c == 0 ? "a NUL byte" + at
-                                     : "byte " + std::string(byte) + at +
-                                           (c == boost::locale::utf::incomplete
-                                                ? ", which begins a character the text ends inside"
-                                                : ", which begins no UTF-8 character")));
-    }
+    const utf::code_point c = utf::utf_traits<char>::decode(p, xml.end());
     if (c == '\n') {
       ++line;
       line_start = p;
     }
+    if (c != 0 && c != utf::illegal && c != utf::incomplete) continue;
+    const std::string at =
+        " at byte " + std::to_string(character - line_start + 1) + " of the line";
+    std::string got = "a NUL byte" + at;
+    if (c != 0) {
+      char byte[8];
+      std::snprintf(byte, sizeof byte, "0x%02X", static_cast<unsigned char>(*character));
+      got = "byte " + std::string(byte) + at +
+            (c == utf::incomplete ? ", which begins a character the text ends inside"
+                                  : ", which begins no UTF-8 character");
+    }
+    Fail(Prefix(line), "the text must be UTF-8 without NUL bytes, got " + got);
   }
 }
 

@@ -1,5 +1,4 @@
 #include "tests/cli/iac_process.h"
-#include "tests/file_text.h"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -7,6 +6,8 @@
 #include <unistd.h>
 
 #include <csignal>
+
+#include "tests/file_text.h"
 
 extern char** environ;
 

@@ -556,8 +556,8 @@ TEST(UrdfErrors, TextThatIsNotUtf8NamesLineAndByte) {
 }
 
 // The fuzzer's input: not UTF-8 from line 40 on, and it ends inside a character (0xCE), which
-// makes Debian's TinyXML 2.6.2 read past the text (it faults with a guard page after it). The
-// loader rejects it before the parser sees it.
+// makes Debian's TinyXML 2.6.2 read past the text (placed by hand against an unreadable page, it
+// faulted). The loader rejects it before the parser sees it.
 TEST(UrdfErrors, TheFuzzersInputIsRejectedBeforeTheXmlParser) {
   const std::string xml =
       FileText(std::string(IAC_SOURCE_DIR) +
