@@ -149,13 +149,19 @@ endif()
 # program, its plot scripts, and a CMake package so that a user's project does
 # find_package(iac) and links iac::iac_framework, iac::iac_plant, iac::iac_blocks,
 # iac::iac_diagrams (see examples/consumer).
+# The engines' own headers are internal to plant/ (its sources alone include them) and are not
+# installed: a user reaches Simbody and MuJoCo only through the plants and models.
+set(iac_internal_patterns)
+foreach(header simbody_system.h simbody_task.h mujoco_load.h)
+  list(APPEND iac_internal_patterns PATTERN ${header} EXCLUDE)
+endforeach()
 set(iac_install_libraries)
 foreach(layer framework plant blocks diagrams)
   if(TARGET iac_${layer})
     list(APPEND iac_install_libraries iac_${layer})
     install(DIRECTORY ${PROJECT_SOURCE_DIR}/${layer}/
             DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/iac/${layer}
-            FILES_MATCHING PATTERN "*.h")
+            FILES_MATCHING PATTERN "*.h" ${iac_internal_patterns})
   endif()
 endforeach()
 install(TARGETS ${iac_install_libraries} EXPORT iacTargets
@@ -170,10 +176,10 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/plot/ DESTINATION ${IAC_INSTALL_
         FILES_MATCHING PATTERN "*.gp")
 # AnimationPage::DefaultPlayerDir looks in <prefix>/share/iac/animate.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/animate/ DESTINATION ${CMAKE_INSTALL_DATADIR}/iac/animate)
-# diagrams/shipped_scenarios.h looks in <prefix>/share/iac/scenarios.
+# diagrams/scenario/shipped_scenarios.h looks in <prefix>/share/iac/scenarios.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/iac/scenarios
         FILES_MATCHING PATTERN "*.yaml")
-# plant/shipped_robots.h's RobotFile looks in <prefix>/share/iac/robots.
+# plant/urdf/shipped_robots.h's RobotFile looks in <prefix>/share/iac/robots.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/iac/robots
         FILES_MATCHING PATTERN "*.urdf")
 

@@ -25,7 +25,7 @@
 //   BM_Fig4ExtRun/{simbody,mujoco}_log10s      two rows
 //   BM_Fig4ExtRunNoDiagnostics/..._log1ms      1 ms without loop_gain and true_model
 //   BM_Fig4ExtRunDefaultSignals/..._log1ms     1 ms of the default groups (a scenario that
-//                                              lists none, diagrams/signal_groups.h): only
+//                                              lists none, diagrams/scenario/signal_groups.h): only
 //                                              what the loop computes anyway, no group that
 //                                              evaluates the plant's dynamics at a row
 //                                              (loop_gain, true_model, accelerations,
@@ -57,21 +57,21 @@
 #include <Eigen/Cholesky>
 #include <boost/numeric/odeint.hpp>
 
-#include "blocks/damped_least_squares.h"
-#include "blocks/nominal_model.h"
+#include "blocks/control/damped_least_squares.h"
+#include "blocks/estimation/nominal_model.h"
 #include "blocks/task_space.h"
-#include "diagrams/experiment_diagram.h"
-#include "diagrams/experiment_runner.h"
-#include "diagrams/log_table.h"
-#include "diagrams/scenario_path.h"
-#include "diagrams/scenario_reader.h"
-#include "diagrams/scenario_setup.h"
-#include "diagrams/shipped_scenarios.h"
+#include "diagrams/experiment/experiment_diagram.h"
+#include "diagrams/run/experiment_runner.h"
+#include "diagrams/run/log_table.h"
+#include "diagrams/scenario/scenario_path.h"
+#include "diagrams/scenario/scenario_reader.h"
+#include "diagrams/scenario/scenario_setup.h"
+#include "diagrams/scenario/shipped_scenarios.h"
 #include "framework/simulator.h"
-#include "plant/free_floating_model.h"
+#include "plant/model/task_kinematics.h"
 #include "plant/plant_engine.h"
-#include "plant/simbody_system.h"
-#include "plant/task_kinematics.h"
+#include "plant/simbody/simbody_model.h"
+#include "plant/simbody/simbody_system.h"
 
 namespace iac {
 namespace {
@@ -128,7 +128,7 @@ class DiagramRun {
 };
 
 /// The fused side: one loop over the same Simbody robot (locked payload), the same nominal
-/// FreeFloatingModel, trajectory and damped least squares, with the information-form
+/// SimbodyModel, trajectory and damped least squares, with the information-form
 /// estimator (eqs. 12-22 with z = [qdd_m; xdd_s]) and the extended law written out.
 class FusedRun {
  public:
@@ -307,7 +307,7 @@ class FusedRun {
   Scenario config_;
   RobotModel model_;
   SimbodySystem robot_;
-  FreeFloatingModel nominal_;
+  SimbodyModel nominal_;
   std::unique_ptr<EndEffectorTrajectory> trajectory_;
   int n_, nb_, nbq_, k_, r_, m_, nq_, nu_;
   std::string task_frame_;

@@ -10,12 +10,12 @@
 #include <Eigen/Core>
 
 #include "framework/context.h"
-#include "plant/free_floating_plant.h"
-#include "plant/mujoco_model.h"
-#include "plant/mujoco_plant.h"
-#include "plant/planar_setup.h"
-#include "plant/simbody_system.h"
-#include "plant/urdf_loader.h"
+#include "plant/model/planar_setup.h"
+#include "plant/mujoco/mujoco_model.h"
+#include "plant/mujoco/mujoco_plant.h"
+#include "plant/simbody/simbody_plant.h"
+#include "plant/simbody/simbody_system.h"
+#include "plant/urdf/urdf_loader.h"
 
 namespace {
 
@@ -70,7 +70,7 @@ void PlantDerivatives(benchmark::State& bench, bool ets7) {
   }
 }
 void BM_PlantDerivatives(benchmark::State& bench, bool ets7) {
-  PlantDerivatives<iac::FreeFloatingPlant>(bench, ets7);
+  PlantDerivatives<iac::SimbodyPlant>(bench, ets7);
 }
 BENCHMARK_CAPTURE(BM_PlantDerivatives, paper, false);
 BENCHMARK_CAPTURE(BM_PlantDerivatives, ets7, true);
@@ -110,7 +110,7 @@ void BM_SimbodyForwardDynamics(benchmark::State& bench, bool ets7) {
 BENCHMARK_CAPTURE(BM_SimbodyForwardDynamics, paper, false);
 BENCHMARK_CAPTURE(BM_SimbodyForwardDynamics, ets7, true);
 
-// MuJoCo 2.2's forward dynamics (plant/mujoco_model.h) on a fixed state: our (q, v, u) to
+// MuJoCo 2.2's forward dynamics (plant/mujoco/mujoco_model.h) on a fixed state: our (q, v, u) to
 // qpos, qvel, qfrc_applied, mj_forward, and qacc back to vdot. "paper": the same robot, state
 // and torques as above, the 200 kg payload a jointless body on the tool frame; "ets7": the
 // ETS-VII free-floating base with its 6 joints (robots/ets7.urdf), each with its payload.

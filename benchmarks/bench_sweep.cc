@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "diagrams/local_sweep_executor.h"
-#include "diagrams/sweep_reader.h"
-#include "diagrams/sweep_runner.h"
+#include "diagrams/sweep/local_sweep_executor.h"
+#include "diagrams/sweep/sweep_reader.h"
+#include "diagrams/sweep/sweep_runner.h"
 
 namespace iac {
 namespace {

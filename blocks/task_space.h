@@ -3,12 +3,12 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "plant/coordinates.h"
+#include "plant/model/coordinates.h"
 
 /// The task-space representations every trajectory, PD law and task-space controller
-/// shares (the TaskKind of plant/coordinates.h, k = TaskDimension(kind)):
+/// shares (the TaskKind of plant/model/coordinates.h, k = TaskDimension(kind)):
 ///
-///  task POSE X (ports "X", "X_d"), TaskPoseSize(kind) (plant/coordinates.h) numbers:
+///  task POSE X (ports "X", "X_d"), TaskPoseSize(kind) (plant/model/coordinates.h) numbers:
 ///    kPlanarPosition: (x, y), m, in the plane frame P;
 ///    kPosition:       (x, y, z), m, in W;
 ///    kPose:           [qw, qx, qy, qz, px, py, pz]: the unit quaternion (w, x, y, z) of the

@@ -6,9 +6,10 @@ find_package(Threads REQUIRED)
 # script installs them); without it `iac sweep` runs on local threads only.
 find_package(MPI COMPONENTS CXX)
 
-add_executable(iac iac.cc scenario_arguments.cc run_command.cc signal_guard.cc sweep_command.cc
-                   sweep_progress.cc gnuplot.cc plot_command.cc sweep_plot.cc robot_command.cc
-                   animate_command.cc)
+# Every source of this folder but the MPI executor (added below when MPI is found).
+file(GLOB iac_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+list(REMOVE_ITEM iac_sources ${CMAKE_CURRENT_SOURCE_DIR}/mpi_sweep_executor.cc)
+add_executable(iac ${iac_sources})
 target_include_directories(iac PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(iac PRIVATE iac_diagrams CLI11::CLI11 Threads::Threads iac_warnings)
 target_precompile_headers(iac PRIVATE ${IAC_PRECOMPILED_HEADERS})

@@ -3,14 +3,15 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <vector>
 
 #include "cli/usage_error.h"
-#include "diagrams/animation_index.h"
-#include "diagrams/animation_still.h"
-#include "diagrams/run_animation.h"
+#include "diagrams/animation/animation_index.h"
+#include "diagrams/animation/animation_still.h"
+#include "diagrams/animation/run_animation.h"
 
 namespace iac::cli {
 namespace {
@@ -18,11 +19,7 @@ namespace {
 namespace fs = std::filesystem;
 
 AnimationScene LoadRunAnimation(const std::string& csv_path, const PathPolicy& policy) {
-  try {
-    return RunAnimation::Read(csv_path, policy);
-  } catch (const std::invalid_argument& e) {  // InputError, RobotModelError: the files' fault
-    throw UsageError(e.what());
-  }
+  return ReadInput([&] { return RunAnimation::Read(csv_path, policy); });
 }
 
 /// The runs of `dir` that have a CSV and a scenario beside it, sorted by name.
@@ -109,6 +106,30 @@ WrittenFiles AnimateDirectory(const std::string& dir) {
   AnimationIndex::Write("Animations of " + dir, entries, index.string());
   std::cerr << "iac plot: wrote " << entries.size() << " animations and " << index.string() << "\n";
   return files;
+}
+
+namespace {
+
+struct AnimateArguments {
+  std::string csv, output;
+  bool allow_any_path = false;
+};
+
+}  // namespace
+
+Subcommand AddAnimateCommand(CLI::App& iac) {
+  auto* animate = iac.add_subcommand(
+      "animate", "write a run's 3-D animation: one self-contained HTML file (three.js)");
+  auto arguments = std::make_shared<AnimateArguments>();
+  animate->add_option("CSV", arguments->csv, "a run's DIR/NAME.csv (NAME.scenario.yaml beside it)")
+      ->required();
+  animate->add_option("-o,--output", arguments->output, "the HTML file (default: DIR/NAME.html)");
+  animate->add_flag("--allow-any-path", arguments->allow_any_path,
+                    "let the scenario's robot.urdf point outside its folder");
+  return {animate, [arguments] {
+            return AnimateRun(arguments->csv, arguments->output,
+                              PathPolicy{arguments->allow_any_path});
+          }};
 }
 
 }  // namespace iac::cli

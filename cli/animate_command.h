@@ -1,10 +1,14 @@
 #pragma once
 
+#include <CLI/CLI.hpp>
+
+#include "cli/subcommand.h"
+
 #include <string>
 
-#include "diagrams/animation_page.h"
-#include "diagrams/animation_scene.h"
-#include "diagrams/scenario_setup.h"
+#include "diagrams/animation/animation_page.h"
+#include "diagrams/animation/animation_scene.h"
+#include "diagrams/scenario/scenario_setup.h"
 
 namespace iac::cli {
 
@@ -42,5 +46,8 @@ WrittenFiles AnimateDirectory(const std::string& dir);
 /// The frame of `scene` an index shows: the last at or before the first marker whose name
 /// starts with "release", else the last frame.
 size_t StillFrame(const AnimationScene& scene);
+
+/// `iac animate DIR/NAME.csv [-o HTML] [--allow-any-path]`: AnimateRun.
+Subcommand AddAnimateCommand(CLI::App& iac);
 
 }  // namespace iac::cli

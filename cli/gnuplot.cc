@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "framework/data_folder.h"
+
 extern char** environ;
 
 namespace iac::cli {
@@ -24,16 +26,7 @@ int Spawn(const std::vector<std::string>& argv) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-fs::path PlotScriptDir() {
-  if (const char* env = std::getenv("IAC_PLOT_DIR"); env != nullptr && *env != '\0') return env;
-  std::error_code error;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  if (!error) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "iac" / "plot";
-    if (fs::exists(installed / "common.gp", error)) return installed;
-  }
-  return IAC_PLOT_DIR;
-}
+fs::path PlotScriptDir() { return DataFolder("IAC_PLOT_DIR", "plot", "common.gp", IAC_PLOT_DIR); }
 
 void RequireGnuplot(const fs::path& scripts) {
   if (!fs::exists(scripts / "common.gp")) {

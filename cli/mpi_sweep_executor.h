@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "diagrams/sweep_executor.h"
+#include "diagrams/sweep/sweep_executor.h"
 
 namespace iac::cli {
 

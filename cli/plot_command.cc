@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -15,9 +16,9 @@
 #include "cli/gnuplot.h"
 #include "cli/sweep_plot.h"
 #include "cli/usage_error.h"
-#include "diagrams/input_error.h"
-#include "diagrams/yaml_node.h"
-#include "diagrams/yaml_overrides.h"
+#include "diagrams/yaml/input_error.h"
+#include "diagrams/yaml/yaml_node.h"
+#include "diagrams/yaml/yaml_overrides.h"
 
 namespace iac::cli {
 namespace {
@@ -269,6 +270,15 @@ int PlotDirectory(const std::string& dir_text) {
     return kExitFailure;
   }
   return figures.failed + animations.failed == 0 ? 0 : kExitFailure;
+}
+
+Subcommand AddPlotCommand(CLI::App& iac) {
+  auto* plot = iac.add_subcommand(
+      "plot", "render Figs. 2-9 and animations from DIR/*.csv, or a sweep's figures, into DIR/");
+  auto dir = std::make_shared<std::string>();
+  plot->add_option("DIR", *dir, "directory written by `iac run --out DIR` or `iac sweep`")
+      ->required();
+  return {plot, [dir] { return PlotDirectory(*dir); }};
 }
 
 }  // namespace iac::cli

@@ -1,5 +1,9 @@
 #pragma once
 
+#include <CLI/CLI.hpp>
+
+#include "cli/subcommand.h"
+
 #include <string>
 
 namespace iac::cli {
@@ -12,5 +16,8 @@ namespace iac::cli {
 /// `iac sweep` (it holds sweep.csv) gets the sweep's figures instead (cli/sweep_plot.h).
 /// Returns the exit code: 1 if nothing was written or anything failed.
 int PlotDirectory(const std::string& dir);
+
+/// `iac plot DIR`: PlotDirectory.
+Subcommand AddPlotCommand(CLI::App& iac);
 
 }  // namespace iac::cli

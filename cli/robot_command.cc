@@ -3,14 +3,15 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <vector>
 
 #include "cli/usage_error.h"
+#include "plant/model/robot_setup.h"
 #include "plant/robot_report.h"
-#include "plant/robot_setup.h"
-#include "plant/shipped_robots.h"
-#include "plant/urdf_loader.h"
+#include "plant/urdf/shipped_robots.h"
+#include "plant/urdf/urdf_loader.h"
 
 namespace iac::cli {
 namespace {
@@ -45,7 +46,7 @@ TaskKind ParseTaskKind(const std::string& text) {
 }  // namespace
 
 int DescribeRobot(const RobotCommandOptions& options) {
-  try {
+  return ReadInput([&] {
     UrdfOptions urdf;
     urdf.end_effector = options.end_effector;
     RobotSetup setup{LoadUrdfFile(RobotFile(options.robot), urdf), {}, {}};
@@ -63,10 +64,22 @@ int DescribeRobot(const RobotCommandOptions& options) {
     }
     std::cout << "robot " << RobotFile(options.robot) << "\n";
     WriteRobotReport(setup, q0, std::cout);
-  } catch (const RobotModelError& e) {
-    throw UsageError(e.what());
-  }
-  return 0;
+    return 0;
+  });
+}
+
+Subcommand AddRobotCommand(CLI::App& iac) {
+  auto* robot = iac.add_subcommand("robot", "summarize a robot model (URDF) before flying it");
+  auto options = std::make_shared<RobotCommandOptions>();
+  robot
+      ->add_option("ROBOT", options->robot, "a shipped robot (paper, planar3, ets7) or a URDF file")
+      ->required();
+  robot->add_option("--end-effector", options->end_effector,
+                    "the task link (default: the one leaf)");
+  robot->add_option("--task", options->task, "planar_position, position or pose (default by base)");
+  robot->add_option("--q", options->joints,
+                    "joint angles for q0, comma-separated (default: zeros)");
+  return {robot, [options] { return DescribeRobot(*options); }};
 }
 
 }  // namespace iac::cli

@@ -1,5 +1,9 @@
 #pragma once
 
+#include <CLI/CLI.hpp>
+
+#include "cli/subcommand.h"
+
 #include <string>
 
 namespace iac::cli {
@@ -15,5 +19,8 @@ struct RobotCommandOptions {
 /// `iac robot`: loads and validates the model, prints its summary (plant/robot_report.h).
 /// A bad file or option is a UsageError.
 int DescribeRobot(const RobotCommandOptions& options);
+
+/// `iac robot ROBOT [--end-effector LINK] [--task KIND] [--q VALUES]`: DescribeRobot.
+Subcommand AddRobotCommand(CLI::App& iac);
 
 }  // namespace iac::cli

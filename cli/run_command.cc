@@ -7,15 +7,18 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <sstream>
 #include <thread>
 
 #include "cli/animate_command.h"
+#include "cli/keys_command.h"
+#include "cli/scenario_arguments.h"
 #include "cli/signal_guard.h"
 #include "cli/usage_error.h"
-#include "diagrams/experiment_runner.h"
+#include "diagrams/run/experiment_runner.h"
 
 namespace iac::cli {
 namespace {
@@ -131,6 +134,43 @@ int RunScenarios(const std::vector<Scenario>& scenarios, const RunCommandOptions
     return 128 + SignalGuard::signal_number();
   }
   return failures == 0 ? 0 : kExitFailure;
+}
+
+namespace {
+
+struct RunArguments {
+  std::vector<std::string> names;
+  ScenarioOptions scenario;
+  RunCommandOptions run;
+  bool help_keys = false;
+};
+
+int Run(RunArguments& arguments) {
+  if (arguments.help_keys) return PrintKeys("");
+  if (arguments.names.empty()) {
+    throw UsageError("iac run: name at least one scenario, or all (see `iac list`)");
+  }
+  arguments.run.paths = arguments.scenario.policy();
+  return RunScenarios(LoadScenarios(arguments.names, arguments.scenario.sets, arguments.run.paths),
+                      arguments.run);
+}
+
+}  // namespace
+
+Subcommand AddRunCommand(CLI::App& iac) {
+  auto* run =
+      iac.add_subcommand("run", "run scenarios: DIR/NAME.csv, .summary.json, .scenario.yaml");
+  auto arguments = std::make_shared<RunArguments>();
+  run->add_option("NAME", arguments->names,
+                  "shipped scenarios (see `iac list`), YAML files, or all");
+  run->add_option("--out", arguments->run.out_dir, "output directory")->capture_default_str();
+  run->add_option("--jobs,-j", arguments->run.jobs, "runs in parallel (default: one per core)")
+      ->check(CLI::NonNegativeNumber);
+  run->add_flag("--help-keys", arguments->help_keys, "list the old flat --set keys");
+  run->add_flag("--animate", arguments->run.animate,
+                "also write each run's animation, DIR/NAME.html (see `iac animate`)");
+  AddScenarioOptions(run, &arguments->scenario);
+  return {run, [arguments] { return Run(*arguments); }};
 }
 
 }  // namespace iac::cli

@@ -1,10 +1,14 @@
 #pragma once
 
+#include <CLI/CLI.hpp>
+
+#include "cli/subcommand.h"
+
 #include <string>
 #include <vector>
 
-#include "diagrams/scenario.h"
-#include "diagrams/scenario_setup.h"
+#include "diagrams/scenario/scenario.h"
+#include "diagrams/scenario/scenario_setup.h"
 
 namespace iac::cli {
 
@@ -24,5 +28,9 @@ struct RunCommandOptions {
 /// failure to animate fails the run). Returns the exit code: 0; 1 if a run failed; 128 + the
 /// signal.
 int RunScenarios(const std::vector<Scenario>& scenarios, const RunCommandOptions& options);
+
+/// `iac run NAME|FILE... | all [--out DIR] [--set path=value]... [--jobs N] [--animate]`:
+/// reads every scenario (all are checked before anything runs), then RunScenarios.
+Subcommand AddRunCommand(CLI::App& iac);
 
 }  // namespace iac::cli

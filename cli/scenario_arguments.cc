@@ -3,12 +3,19 @@
 #include <exception>
 
 #include "cli/usage_error.h"
-#include "diagrams/input_error.h"
-#include "diagrams/scenario_reader.h"
-#include "diagrams/shipped_scenarios.h"
-#include "plant/robot_model.h"
+#include "diagrams/scenario/scenario_reader.h"
+#include "diagrams/scenario/shipped_scenarios.h"
+#include "plant/model/robot_model.h"
 
 namespace iac::cli {
+
+void AddScenarioOptions(CLI::App* command, ScenarioOptions* options) {
+  command->add_option("--set", options->sets,
+                      "override a value, key.path=value (e.g. adaptation.k0=100; old flat "
+                      "keys such as k0 still work, see `iac keys`)");
+  command->add_flag("--allow-any-path", options->allow_any_path,
+                    "let a scenario's robot.urdf point outside the scenario's folder");
+}
 
 std::vector<std::string> ExpandScenarioNames(const std::vector<std::string>& arguments) {
   std::vector<std::string> names;
@@ -24,17 +31,13 @@ std::vector<std::string> ExpandScenarioNames(const std::vector<std::string>& arg
 
 Scenario LoadScenario(const std::string& name_or_file, const std::vector<std::string>& sets,
                       const PathPolicy& policy) {
-  try {
-    YamlOverrides overrides(ScenarioReader::Aliases());
-    for (const std::string& set : sets) overrides.Add(set);
-    return ScenarioReader::ReadFile(ScenarioFile(name_or_file), overrides, policy);
-  } catch (const InputError& e) {
-    throw UsageError(e.what());
-  } catch (const RobotModelError& e) {
-    throw UsageError(name_or_file + ": " + e.what());
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
+  return ReadInput(
+      [&] {
+        YamlOverrides overrides(ScenarioReader::Aliases());
+        for (const std::string& set : sets) overrides.Add(set);
+        return ScenarioReader::ReadFile(ScenarioFile(name_or_file), overrides, policy);
+      },
+      name_or_file + ": ");
 }
 
 std::vector<Scenario> LoadScenarios(const std::vector<std::string>& arguments,

@@ -3,10 +3,22 @@
 #include <string>
 #include <vector>
 
-#include "diagrams/scenario.h"
-#include "diagrams/scenario_setup.h"
+#include <CLI/CLI.hpp>
+
+#include "diagrams/scenario/scenario.h"
+#include "diagrams/scenario/scenario_setup.h"
 
 namespace iac::cli {
+
+/// Options shared by the commands that read scenarios: `--set` overrides and the path policy.
+struct ScenarioOptions {
+  std::vector<std::string> sets;
+  bool allow_any_path = false;
+  PathPolicy policy() const { return PathPolicy{allow_any_path}; }
+};
+
+/// Adds `--set` and `--allow-any-path` to `command`, filling `options`.
+void AddScenarioOptions(CLI::App* command, ScenarioOptions* options);
 
 /// The names or files of `arguments` with "all" expanded to every shipped scenario (sorted).
 std::vector<std::string> ExpandScenarioNames(const std::vector<std::string>& arguments);

@@ -7,19 +7,19 @@
 #include <exception>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <thread>
 
 #include "cli/signal_guard.h"
 #include "cli/sweep_progress.h"
 #include "cli/usage_error.h"
-#include "diagrams/input_error.h"
-#include "diagrams/local_sweep_executor.h"
-#include "diagrams/shipped_scenarios.h"
-#include "diagrams/sweep_reader.h"
-#include "diagrams/sweep_runner.h"
-#include "diagrams/sweep_session.h"
-#include "plant/robot_model.h"
+#include "diagrams/scenario/shipped_scenarios.h"
+#include "diagrams/sweep/local_sweep_executor.h"
+#include "diagrams/sweep/sweep_reader.h"
+#include "diagrams/sweep/sweep_runner.h"
+#include "diagrams/sweep/sweep_session.h"
+#include "plant/model/robot_model.h"
 #ifdef IAC_WITH_MPI
 #include "cli/mpi_sweep_executor.h"
 #endif
@@ -32,15 +32,7 @@ namespace {
 
 SweepPlan ReadPlan(const SweepCommandOptions& options) {
   const std::string file = SweepFile(options.sweep);
-  try {
-    return SweepReader::ReadFile(file, options.paths);
-  } catch (const InputError& e) {
-    throw UsageError(e.what());
-  } catch (const RobotModelError& e) {
-    throw UsageError(file + ": " + e.what());
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
+  return ReadInput([&] { return SweepReader::ReadFile(file, options.paths); }, file + ": ");
 }
 
 /// Runs what the journal in options.out_dir lacks on `executor` (locally, or as MPI rank 0)
@@ -168,6 +160,35 @@ int RunSweepCommand(const SweepCommandOptions& options) {
   LocalSweepExecutor executor(threads, &SignalGuard::interrupt());
   return RunSession(plan, options, executor,
                     std::to_string(threads) + (threads == 1 ? " thread" : " threads"));
+}
+
+namespace {
+
+struct SweepArguments {
+  SweepCommandOptions sweep;
+  bool allow_any_path = false;
+};
+
+}  // namespace
+
+Subcommand AddSweepCommand(CLI::App& iac) {
+  auto* sweep = iac.add_subcommand(
+      "sweep", std::string("run a sweep file: DIR/sweep.csv, one row per run (this build: ") +
+                   (SweepHasMpi() ? "MPI enabled, run it under mpirun -np N" : "no MPI") + ")");
+  auto arguments = std::make_shared<SweepArguments>();
+  SweepCommandOptions& options = arguments->sweep;
+  sweep->add_option("SWEEP", options.sweep, "a sweep file, or a shipped sweep's name")->required();
+  sweep->add_option("--out", options.out_dir, "the sweep's folder")->required();
+  sweep->add_option("--jobs,-j", options.jobs, "runs in parallel (default: one per core)")
+      ->check(CLI::NonNegativeNumber);
+  sweep->add_flag("--resume", options.resume,
+                  "finish the sweep in --out: run only the runs its journal lacks");
+  sweep->add_flag("--allow-any-path", arguments->allow_any_path,
+                  "let the sweep's base and the scenario's robot.urdf point outside their folder");
+  return {sweep, [arguments] {
+            arguments->sweep.paths = PathPolicy{arguments->allow_any_path};
+            return RunSweepCommand(arguments->sweep);
+          }};
 }
 
 }  // namespace iac::cli

@@ -1,8 +1,12 @@
 #pragma once
 
+#include <CLI/CLI.hpp>
+
+#include "cli/subcommand.h"
+
 #include <string>
 
-#include "diagrams/scenario_setup.h"
+#include "diagrams/scenario/scenario_setup.h"
 
 namespace iac::cli {
 
@@ -26,11 +30,14 @@ std::string SweepFile(const std::string& name_or_path);
 /// `iac sweep`: reads the whole sweep file (exit 2 on any mistake, before anything runs),
 /// runs its runs on `jobs` threads or, under mpirun, on every rank (a build without MPI
 /// refuses to run under mpirun), with a progress line
-/// on stderr, and writes DIR/sweep.csv when every run has finished (diagrams/sweep_session.h
+/// on stderr, and writes DIR/sweep.csv when every run has finished (diagrams/sweep/sweep_session.h
 /// lists the files). SIGINT or SIGTERM stops the runs going at their next step (they are
 /// not recorded) and starts no new one; the finished ones stay in DIR/journal.csv for
 /// --resume. Returns the exit code: 0; 1 if a run failed (its row says why); 2 for a bad
 /// sweep file or folder; 128 + the signal when interrupted.
 int RunSweepCommand(const SweepCommandOptions& options);
+
+/// `iac sweep SWEEP --out DIR [--jobs N] [--resume] [--allow-any-path]`: RunSweepCommand.
+Subcommand AddSweepCommand(CLI::App& iac);
 
 }  // namespace iac::cli

@@ -13,10 +13,10 @@
 
 #include "cli/gnuplot.h"
 #include "cli/usage_error.h"
-#include "diagrams/input_error.h"
-#include "diagrams/sweep_table.h"
-#include "diagrams/yaml_node.h"
-#include "diagrams/yaml_overrides.h"
+#include "diagrams/sweep/sweep_table.h"
+#include "diagrams/yaml/input_error.h"
+#include "diagrams/yaml/yaml_node.h"
+#include "diagrams/yaml/yaml_overrides.h"
 
 namespace iac::cli {
 

@@ -4,7 +4,7 @@
 #include <iosfwd>
 #include <string>
 
-#include "diagrams/sweep_row.h"
+#include "diagrams/sweep/sweep_row.h"
 
 namespace iac::cli {
 

@@ -22,12 +22,12 @@
 #include <iostream>
 #include <memory>
 
-#include "blocks/end_effector_trajectory.h"
-#include "blocks/extended_operational_space_computed_torque.h"
-#include "blocks/integrated_adaptive_estimator.h"
-#include "blocks/nominal_model.h"
-#include "blocks/operational_pd_law.h"
-#include "blocks/trapezoidal_line.h"
+#include "blocks/control/extended_operational_space_computed_torque.h"
+#include "blocks/control/operational_pd_law.h"
+#include "blocks/estimation/integrated_adaptive_estimator.h"
+#include "blocks/estimation/nominal_model.h"
+#include "blocks/trajectory/end_effector_trajectory.h"
+#include "blocks/trajectory/trapezoidal_line.h"
 #include "framework/csv_log_writer.h"
 #include "framework/diagram_builder.h"
 #include "framework/dot_export.h"
@@ -36,8 +36,8 @@
 #include "framework/primitives/zero_order_hold.h"
 #include "framework/signal_logger.h"
 #include "framework/simulator.h"
-#include "plant/free_floating_plant.h"
-#include "plant/planar_setup.h"
+#include "plant/model/planar_setup.h"
+#include "plant/simbody/simbody_plant.h"
 
 /// Tracking error |X - X_d| (m) and peak torque (N m) over the rows of the logger below
 /// (ee_x, ee_y, ee_x_des, ee_y_des, u_1, u_2), accumulated as they are logged.
@@ -73,8 +73,8 @@ int main(int argc, char** argv) {
   const int n = truth.num_joints();
 
   iac::DiagramBuilder builder("custom");
-  auto& plant = builder.Add<iac::FreeFloatingPlant>("plant", iac::PlanarSetup(truth),
-                                                    iac::PlanarInitialQ(truth));
+  auto& plant =
+      builder.Add<iac::SimbodyPlant>("plant", iac::PlanarSetup(truth), iac::PlanarInitialQ(truth));
 
   // 0.2 m straight out from the initial end effector (1.5, sqrt 3) m, rest to rest in 3 s.
   const Eigen::Vector2d start(1.5, std::sqrt(3.0));

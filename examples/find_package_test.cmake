@@ -24,10 +24,25 @@ endfunction()
 
 run_step("install" ${CMAKE_COMMAND} --install ${IAC_BINARY_DIR} --prefix ${prefix})
 foreach(file include/iac/framework/diagram_builder.h include/iac/framework/primitives/gain.h
-             include/iac/diagrams/experiment_runner.h share/iac/plot/common.gp
+             include/iac/diagrams/run/experiment_runner.h share/iac/plot/common.gp
              bin/iac lib/cmake/iac/iacConfig.cmake)
   if(NOT EXISTS ${prefix}/${file})
     message(FATAL_ERROR "install: ${prefix}/${file} is missing")
+  endif()
+endforeach()
+# The engines are internal to plant/: none of their headers is installed, and no installed
+# header includes Simbody or MuJoCo.
+foreach(file include/iac/plant/simbody/simbody_system.h include/iac/plant/simbody/simbody_task.h
+             include/iac/plant/mujoco/mujoco_load.h)
+  if(EXISTS ${prefix}/${file})
+    message(FATAL_ERROR "install: ${prefix}/${file} is internal to plant/ and must not be installed")
+  endif()
+endforeach()
+file(GLOB_RECURSE installed_headers ${prefix}/include/iac/*.h)
+foreach(header IN LISTS installed_headers)
+  file(STRINGS ${header} engine_includes REGEX "#include [<\"](Simbody|SimTK|mujoco)")
+  if(engine_includes)
+    message(FATAL_ERROR "install: ${header} includes an engine: ${engine_includes}")
   endif()
 endforeach()
 run_step("installed iac list" ${prefix}/bin/iac list)

@@ -70,21 +70,26 @@ std::string RecordText(const std::string& s) {
   return out;
 }
 
-/// "<i0> u|<i1> v" (or the outputs, "o0"...): the record fields of a block's ports.
-std::string PortFields(const Block& b, bool inputs) {
+using PortSet = std::unordered_set<const Port*>;
+
+/// "<i0> u|<i1> v" (or the outputs, "o0"...): the record fields of a block's ports, only
+/// those in `shown` unless it is null. A field keeps its port's index as its name.
+std::string PortFields(const Block& b, bool inputs, const PortSet* shown) {
   std::string s;
   const int n = inputs ? b.num_inputs() : b.num_outputs();
   for (int i = 0; i < n; ++i) {
     const Port& p = inputs ? static_cast<const Port&>(b.input(i)) : b.output(i);
-    s += (i ? "|<" : "<") + std::string(inputs ? "i" : "o") + std::to_string(i) + "> " +
+    if (shown != nullptr && shown->count(&p) == 0) continue;
+    s += (s.empty() ? "<" : "|<") + std::string(inputs ? "i" : "o") + std::to_string(i) + "> " +
          RecordText(p.name());
   }
   return s;
 }
 
 /// "{{inputs}|caption|{outputs}}", leaving out an empty side.
-std::string RecordLabel(const Block& b, const std::string& caption) {
-  const std::string in = PortFields(b, true), out = PortFields(b, false);
+std::string RecordLabel(const Block& b, const std::string& caption,
+                        const PortSet* shown = nullptr) {
+  const std::string in = PortFields(b, true, shown), out = PortFields(b, false, shown);
   return "{" + (in.empty() ? "" : "{" + in + "}|") + RecordText(caption) +
          (out.empty() ? "" : "|{" + out + "}") + "}";
 }
@@ -108,6 +113,7 @@ class DotWriter {
     }
     AddRootInputs();
     AddRootOutputs();
+    if (options_.connected_ports_only) LabelConnectedPortsOnly();
   }
 
   void Write(std::ostream& out) { boost::write_graphviz(out, graph_); }
@@ -156,6 +162,14 @@ class DotWriter {
     if (closed_diagram) a["style"] = "bold";
     boost::put(boost::get(boost::vertex_attribute, graph_), v, a);
     drawn_[&block] = v;
+  }
+
+  /// Every node's label again, with only the ports an edge was drawn to or from.
+  void LabelConnectedPortsOnly() {
+    for (const auto& [block, vertex] : drawn_) {
+      boost::get(boost::vertex_attribute, graph_)[vertex]["label"] =
+          RecordLabel(*block, Caption(*block), &connected_);
+    }
   }
 
   Subgraph& Sources() {
@@ -224,10 +238,12 @@ class DotWriter {
     for (const InputPort* t : d->exported_input_targets(port.index())) CollectTargets(*t, targets);
   }
 
-  End From(const OutputPort& port) const {
+  End From(const OutputPort& port) {
+    connected_.insert(&port);
     return {drawn_.at(&port.block()), "o" + std::to_string(port.index()) + ":e"};
   }
-  End To(const InputPort& port) const {
+  End To(const InputPort& port) {
+    connected_.insert(&port);
     return {drawn_.at(&port.block()), "i" + std::to_string(port.index()) + ":w"};
   }
 
@@ -305,6 +321,7 @@ class DotWriter {
   std::unordered_map<const Block*, Vertex> drawn_;  // leaves and closed diagrams
   std::unordered_set<const Block*> expanded_;       // the root and the clusters
   std::unordered_map<const Port*, Vertex> terminals_;
+  PortSet connected_;            // the ports of drawn nodes that an edge leaves or enters
   Subgraph* sources_ = nullptr;  // rank=source: the top-level blocks without inputs
   int clusters_ = 0;
 };

@@ -25,6 +25,10 @@ struct DotOptions {
   /// Labels without the width: "q" rather than "q [2]", the output's name rather than
   /// "out -> in [2]".
   bool compact_labels = false;
+  /// Draw on each node only the ports that carry a drawn edge (a plant's diagnostic outputs
+  /// that nothing reads are left out), so that the picture reads like a block diagram of a
+  /// paper; false draws every port.
+  bool connected_ports_only = false;
 };
 
 }  // namespace iac

@@ -1,7 +1,7 @@
 #include "plant/make_plant.h"
 
-#include "plant/free_floating_plant.h"
-#include "plant/mujoco_plant.h"
+#include "plant/mujoco/mujoco_plant.h"
+#include "plant/simbody/simbody_plant.h"
 
 namespace iac {
 
@@ -10,7 +10,7 @@ std::unique_ptr<LeafBlock> MakePlant(PlantEngine engine, std::string name, const
   if (engine == PlantEngine::kMujoco) {
     return std::make_unique<MujocoPlant>(std::move(name), setup, std::move(q0), std::move(v0));
   }
-  return std::make_unique<FreeFloatingPlant>(std::move(name), setup, std::move(q0), std::move(v0));
+  return std::make_unique<SimbodyPlant>(std::move(name), setup, std::move(q0), std::move(v0));
 }
 
 }  // namespace iac

@@ -2,7 +2,7 @@
 
 namespace iac {
 
-/// The multibody engine a plant block is built on: Simbody (plant/free_floating_plant.h),
+/// The multibody engine a plant block is built on: Simbody (plant/simbody/simbody_plant.h),
 /// the reference, or MuJoCo (faster, for sweeps).
 enum class PlantEngine { kSimbody, kMujoco };
 

@@ -6,7 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "plant/free_floating_model.h"
+#include "plant/simbody/simbody_model.h"
 
 namespace iac {
 
@@ -61,7 +61,7 @@ void WriteAtConfiguration(const RobotSetup& setup, const Eigen::VectorXd& q0, st
   out << "  centre of mass " << Vector(weighted / robot.total_mass()) << " m (world)\n";
   const Eigen::Isometry3d X_WT = robot.FramePose(setup.task_frame_name(), q0) * setup.task.offset;
   out << "  task frame origin " << Vector(X_WT.translation()) << " m (world)\n";
-  const FreeFloatingModel model(setup);
+  const SimbodyModel model(setup);
   ReducedDynamics reduced = ReducedDynamics::Sized(model.num_base_v(), model.num_joints());
   model.CalcReducedDynamics(q0, Eigen::VectorXd::Zero(robot.num_v()), &reduced);
   const Eigen::VectorXd eigenvalues =

@@ -4,7 +4,7 @@
 
 #include <Eigen/Core>
 
-#include "plant/robot_setup.h"
+#include "plant/model/robot_setup.h"
 
 namespace iac {
 
@@ -13,7 +13,7 @@ namespace iac {
 /// centre of mass and central inertia (principal moments) and each joint's type, axis and
 /// limits; the task frame and its pose at q0; the condition number of the reduced inertia
 /// H_m of eq. (46) at q0; and every warning of the model. SI units, frames as
-/// plant/coordinates.h. q0 must have the model's num_q() entries.
+/// plant/model/coordinates.h. q0 must have the model's num_q() entries.
 void WriteRobotReport(const RobotSetup& setup, const Eigen::VectorXd& q0, std::ostream& out);
 
 }  // namespace iac

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- The paper's planar free-floating robot (Tables 1-2, Sec. VI): a 500 kg spacecraft, free
      in the x-y plane, carrying two 2 m links of 25 kg. Equal, body by body, to
-     RobotModel::FromParameters(RobotParameters::Paper()) (tests/plant/urdf_loader_test.cc).
+     RobotModel::FromParameters(RobotParameters::Paper()) (tests/plant/urdf/urdf_loader_test.cc).
      Planar bodies get the inertia of a flat plate, (I/2, I/2, I): only izz enters the planar
      dynamics, and it keeps the triangle inequality. Units: SI (m, kg, kg m^2, rad). -->
 <robot name="paper">

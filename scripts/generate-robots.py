@@ -2,7 +2,7 @@
 """Writes robots/planar3.urdf and robots/ets7.urdf, whose inertias are computed, not typed.
 
 Every number is written as Python's repr of a double: the shortest text that reads back as
-exactly that double. tests/plant/urdf_loader_test.cc recomputes the same formulas and checks
+exactly that double. tests/plant/urdf/urdf_loader_test.cc recomputes the same formulas and checks
 the files against them, so edit this script, run it, and commit both.
 
   scripts/generate-robots.py        # from the repository root

@@ -20,6 +20,13 @@ function(iac_test_folder name folder cost)
     endif()
   endforeach()
   add_executable(${name} ${sources})
+  # In a unity build a test program is batched by subfolder (tests/plant/mujoco/, ...): a
+  # batch is one concern's tests, whose helpers in anonymous namespaces are named apart.
+  foreach(source IN LISTS sources)
+    get_filename_component(group ${source} DIRECTORY)
+    set_source_files_properties(${source} PROPERTIES UNITY_GROUP ${group})
+  endforeach()
+  set_target_properties(${name} PROPERTIES UNITY_BUILD_MODE GROUP)
   target_link_libraries(${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} GTest::gtest_main GTest::gmock
                                         iac_warnings)
   target_compile_definitions(${name} PRIVATE IAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -47,3 +54,18 @@ iac_test_folder(diagrams_tests diagrams 5 iac_diagrams
                 ONE_PROCESS_SUITES SpatialExperiments ExperimentRunnerTest)
 add_subdirectory(browser)
 add_subdirectory(fuzz)
+
+# The docs name only paths that exist (scripts/check-doc-paths.py), and the check catches a
+# page that names a file the tree does not have.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  set(doc_paths_check ${PROJECT_SOURCE_DIR}/scripts/check-doc-paths.py)
+  add_test(NAME doc_paths COMMAND ${Python3_EXECUTABLE} ${doc_paths_check} ${PROJECT_SOURCE_DIR})
+  set(stale ${CMAKE_CURRENT_BINARY_DIR}/doc_paths_stale)
+  file(MAKE_DIRECTORY ${stale}/plant)
+  file(WRITE ${stale}/README.md "The plant is in plant/free_floating_plant.h.\n")
+  add_test(NAME doc_paths_finds_a_stale_path
+           COMMAND ${Python3_EXECUTABLE} ${doc_paths_check} ${stale})
+  set_tests_properties(doc_paths_finds_a_stale_path PROPERTIES
+                       PASS_REGULAR_EXPRESSION "README.md:1: names plant/free_floating_plant.h")
+endif()

@@ -1,4 +1,4 @@
-/* IAC animation player: draws the scene JSON of diagrams/animation_json.h with three.js.
+/* IAC animation player: draws the scene JSON of diagrams/animation/animation_json.h with three.js.
    World frame W: right-handed, z up, metres; planar runs lie in z = 0, drawn as the floor.
    URL hash: #t=3.25 shows t = 3.25 s paused; &slider moves the time slider there instead
    (an "input" event, as a user's drag); &paused pauses; &robot=0 hides the bodies;

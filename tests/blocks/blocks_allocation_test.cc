@@ -7,23 +7,23 @@
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
 
-#include "blocks/circular_arc.h"
-#include "blocks/end_effector_trajectory.h"
-#include "blocks/extended_operational_space_computed_torque.h"
-#include "blocks/integrated_adaptive_estimator.h"
-#include "blocks/inverse_estimate.h"
-#include "blocks/joint_space_computed_torque.h"
-#include "blocks/nominal_model.h"
-#include "blocks/operational_pd_law.h"
-#include "blocks/operational_space_computed_torque.h"
-#include "blocks/trapezoidal_line.h"
+#include "blocks/control/extended_operational_space_computed_torque.h"
+#include "blocks/control/joint_space_computed_torque.h"
+#include "blocks/control/operational_pd_law.h"
+#include "blocks/control/operational_space_computed_torque.h"
+#include "blocks/estimation/integrated_adaptive_estimator.h"
+#include "blocks/estimation/inverse_estimate.h"
+#include "blocks/estimation/nominal_model.h"
+#include "blocks/trajectory/circular_arc.h"
+#include "blocks/trajectory/end_effector_trajectory.h"
+#include "blocks/trajectory/trapezoidal_line.h"
 #include "framework/diagram_builder.h"
 #include "framework/primitives/zero_order_hold.h"
 #include "framework/simulator.h"
-#include "plant/free_floating_model.h"
-#include "plant/planar_setup.h"
-#include "plant/reduced_dynamics.h"
-#include "plant/task_kinematics.h"
+#include "plant/model/planar_setup.h"
+#include "plant/model/reduced_dynamics.h"
+#include "plant/model/task_kinematics.h"
+#include "plant/simbody/simbody_model.h"
 #include "tests/allocation_counter.h"
 #include "tests/blocks/pose_test_path.h"
 #include "tests/blocks/robot_test_state.h"
@@ -125,7 +125,7 @@ TEST(BlocksAllocation, ModelBasedBlocksDoNotAllocate) {
   evaluate_all();  // the first queries may size buffers
   // plant/'s model queries are outside blocks/: count what they allocate by themselves and
   // require the blocks to add nothing on top.
-  FreeFloatingModel bare(PlanarSetup(p));
+  SimbodyModel bare(PlanarSetup(p));
   ReducedDynamics d = ReducedDynamics::Sized(3, 2);
   TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
   Eigen::VectorXd x(6);

@@ -11,10 +11,10 @@
 
 #include <Eigen/Geometry>
 
-#include "blocks/circular_arc.h"
-#include "blocks/end_effector_trajectory.h"
-#include "blocks/trapezoidal_line.h"
-#include "plant/coordinates.h"
+#include "blocks/trajectory/circular_arc.h"
+#include "blocks/trajectory/end_effector_trajectory.h"
+#include "blocks/trajectory/trapezoidal_line.h"
+#include "plant/model/coordinates.h"
 
 namespace iac::testing {
 

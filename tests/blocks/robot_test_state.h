@@ -1,16 +1,16 @@
 #pragma once
 
 // Test helper: the paper's robot (optionally with a payload) at a generic moving state, and
-// a FreeFloatingPlant context at that state with torques to be fixed.
+// a SimbodyPlant context at that state with torques to be fixed.
 
 #include <memory>
 
 #include <Eigen/Core>
 
 #include "framework/context.h"
-#include "plant/free_floating_plant.h"
-#include "plant/planar_setup.h"
-#include "plant/robot_parameters.h"
+#include "plant/model/planar_setup.h"
+#include "plant/model/robot_parameters.h"
+#include "plant/simbody/simbody_plant.h"
 
 namespace iac::testing {
 
@@ -46,7 +46,7 @@ struct PlantOracle {
     *qdd_m = context->Eval(plant.output("qdd_m"));
     *xdd_s = context->Eval(plant.output("xdd_s"));
   }
-  FreeFloatingPlant plant;
+  SimbodyPlant plant;
   std::unique_ptr<Context> context;
 };
 

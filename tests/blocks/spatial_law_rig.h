@@ -12,12 +12,12 @@
 #include <Eigen/Geometry>
 
 #include "framework/context.h"
-#include "plant/free_floating_plant.h"
-#include "plant/reduced_dynamics.h"
-#include "plant/robot_setup.h"
-#include "plant/shipped_robots.h"
-#include "plant/task_kinematics.h"
-#include "plant/urdf_loader.h"
+#include "plant/model/reduced_dynamics.h"
+#include "plant/model/robot_setup.h"
+#include "plant/model/task_kinematics.h"
+#include "plant/simbody/simbody_plant.h"
+#include "plant/urdf/shipped_robots.h"
+#include "plant/urdf/urdf_loader.h"
 
 namespace iac::testing {
 
@@ -84,7 +84,7 @@ struct SpatialOracle {
     return {context->Eval(plant.output("qdd_m")), context->Eval(plant.output("xdd_s")),
             context->Eval(plant.output("ee_acceleration"))};
   }
-  FreeFloatingPlant plant;
+  SimbodyPlant plant;
   std::unique_ptr<Context> context;
 };
 
@@ -98,7 +98,7 @@ struct ExactModel {
     model.CalcTaskKinematics(state.q, state.v, &kinematics);
   }
   Eigen::VectorXd H() const { return dynamics.H_m.reshaped(); }
-  FreeFloatingModel model;
+  SimbodyModel model;
   ReducedDynamics dynamics;
   TaskKinematics kinematics;
 };

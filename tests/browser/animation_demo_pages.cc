@@ -15,11 +15,11 @@
 
 #include <Eigen/Geometry>
 
-#include "diagrams/animation_index.h"
-#include "diagrams/animation_page.h"
-#include "diagrams/animation_scene.h"
-#include "diagrams/animation_still.h"
-#include "diagrams/scenario_path.h"
+#include "diagrams/animation/animation_index.h"
+#include "diagrams/animation/animation_page.h"
+#include "diagrams/animation/animation_scene.h"
+#include "diagrams/animation/animation_still.h"
+#include "diagrams/scenario/scenario_path.h"
 #include "tests/diagrams/shipped_scenario.h"
 
 namespace {

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Checks an IAC animation page (diagrams/animation_page.h) in headless Chromium.
+"""Checks an IAC animation page (diagrams/animation/animation_page.h) in headless Chromium.
 
 For each time T of --times, the page is opened at #t=T&slider&size=WxH (the time slider
 moved to T by an input event, as a user's drag; drawn at the window's size whatever headless

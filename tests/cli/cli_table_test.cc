@@ -2,9 +2,9 @@
 // valid base file, written to disk and given to the program, which must exit 2 with a
 // message that names the file, the position and the field.
 //
-//   URDF: `iac robot FILE.urdf` (plant/urdf_loader.h's messages: FILE:LINE: link|joint
+//   URDF: `iac robot FILE.urdf` (plant/urdf/urdf_loader.h's messages: FILE:LINE: link|joint
 //   'NAME': FIELD ...).
-//   Scenario YAML: `iac run FILE.yaml` (diagrams/scenario_reader.h's messages:
+//   Scenario YAML: `iac run FILE.yaml` (diagrams/scenario/scenario_reader.h's messages:
 //   FILE:LINE:COLUMN: KEY.PATH: ...).
 //   `--set KEY.PATH=VALUE` on a valid file: `--set KEY.PATH: ...` (a set value has no line).
 

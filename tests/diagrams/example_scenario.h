@@ -8,8 +8,8 @@
 
 #include <Eigen/Core>
 
-#include "diagrams/bounds.h"
-#include "diagrams/yaml_node.h"
+#include "diagrams/yaml/bounds.h"
+#include "diagrams/yaml/yaml_node.h"
 
 namespace iac::example {
 

@@ -3,10 +3,10 @@
 #include <string>
 #include <vector>
 
-#include "diagrams/scenario.h"
-#include "diagrams/scenario_reader.h"
-#include "diagrams/shipped_scenarios.h"
-#include "diagrams/yaml_overrides.h"
+#include "diagrams/scenario/scenario.h"
+#include "diagrams/scenario/scenario_reader.h"
+#include "diagrams/scenario/shipped_scenarios.h"
+#include "diagrams/yaml/yaml_overrides.h"
 
 namespace iac::testing {
 

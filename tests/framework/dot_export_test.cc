@@ -3,6 +3,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <regex>
 
 #include <gtest/gtest.h>
 
@@ -174,6 +175,62 @@ TEST(DotExportTest, HidingLeavesOutTheBlockAndEveryEdgeToOrFromIt) {
   const ParsedDot loop = Parse(*NestedDiagram(), Options(-1, {"plant"}));
   EXPECT_EQ(loop.node_ids(), Strings{"controller/k"});
   EXPECT_TRUE(loop.edges.empty());
+}
+
+/// The record ports ("plant:o3") that a node's label draws, from its "<o3> name" fields.
+Strings DrawnPorts(const ParsedDot& dot) {
+  static const std::regex field(R"(<([io]\d+)>)");
+  Strings ports;
+  for (const auto& [id, attributes] : dot.nodes) {
+    const std::string& label = attributes.at("label");
+    for (std::sregex_iterator it(label.begin(), label.end(), field), end; it != end; ++it) {
+      ports.insert(id + ":" + (*it)[1].str());
+    }
+  }
+  return ports;
+}
+
+/// The record ports that the edges of `dot` leave or enter.
+Strings EdgePorts(const ParsedDot& dot) {
+  static const std::regex end(R"(([^ ]+:[io]\d+))");
+  Strings ports;
+  for (const std::string& key : dot.edge_keys()) {
+    for (std::sregex_iterator it(key.begin(), key.end(), end), stop; it != stop; ++it) {
+      ports.insert((*it)[1].str());
+    }
+  }
+  return ports;
+}
+
+TEST(DotExportTest, ConnectedPortsOnlyDrawsExactlyThePortsThatCarryAnEdge) {
+  const auto root = Fig1Diagram();
+  for (int depth : {-1, 0, 1}) {
+    for (bool hide : {false, true}) {
+      DotOptions options = Options(depth, hide ? Strings{"instrumentation"} : Strings{});
+      const ParsedDot every = Parse(*root, options);
+      options.connected_ports_only = true;
+      const ParsedDot connected = Parse(*root, options);
+      // The same nodes and edges; the labels keep the ports with an edge and only those.
+      EXPECT_EQ(connected.node_ids(), every.node_ids()) << depth << hide;
+      EXPECT_EQ(connected.edge_keys(), every.edge_keys()) << depth << hide;
+      EXPECT_EQ(DrawnPorts(connected), EdgePorts(every)) << depth << hide;
+    }
+  }
+  // A plant output that nothing reads (a diagnostic) is left out; the others keep their index.
+  DiagramBuilder builder("loop");
+  auto& plant =
+      builder.Add<testing::SignalBlock>("plant", testing::SignalBlock::Ports{{"u", 2}},
+                                        testing::SignalBlock::Ports{{"H", 4}, {"q", 2}, {"J", 4}});
+  auto& law = builder.Add<testing::SignalBlock>("law", testing::SignalBlock::Ports{{"q", 2}},
+                                                testing::SignalBlock::Ports{{"u", 2}});
+  builder.Connect(plant.output("q"), law.input("q"));
+  builder.Connect(law.output("u"), plant.input("u"));
+  const auto loop = builder.Build();
+  DotOptions options;
+  EXPECT_EQ(Parse(*loop, options).nodes.at("plant").at("label"),
+            "{{<i0> u}|plant|{<o0> H|<o1> q|<o2> J}}");
+  options.connected_ports_only = true;
+  EXPECT_EQ(Parse(*loop, options).nodes.at("plant").at("label"), "{{<i0> u}|plant|{<o1> q}}");
 }
 
 TEST(DotExportTest, EdgeLabelsComeFromTheMapThroughExportedPorts) {

@@ -4,8 +4,8 @@
 // tests/fuzz/README.md). The file writes its body with IAC_FUZZ_TARGET and names the
 // exception types with which it may reject an input:
 //
-//   #include "plant/robot_model_error.h"
-//   #include "plant/urdf_loader.h"
+//   #include "plant/model/robot_model_error.h"
+//   #include "plant/urdf/urdf_loader.h"
 //   #include "tests/fuzz/fuzz_target.h"
 //
 //   IAC_FUZZ_TARGET(text, iac::RobotModelError) { iac::LoadUrdfString(text, "fuzz.urdf"); }

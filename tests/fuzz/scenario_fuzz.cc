@@ -1,16 +1,17 @@
-// Fuzz target: scenario files through ScenarioReader::ReadText (diagrams/scenario_reader.h),
-// the reader `iac run FILE.yaml` uses, read as the file fuzz.yaml in tests/corpus/urdf/ (so
-// that `robot: {urdf: seed-arm.urdf}` loads a seed URDF, and paths outside that folder are
-// refused by the default PathPolicy). A scenario it accepts must round-trip: the YAML that
-// `iac show` prints reads back to the same text. Then its ExperimentDiagram is built (not
-// run), which must not throw: the reader checks everything first. Rejections: InputError.
+// Fuzz target: scenario files through ScenarioReader::ReadText
+// (diagrams/scenario/scenario_reader.h), the reader `iac run FILE.yaml` uses, read as the file
+// fuzz.yaml in tests/corpus/urdf/ (so that `robot: {urdf: seed-arm.urdf}` loads a seed URDF, and
+// paths outside that folder are refused by the default PathPolicy). A scenario it accepts must
+// round-trip: the YAML that `iac show` prints reads back to the same text. Then its
+// ExperimentDiagram is built (not run), which must not throw: the reader checks everything first.
+// Rejections: InputError.
 
 #include <string>
 
-#include "diagrams/experiment_diagram.h"
-#include "diagrams/input_error.h"
-#include "diagrams/scenario_reader.h"
-#include "diagrams/scenario_writer.h"
+#include "diagrams/experiment/experiment_diagram.h"
+#include "diagrams/scenario/scenario_reader.h"
+#include "diagrams/scenario/scenario_writer.h"
+#include "diagrams/yaml/input_error.h"
 #include "tests/fuzz/fuzz_target.h"
 
 IAC_FUZZ_TARGET(text, iac::InputError) {

@@ -1,4 +1,4 @@
-// Fuzz target: sweep files through SweepReader::ReadText (diagrams/sweep_reader.h), the
+// Fuzz target: sweep files through SweepReader::ReadText (diagrams/sweep/sweep_reader.h), the
 // reader `iac sweep FILE.yaml` uses, read as the file fuzz.yaml in tests/corpus/scenario/
 // (so `base: seed-minimal.yaml` finds a scenario there, `base: fig4` a shipped one; paths
 // outside the folder are refused by the default PathPolicy). The reader reads every run's scenario
@@ -9,8 +9,8 @@
 
 #include <string>
 
-#include "diagrams/input_error.h"
-#include "diagrams/sweep_reader.h"
+#include "diagrams/sweep/sweep_reader.h"
+#include "diagrams/yaml/input_error.h"
 #include "tests/fuzz/fuzz_target.h"
 
 namespace {

@@ -1,13 +1,13 @@
-// Fuzz target: URDF text through the loader (plant/urdf_loader.h), and a model it accepts
+// Fuzz target: URDF text through the loader (plant/urdf/urdf_loader.h), and a model it accepts
 // through the MJCF writer (which validates it again). An input that mentions a link "tool"
 // names it as the end effector, so that trees with side branches (several leaves) get past
 // the end-effector choice. Rejections: RobotModelError only.
 
 #include <string>
 
-#include "plant/mujoco_mjcf.h"
-#include "plant/robot_model_error.h"
-#include "plant/urdf_loader.h"
+#include "plant/model/robot_model_error.h"
+#include "plant/mujoco/mujoco_mjcf.h"
+#include "plant/urdf/urdf_loader.h"
 #include "tests/fuzz/fuzz_target.h"
 
 IAC_FUZZ_TARGET(text, iac::RobotModelError) {

@@ -7,9 +7,9 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "diagrams/bounds.h"
-#include "diagrams/input_error.h"
-#include "diagrams/yaml_node.h"
+#include "diagrams/yaml/bounds.h"
+#include "diagrams/yaml/input_error.h"
+#include "diagrams/yaml/yaml_node.h"
 #include "tests/diagrams/example_scenario.h"
 #include "tests/fuzz/fuzz_target.h"
 

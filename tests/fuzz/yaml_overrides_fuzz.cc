@@ -1,4 +1,4 @@
-// Fuzz target: `--set KEY.PATH=VALUE` overrides (diagrams/yaml_overrides.h) with the old flat
+// Fuzz target: `--set KEY.PATH=VALUE` overrides (diagrams/yaml/yaml_overrides.h) with the old flat
 // keys as aliases, applied by ScenarioReader::ReadText to a scenario as `iac run --set` does
 // (an index into a defaulted list starts from the default). The input is the assignments,
 // one a line, then a line `---` and the scenario; without a `---` line, the whole input is
@@ -9,9 +9,9 @@
 #include <sstream>
 #include <string>
 
-#include "diagrams/input_error.h"
-#include "diagrams/scenario_reader.h"
-#include "diagrams/yaml_overrides.h"
+#include "diagrams/scenario/scenario_reader.h"
+#include "diagrams/yaml/input_error.h"
+#include "diagrams/yaml/yaml_overrides.h"
 #include "tests/fuzz/fuzz_target.h"
 #include "tests/minimal_scenario.h"
 

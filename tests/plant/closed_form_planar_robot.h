@@ -17,7 +17,7 @@
 #include <Eigen/Core>
 #include <Eigen/Dense>
 
-#include "plant/robot_parameters.h"
+#include "plant/model/robot_parameters.h"
 
 namespace iac::testing {
 

@@ -3,9 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "framework/context.h"
-#include "plant/free_floating_plant.h"
-#include "plant/mujoco_plant.h"
-#include "plant/planar_setup.h"
+#include "plant/model/planar_setup.h"
+#include "plant/mujoco/mujoco_plant.h"
+#include "plant/simbody/simbody_plant.h"
 
 namespace iac {
 namespace {
@@ -19,7 +19,7 @@ TEST(MakePlant, BuildsEitherPlantAtTheSameInitialState) {
   v0 << 0.05, -0.1, 0.02, 0.3, -0.2;
   const auto simbody = MakePlant(PlantEngine::kSimbody, "truth", setup, q0, v0);
   const auto mujoco = MakePlant(PlantEngine::kMujoco, "truth", setup, q0, v0);
-  EXPECT_NE(dynamic_cast<const FreeFloatingPlant*>(simbody.get()), nullptr);
+  EXPECT_NE(dynamic_cast<const SimbodyPlant*>(simbody.get()), nullptr);
   EXPECT_NE(dynamic_cast<const MujocoPlant*>(mujoco.get()), nullptr);
   EXPECT_EQ(mujoco->name(), "truth");
   auto a = simbody->CreateDefaultContext();

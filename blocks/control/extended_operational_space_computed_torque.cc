@@ -1,0 +1,148 @@
+#include "blocks/control/extended_operational_space_computed_torque.h"
+
+#include <cstdint>
+#include <stdexcept>
+
+#include "plant/model/task_kinematics.h"
+
+namespace iac {
+
+class ExtendedOperationalSpaceComputedTorque::Scratch : public BlockScratch {
+ public:
+  Scratch(int n, int k, int nb, TaskKind kind)
+      : kin(TaskKinematics::Sized(kind, nb, n)), J(k, n + nb), A(k, n), d(k), r(k), pull(n), u(n) {}
+  std::uint64_t epoch = 0;
+  TaskKinematics kin;
+  Eigen::MatrixXd J;  // [J_m, J_s]: the columns of xbar are joints first, then the base
+  Eigen::MatrixXd A;
+  Eigen::VectorXd d, r, pull, u;
+  bool singular = false;
+};
+
+ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
+    std::string name, const RobotSetup& nominal, DampedLeastSquares dls,
+    const NullSpacePosture::Defaults& posture)
+    : ExtendedOperationalSpaceComputedTorque(std::move(name), SimbodyModel(nominal),
+                                             nominal.robot.num_joints(), nominal.task.dimension(),
+                                             dls, posture) {}
+
+ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
+    std::string name, int num_joints, int task_dimension, DampedLeastSquares dls,
+    const NullSpacePosture::Defaults& posture)
+    : ExtendedOperationalSpaceComputedTorque(std::move(name), std::nullopt, num_joints,
+                                             task_dimension, dls, posture) {}
+
+ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
+    std::string name, std::optional<SimbodyModel> model, int num_joints, int task_dimension,
+    DampedLeastSquares dls, const NullSpacePosture::Defaults& posture)
+    : LeafBlock(std::move(name)),
+      model_(std::move(model)),
+      n_(num_joints),
+      k_(task_dimension),
+      nb_(model_ ? model_->num_base_v() : 0) {
+  if (n_ < 1 || k_ < 1) {
+    throw std::invalid_argument("ExtendedOperationalSpaceComputedTorque '" + path() +
+                                "': num_joints and task_dimension must be >= 1, got " +
+                                std::to_string(n_) + " and " + std::to_string(k_));
+  }
+  RequireEnoughJoints("ExtendedOperationalSpaceComputedTorque", path(), n_, k_);
+  Xdd_c_ = &DeclareInput("Xdd_c", k_);
+  xbar_ = &DeclareMatrixInput("xbar", n_ + 1, is_direct() ? k_ : n_ + nb_);
+  if (!is_direct()) {
+    q_ = &DeclareInput("q", model_->num_q());
+    v_ = &DeclareInput("v", model_->num_v());
+  } else if (n_ > k_) {
+    q_m_ = &DeclareInput("q_m", n_);
+    qd_m_ = &DeclareInput("qd_m", n_);
+  }
+  dls_ = DampedLeastSquaresParameters(
+      dls, [this](std::string parameter, double value) -> const Parameter& {
+        return DeclareScalarParameter(std::move(parameter), value, ParameterSign::kPositive);
+      });
+  if (n_ > k_) {
+    posture_ = NullSpacePosture(posture, n_,
+                                [this](std::string parameter, const Eigen::VectorXd& value,
+                                       ParameterSign sign) -> const Parameter& {
+                                  return DeclareParameter(std::move(parameter), value, sign);
+                                });
+  }
+  DeclareOutput("u", n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> u) {
+    u = Update(context).u;
+  });
+  DeclareOutput("singular", 1,
+                [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out) {
+                  out(0) = Update(context).singular ? 1.0 : 0.0;
+                });
+}
+
+std::unique_ptr<BlockScratch> ExtendedOperationalSpaceComputedTorque::AllocateScratch() const {
+  const TaskKind kind = model_ ? model_->task_kind() : TaskKind::kPosition;
+  return std::make_unique<Scratch>(n_, k_, nb_, kind);
+}
+
+void ExtendedOperationalSpaceComputedTorque::TaskModel(const Eigen::VectorXd& xbar,
+                                                       const Eigen::VectorXd* q,
+                                                       const Eigen::VectorXd* v, Scratch* s) const {
+  const int r = n_ + 1;
+  if (is_direct()) {
+    // Column i of this r x k map is row i of [A | d].
+    const Eigen::Map<const Eigen::MatrixXd> X(xbar.data(), r, k_);
+    s->A = X.topRows(n_).transpose();
+    s->d = X.row(n_).transpose();
+    return;
+  }
+  // Column j of this r x (n+nb) map is row j of [M | b; M_s | b_s].
+  const Eigen::Map<const Eigen::MatrixXd> X(xbar.data(), r, n_ + nb_);
+  model_->CalcTaskKinematics(*q, *v, &s->kin);
+  s->J.leftCols(n_) = s->kin.J_m;
+  s->J.rightCols(nb_) = s->kin.J_s;
+  s->A.noalias() = s->J * X.topRows(n_).transpose();  // J_m M + J_s M_s
+  s->d = s->kin.bias;
+  s->d.noalias() += s->J * X.row(n_).transpose();  // + J_m b + J_s b_s
+}
+
+void ExtendedOperationalSpaceComputedTorque::CalcTaskModel(const Eigen::VectorXd& xbar,
+                                                           const Eigen::VectorXd& q,
+                                                           const Eigen::VectorXd& v,
+                                                           Eigen::MatrixXd* A,
+                                                           Eigen::VectorXd* d) const {
+  if (xbar.size() != xbar_->size() ||
+      (!is_direct() && (q.size() != model_->num_q() || v.size() != model_->num_v()))) {
+    throw std::invalid_argument("ExtendedOperationalSpaceComputedTorque '" + path() +
+                                "'::CalcTaskModel: xbar must have size " +
+                                std::to_string(xbar_->size()) + " (and q, v the model's sizes)");
+  }
+  Scratch s(n_, k_, nb_, model_ ? model_->task_kind() : TaskKind::kPosition);
+  TaskModel(xbar, &q, &v, &s);
+  *A = s.A;
+  *d = s.d;
+}
+
+const ExtendedOperationalSpaceComputedTorque::Scratch&
+ExtendedOperationalSpaceComputedTorque::Update(const BlockContext& context) const {
+  auto& s = context.scratch<Scratch>();
+  if (s.epoch == context.epoch()) return s;
+  const Eigen::VectorXd& xbar = xbar_->Eval(context);
+  if (is_direct()) {
+    TaskModel(xbar, nullptr, nullptr, &s);
+  } else {
+    TaskModel(xbar, &q_->Eval(context), &v_->Eval(context), &s);
+  }
+  s.r = Xdd_c_->Eval(context) - s.d;
+  if (posture_.Active(context)) {
+    // u = z + A^# (r - A z): the posture torque z only in the task's null space.
+    const int first = is_direct() ? 0 : model_->num_q() - n_;
+    const Eigen::VectorXd& q = is_direct() ? q_m_->Eval(context) : q_->Eval(context);
+    const Eigen::VectorXd& v = is_direct() ? qd_m_->Eval(context) : v_->Eval(context);
+    posture_.CalcPull(context, q.segment(first, n_), v.tail(n_), s.pull);
+    s.r.noalias() -= s.A * s.pull;
+    s.singular = dls_.Solve(context, s.A, s.r, /*relative=*/true, s.u);
+    s.u += s.pull;
+  } else {
+    s.singular = dls_.Solve(context, s.A, s.r, /*relative=*/true, s.u);
+  }
+  s.epoch = context.epoch();
+  return s;
+}
+
+}  // namespace iac

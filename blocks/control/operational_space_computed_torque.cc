@@ -1,0 +1,87 @@
+#include "blocks/control/operational_space_computed_torque.h"
+
+#include <cstdint>
+
+#include "plant/model/task_kinematics.h"
+
+namespace iac {
+
+class OperationalSpaceComputedTorque::Scratch : public BlockScratch {
+ public:
+  Scratch(const SimbodyModel& model)
+      : kin(TaskKinematics::Sized(model.task_kind(), model.num_base_v(), model.num_joints())),
+        r(model.task_dimension()),
+        qdd(model.num_joints()),
+        pull(model.num_joints()),
+        u(model.num_joints()) {}
+  std::uint64_t epoch = 0;
+  TaskKinematics kin;
+  Eigen::VectorXd r, qdd, pull, u;
+  bool singular = false;
+};
+
+OperationalSpaceComputedTorque::OperationalSpaceComputedTorque(
+    std::string name, const RobotSetup& nominal, DampedLeastSquares dls,
+    const NullSpacePosture::Defaults& posture)
+    : LeafBlock(std::move(name)),
+      model_(nominal),
+      n_(model_.num_joints()),
+      k_(model_.task_dimension()) {
+  RequireEnoughJoints("OperationalSpaceComputedTorque", path(), n_, k_);
+  Xdd_c_ = &DeclareInput("Xdd_c", k_);
+  H_ = &DeclareMatrixInput("H", n_, n_);
+  V_ = &DeclareInput("V", n_);
+  q_ = &DeclareInput("q", model_.num_q());
+  v_ = &DeclareInput("v", model_.num_v());
+  xdd_s_ = &DeclareInput("xdd_s", model_.num_base_v());
+  dls_ = DampedLeastSquaresParameters(
+      dls, [this](std::string parameter, double value) -> const Parameter& {
+        return DeclareScalarParameter(std::move(parameter), value, ParameterSign::kPositive);
+      });
+  if (n_ > k_) {
+    posture_ = NullSpacePosture(posture, n_,
+                                [this](std::string parameter, const Eigen::VectorXd& value,
+                                       ParameterSign sign) -> const Parameter& {
+                                  return DeclareParameter(std::move(parameter), value, sign);
+                                });
+  }
+  DeclareOutput("u", n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> u) {
+    u = Update(context).u;
+  });
+  DeclareOutput("singular", 1,
+                [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out) {
+                  out(0) = Update(context).singular ? 1.0 : 0.0;
+                });
+}
+
+std::unique_ptr<BlockScratch> OperationalSpaceComputedTorque::AllocateScratch() const {
+  return std::make_unique<Scratch>(model_);
+}
+
+const OperationalSpaceComputedTorque::Scratch& OperationalSpaceComputedTorque::Update(
+    const BlockContext& context) const {
+  auto& s = context.scratch<Scratch>();
+  if (s.epoch == context.epoch()) return s;
+  const Eigen::VectorXd& q = q_->Eval(context);
+  const Eigen::VectorXd& v = v_->Eval(context);
+  model_.CalcTaskKinematics(q, v, &s.kin);
+  // Eq. (49): the task acceleration the joints must supply.
+  s.r = Xdd_c_->Eval(context) - s.kin.bias;
+  s.r.noalias() -= s.kin.J_s * xdd_s_->Eval(context);
+  if (posture_.Active(context)) {
+    // qdd = z + J_m^# (r - J_m z): the posture pull z only in the task's null space.
+    posture_.CalcPull(context, q.tail(n_), v.tail(n_), s.pull);
+    s.r.noalias() -= s.kin.J_m * s.pull;
+    s.singular = dls_.Solve(context, s.kin.J_m, s.r, /*relative=*/false, s.qdd);
+    s.qdd += s.pull;
+  } else {
+    s.singular = dls_.Solve(context, s.kin.J_m, s.r, /*relative=*/false, s.qdd);
+  }
+  // Eq. (51).
+  s.u = V_->Eval(context);
+  s.u.noalias() += H_->EvalMatrix(context) * s.qdd;
+  s.epoch = context.epoch();
+  return s;
+}
+
+}  // namespace iac

@@ -1,0 +1,122 @@
+#include "diagrams/run/experiment_runner.h"
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <sstream>
+
+#include "diagrams/experiment/experiment_diagram.h"
+#include "diagrams/run/run_summary_accumulator.h"
+#include "diagrams/scenario/scenario_writer.h"
+#include "framework/atomic_file_writer.h"
+#include "framework/csv_log_writer.h"
+#include "framework/log_observer_thread.h"
+#include "framework/number_text.h"
+#include "framework/simulator.h"
+
+namespace iac {
+
+namespace {
+
+/// Stops the run when the task's position error passes divergence.error or a torque passes
+/// divergence.torque, or as soon as the CSV (if any) has failed to write, and reports
+/// progress about every 0.5 s of simulated time.
+Monitor RunMonitor(const ExperimentDiagram& experiment, const CsvLogWriter* csv,
+                   const std::function<void(double)>& progress) {
+  const OutputPort* pose = &experiment.task_pose();
+  const OutputPort* desired = &experiment.desired_pose();
+  const OutputPort* torque = &experiment.torques();
+  const Scenario::Divergence divergence = experiment.scenario().divergence;
+  const int position = experiment.scenario().task.kind == TaskKind::kPose ? 4 : 0;
+  return [=, next_progress = 0.5](const Context& context) mutable {
+    MonitorVerdict verdict;
+    const Eigen::VectorXd& p = context.Eval(*pose);
+    const Eigen::VectorXd& p_d = context.Eval(*desired);
+    const double error = (p.tail(p.size() - position) - p_d.tail(p_d.size() - position)).norm();
+    const double peak = context.Eval(*torque).cwiseAbs().maxCoeff();
+    if (error > divergence.error) {
+      verdict.stop = true;
+      verdict.reason = "tracking error " + NumberText(error) + " m passed divergence.error";
+    } else if (peak > divergence.torque) {
+      verdict.stop = true;
+      verdict.reason = "joint torque " + NumberText(peak) + " N m passed divergence.torque";
+    } else if (csv != nullptr && csv->failed()) {
+      verdict.stop = true;
+      verdict.reason = "writing '" + csv->path() + "' failed: " + csv->error();
+    }
+    if (progress && context.time() >= next_progress) {
+      progress(context.time());
+      next_progress += 0.5;
+    }
+    return verdict;
+  };
+}
+
+/// Writes `text` to `path`, which appears only complete (AtomicFileWriter).
+void WriteFile(const std::string& text, const std::string& path) {
+  AtomicFileWriter file(path);
+  file.Append(text);
+  file.Commit();
+}
+
+void Finish(const SimulationResult& simulation, const Simulator& simulator, RunSummary* s) {
+  s->interrupted = simulation.outcome == SimulationOutcome::kInterrupted;
+  s->diverged = !simulation.reached_end() && !s->interrupted;
+  s->diverged_at_s = simulation.time;
+  s->end_time_s = simulation.time;
+  s->stop_reason = simulation.message;
+  s->steps = simulator.statistics().steps_taken;
+}
+
+}  // namespace
+
+ExperimentRun RunExperiment(const Scenario& scenario, const RunOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  ExperimentDiagram experiment(scenario, options.paths);
+  ExperimentRun run;
+  run.scenario = scenario;
+  const std::string stem = options.out_dir + "/" + scenario.name;
+  // The observers outlive the simulator, whose context points to them.
+  std::unique_ptr<CsvLogWriter> csv;
+  if (!options.out_dir.empty()) {
+    std::filesystem::create_directories(options.out_dir);
+    csv = std::make_unique<CsvLogWriter>(stem + ".csv", experiment.column_names());
+  }
+  RunSummaryAccumulator accumulator(
+      experiment.column_names(),
+      SummarySpec::Of(scenario, TrueSetup(scenario, experiment.robot())));
+  // The summary and the CSV are made on a thread of their own (LogObserverThread).
+  std::vector<LogObserver*> observers = {&accumulator};
+  if (csv) observers.push_back(csv.get());
+  LogObserverThread observer_thread(static_cast<int>(experiment.column_names().size()), observers);
+  Simulator simulator(experiment.diagram(), nullptr, scenario.integrator);
+  experiment.logger().AddObserver(simulator.mutable_context(), observer_thread);
+  simulator.set_monitor(RunMonitor(experiment, csv.get(), options.progress));
+  simulator.set_interrupt_flag(options.interrupt);
+
+  // Every numerical failure (non-finite values, the adaptive step below min_step, a
+  // factorization that fails) ends the run with its outcome; what was logged is kept.
+  run.simulation = simulator.AdvanceTo(scenario.duration);
+  observer_thread.Finish();
+  run.summary = accumulator.summary();
+  Finish(run.simulation, simulator, &run.summary);
+  run.summary.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  if (csv) {
+    // An old summary goes first and the new one comes last: a summary JSON on disk always
+    // belongs to the complete CSV beside it.
+    run.summary_path = stem + ".summary.json";
+    run.scenario_path = stem + ".scenario.yaml";
+    std::filesystem::remove(run.summary_path);
+    csv->Commit();
+    WriteFile(WriteScenarioYaml(scenario), run.scenario_path);
+    run.csv_path = csv->path();
+    std::ostringstream json;
+    run.summary.WriteJson(json, scenario.name);
+    WriteFile(json.str(), run.summary_path);
+  }
+  return run;
+}
+
+}  // namespace iac

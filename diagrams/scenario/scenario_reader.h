@@ -1,0 +1,71 @@
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "diagrams/scenario/scenario.h"
+#include "diagrams/scenario/scenario_setup.h"
+#include "diagrams/yaml/yaml_node.h"
+#include "diagrams/yaml/yaml_overrides.h"
+#include "plant/model/robot_model.h"
+
+namespace iac {
+
+/// Reads a scenario file (the format: scenarios/README.md) into a Scenario, fully resolved:
+/// every default filled in and every size checked against the robot (whose URDF it loads),
+/// so that nothing runs until the whole file is valid. Every mistake is an InputError at its
+/// file:line:column and key path: an unknown key (with the valid ones), a wrong type, a
+/// value out of range, a size that does not fit the robot or the task, a bad URDF.
+/// `--set` overrides are applied to the YAML tree first and checked like the file's values;
+/// an index into a list the file leaves at its default starts from the default
+/// (`controller.gains.kp[1]=5` on a file without gains gives [4, 5]).
+class ScenarioReader {
+ public:
+  /// The flat `--set` keys of earlier versions and the key paths they stand for, e.g.
+  /// t_end -> duration, k0 -> adaptation.k0, payload_mass -> payloads[0].mass.
+  static const std::map<std::string, std::string>& Aliases();
+
+  static Scenario ReadFile(const std::string& path,
+                           const YamlOverrides& overrides = YamlOverrides(),
+                           const PathPolicy& policy = {});
+  /// The same for `text`, read as the file `source` in folder `directory`.
+  static Scenario ReadText(const std::string& text, const std::string& source,
+                           const std::string& directory,
+                           const YamlOverrides& overrides = YamlOverrides(),
+                           const PathPolicy& policy = {});
+
+ private:
+  explicit ScenarioReader(const PathPolicy& policy) : policy_(policy) {}
+  /// The resolved tree of `tree` (the defaults `--set` indices start from), or an undefined
+  /// node if there are no overrides or `tree` is not valid without them.
+  static YAML::Node ResolvedTree(const YAML::Node& tree, const std::string& source,
+                                 const std::string& directory, const YamlOverrides& overrides,
+                                 const PathPolicy& policy);
+  Scenario Read(const YamlNode& root, const std::string& directory);
+  void ReadRobot(const YamlNode& node);
+  void ReadInitial(const YamlNode& node);
+  std::vector<Scenario::PayloadSpec> ReadPayloads(const YamlNode& node) const;
+  Scenario::PayloadSpec ReadPayload(const YamlNode& node) const;
+  void ReadTask(const YamlNode& node);
+  void ReadPath(const YamlNode& node);
+  Scenario::Segment ReadSegment(const YamlNode& node) const;
+  void ReadController(const YamlNode& node);
+  void ReadControllerLaw(const YamlNode& map);
+  void ReadAdaptation(const YamlNode& node);
+  void ReadIntegrator(const YamlNode& node);
+  void ReadLogging(const YamlNode& node);
+  void Resolve(const YamlNode& root);
+  /// Task coordinates: 2 numbers for a planar task, 3 otherwise.
+  Eigen::VectorXd TaskPoint(const YamlNode& node) const;
+  Eigen::Vector4d UnitQuaternion(const YamlNode& node) const;
+  int n() const { return robot_->num_joints(); }
+  int k() const { return TaskDimension(scenario_.task.kind); }
+
+  PathPolicy policy_;
+  Scenario scenario_;
+  std::optional<RobotModel> robot_;
+};
+
+}  // namespace iac

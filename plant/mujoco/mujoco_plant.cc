@@ -1,0 +1,729 @@
+#include "plant/mujoco/mujoco_plant.h"
+
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+
+#include "framework/block_scratch.h"
+#include "framework/number_text.h"
+#include "framework/numerical_failure.h"
+#include "framework/state_update.h"
+#include "plant/model/dynamics_reduction.h"
+#include "plant/model/free_rigid_body.h"
+#include "plant/mujoco/mujoco_coordinates.h"
+#include "plant/mujoco/mujoco_load.h"
+#include "plant/mujoco/mujoco_mjcf.h"
+
+namespace iac {
+namespace {
+
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Vector7d = Eigen::Matrix<double, 7, 1>;
+using RowJacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>;
+
+/// The pose [qw qx qy qz; p] (7) as a transform (the quaternion normalized).
+Eigen::Isometry3d PoseFromVector(const Eigen::Ref<const Eigen::VectorXd>& pose) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = QuaternionFromWxyz(pose.head<4>()).normalized().toRotationMatrix();
+  X.translation() = pose.tail<3>();
+  return X;
+}
+
+/// The transform as [qw qx qy qz; p] with w >= 0.
+Vector7d VectorFromPose(const Eigen::Isometry3d& X) {
+  Vector7d pose;
+  pose << WxyzFromQuaternion(CanonicalQuaternion(Eigen::Quaterniond(X.linear()))), X.translation();
+  return pose;
+}
+
+/// X_WB of MuJoCo body `body` (xmat is row-major).
+Eigen::Isometry3d BodyPose(const mjData& data, int body) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data.xmat + 9 * body);
+  X.translation() = Eigen::Map<const Eigen::Vector3d>(data.xpos + 3 * body);
+  return X;
+}
+
+/// The spatial vector `com_based` of body `body` (MuJoCo's cvel or cacc: [angular; linear]
+/// at the subtree centre of mass of its root, in W's axes) at the point `point` in W.
+Vector6d AtPoint(const mjModel& model, const mjData& data, const mjtNum* com_based, int body,
+                 const Eigen::Vector3d& point) {
+  Vector6d out;
+  mju_transformSpatial(out.data(), com_based, 0, point.data(),
+                       data.subtree_com + 3 * model.body_rootid[body], nullptr);
+  return out;
+}
+
+/// body_subtreemass from body_mass (as mj_setConst computes it).
+void UpdateSubtreeMass(mjModel& model) {
+  for (int i = 0; i < model.nbody; ++i) model.body_subtreemass[i] = model.body_mass[i];
+  for (int i = model.nbody - 1; i > 0; --i) {
+    model.body_subtreemass[model.body_parentid[i]] += model.body_subtreemass[i];
+  }
+}
+
+int BodyId(const mjModel& model, const std::string& name) {
+  const int id = mj_name2id(&model, mjOBJ_BODY, name.c_str());
+  if (id < 0) throw std::logic_error("MujocoPlant: the MJCF has no body '" + name + "'");
+  return id;
+}
+
+bool Parallel(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return a.cross(b).norm() < 1e-9;
+}
+
+/// On a planar base, what must hold for a payload that may fly free (see the header), else
+/// "" if it holds.
+std::string PlanarPayloadProblem(const RobotSetup& setup) {
+  const RobotModel& robot = setup.robot;
+  if (robot.base_kind() != BaseKind::kPlanar) return "";
+  const Eigen::Vector3d normal = robot.base_pose().linear().col(2);
+  const Eigen::VectorXd q = robot.DefaultQ();
+  const std::vector<Eigen::Isometry3d> X_WB = robot.BodyPoses(q);
+  for (const Payload& p : setup.payloads) {
+    if (!p.grasp_time && !p.release_time) continue;
+    const Eigen::Vector3d z = (robot.FramePose(p.frame, q) * p.pose).linear().col(2);
+    if (!Parallel(z, normal)) return "payload '" + p.name + "': its z axis";
+    for (int i = 0; i < robot.num_joints(); ++i) {
+      const RobotJoint& joint = robot.joints()[i];
+      const Eigen::Vector3d axis = X_WB[i].linear() * joint.pose.linear() * joint.axis;
+      const bool prismatic = joint.type == JointType::kPrismatic;
+      if (prismatic ? std::abs(axis.dot(normal)) > 1e-9 : !Parallel(axis, normal)) {
+        return "payload '" + p.name + "': joint '" + joint.name + "''s axis";
+      }
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+// Not in the anonymous namespace: MujocoPlant::Impl (external linkage) holds these, and in a
+// unity build GCC warns of such a member (-Wsubobject-linkage).
+namespace mujoco_plant_internal {
+
+/// One payload in the MuJoCo model.
+struct PayloadSlot {
+  int body;                 // its jointless MuJoCo body (frame P)
+  int frame_body;           // the MuJoCo body carrying its frame F
+  Eigen::Isometry3d X_BF;   // F in that body's frame
+  double mass;              // kg, as compiled
+  Eigen::Vector3d inertia;  // body_inertia as compiled (principal moments, kg m^2)
+  FreeRigidBody free;       // its motion while free
+};
+
+}  // namespace mujoco_plant_internal
+
+using mujoco_plant_internal::PayloadSlot;
+
+struct MujocoPlant::Impl {
+  explicit Impl(const RobotSetup& s)
+      : setup(Validated(s)),
+        model(LoadMujocoMjcf(WriteMujocoMjcf(setup.robot, setup.payloads, {}))),
+        coordinates(setup.robot.base_kind(), setup.robot.num_joints(), 0),
+        n(setup.robot.num_joints()),
+        nq(setup.robot.num_q()),
+        nv(setup.robot.num_v()),
+        nbq(nq - n),
+        nbv(nv - n),
+        kind(setup.task.kind),
+        planar_base(setup.robot.base_kind() == BaseKind::kPlanar) {
+    const RobotModel& robot = setup.robot;
+    const RobotFrame& frame = robot.frame(setup.task_frame_name());
+    task_body = BodyId(*model, robot.bodies()[frame.body].name);
+    const Eigen::Isometry3d X_BT = frame.pose * setup.task.offset;
+    task_station = X_BT.translation();
+    R_BT = X_BT.linear();
+    if (planar_base) X_WP = robot.base_pose();
+    for (const Payload& p : setup.payloads) {
+      const RobotFrame& f = robot.frame(p.frame);
+      const int body = BodyId(*model, p.name);
+      payloads.push_back(PayloadSlot{
+          body, BodyId(*model, robot.bodies()[f.body].name), f.pose, model->body_mass[body],
+          Eigen::Map<const Eigen::Vector3d>(model->body_inertia + 3 * body),
+          FreeRigidBody(p.mass_properties, planar_base)});
+    }
+  }
+  static const RobotSetup& Validated(const RobotSetup& s) {
+    s.Validate();
+    return s;
+  }
+
+  RobotSetup setup;
+  MujocoModelPointer model;  // every payload held at Payload::pose; copied per context
+  MujocoCoordinates coordinates;
+  int n, nq, nv, nbq, nbv;
+  TaskKind kind;
+  bool planar_base;
+  int task_body = 0;             // the MuJoCo body carrying the task frame T
+  Eigen::Vector3d task_station;  // T's origin in that body, m
+  Eigen::Matrix3d R_BT;
+  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();  // the task plane (planar base)
+  std::vector<PayloadSlot> payloads;
+};
+
+/// Per-context MuJoCo model and data, realized lazily (keyed by the context's epoch), and
+/// the workspaces of every query.
+class MujocoPlant::Scratch : public BlockScratch {
+ public:
+  explicit Scratch(const Impl& impl)
+      : model(mj_copyModel(nullptr, impl.model.get())),
+        data(mj_makeData(model.get())),
+        held(impl.payloads.size(), true),
+        qfrc(impl.nv),
+        qacc(impl.nv),
+        product(impl.nv),
+        vdot(impl.nv),
+        row(impl.nv),
+        jacp(3, impl.nv),
+        jacr(3, impl.nv),
+        J(TaskDimension(impl.kind), impl.nv),
+        bias(TaskDimension(impl.kind)),
+        full_m(impl.nv, impl.nv),
+        H(impl.nv, impl.nv),
+        V(impl.nv),
+        reduction(impl.nbv, impl.n),
+        reduced(ReducedDynamics::Sized(impl.nbv, impl.n)),
+        x(impl.n * (impl.n + 1)) {
+    if (!model || !data) throw std::runtime_error("MujocoPlant: MuJoCo could not copy its model");
+    for (const Payload& p : impl.setup.payloads) hold.push_back(VectorFromPose(p.pose));
+  }
+  /// Payload k (its `slot`) held at `hold` (X_FP, 7) with its mass, or massless (the caller
+  /// then updates body_subtreemass).
+  void SetPayload(const PayloadSlot& slot, int k, bool is_held,
+                  const Eigen::Ref<const Eigen::VectorXd>& X_FP) {
+    const int b = slot.body;
+    if (is_held) {
+      const Eigen::Isometry3d X_BP = slot.X_BF * PoseFromVector(X_FP);
+      Eigen::Map<Eigen::Vector3d>(model->body_pos + 3 * b) = X_BP.translation();
+      Eigen::Map<Eigen::Vector4d>(model->body_quat + 4 * b) =
+          WxyzFromQuaternion(Eigen::Quaterniond(X_BP.linear()).normalized());
+    }
+    model->body_mass[b] = is_held ? slot.mass : 0.0;
+    Eigen::Map<Eigen::Vector3d>(model->body_inertia + 3 * b) =
+        is_held ? slot.inertia : Eigen::Vector3d::Zero();
+    held[k] = is_held;
+    hold[k] = X_FP;
+  }
+  /// Forgets every realized stage.
+  void Invalidate() {
+    kinematics_epoch = dynamics_epoch = acceleration_epoch = task_epoch = model_epoch = 0;
+  }
+
+  MujocoModelPointer model;
+  MujocoDataPointer data;      // qacc stays zero: mj_rnePostConstraint then gives the bias
+  std::vector<bool> held;      // payloads held in `model`
+  std::vector<Vector7d> hold;  // and their X_FP there
+  std::uint64_t kinematics_epoch = 0, dynamics_epoch = 0, acceleration_epoch = 0;
+  std::uint64_t task_epoch = 0, model_epoch = 0;
+  Eigen::VectorXd qfrc, qacc, product;  // MuJoCo's order (product: M qvel)
+  Eigen::VectorXd vdot;                 // ours
+  Eigen::VectorXd row;                  // one Jacobian row, converted
+  RowJacobian jacp, jacr;               // mj_jac's, MuJoCo's order
+  Eigen::MatrixXd J;                    // the task's, ours
+  Eigen::VectorXd bias;
+  Eigen::MatrixXd full_m, H;
+  Eigen::VectorXd V;
+  DynamicsReduction reduction;
+  ReducedDynamics reduced;
+  Eigen::VectorXd x;
+};
+
+MujocoPlant::MujocoPlant(std::string name, const RobotSetup& setup, Eigen::VectorXd q0,
+                         Eigen::VectorXd v0)
+    : LeafBlock(std::move(name)) {
+  impl_ = std::make_unique<Impl>(setup);
+  if (const std::string problem = PlanarPayloadProblem(impl_->setup); !problem.empty()) {
+    throw std::invalid_argument("MujocoPlant '" + path() + "': on a planar base, " + problem +
+                                " must be along the plane normal (it may fly free)");
+  }
+  u_ = &DeclareInput("u", impl_->n);
+  DeclareState(q0, v0);
+  DeclareRobotOutputs();
+  DeclareTaskOutputs();
+  DeclareModelOutputs();
+  DeclarePayloadEvents();
+}
+
+MujocoPlant::~MujocoPlant() = default;
+
+const RobotSetup& MujocoPlant::setup() const { return impl_->setup; }
+int MujocoPlant::num_joints() const { return impl_->n; }
+int MujocoPlant::num_q() const { return impl_->nq; }
+int MujocoPlant::num_v() const { return impl_->nv; }
+int MujocoPlant::num_payloads() const { return static_cast<int>(impl_->payloads.size()); }
+
+std::unique_ptr<BlockScratch> MujocoPlant::AllocateScratch() const {
+  return std::make_unique<Scratch>(*impl_);
+}
+
+void MujocoPlant::DeclareState(const Eigen::VectorXd& q0, const Eigen::VectorXd& v0) {
+  const Impl& m = *impl_;
+  const auto check = [this](const Eigen::VectorXd& value, int size, const char* what) {
+    if (value.size() != 0 && (value.size() != size || !value.allFinite())) {
+      throw std::invalid_argument("MujocoPlant '" + path() + "': the initial " + what +
+                                  " must be finite of size " + std::to_string(size) + ", got " +
+                                  std::to_string(value.size()) + " entries");
+    }
+  };
+  check(q0, m.nq, "q");
+  check(v0, m.nv, "v");
+  const Eigen::VectorXd q = q0.size() != 0 ? q0 : m.setup.robot.DefaultQ();
+  const Eigen::VectorXd v = v0.size() != 0 ? v0 : Eigen::VectorXd::Zero(m.nv);
+  if (const std::string problem = m.coordinates.QProblem(q); !problem.empty()) {
+    throw std::invalid_argument("MujocoPlant '" + path() + "': the initial " + problem);
+  }
+  Scratch s(m);
+  RunKinematics(s, q, v);
+  q_ = &DeclareContinuousState("q", q);
+  v_ = &DeclareContinuousState("u", v);
+  for (int k = 0; k < num_payloads(); ++k) {
+    const Payload& p = m.setup.payloads[k];
+    Vector7d pose;
+    Vector6d twist;
+    HeldPayloadState(s, k, pose, twist);
+    pose_.push_back(&DeclareContinuousState("pose_" + p.name, pose));
+    twist_.push_back(&DeclareContinuousState("twist_" + p.name, twist));
+    hold_.push_back(&DeclareDiscreteState("hold_" + p.name, VectorFromPose(p.pose)));
+    held_.push_back(&DeclareDiscreteValue<bool>("held_" + p.name, !p.grasp_time.has_value()));
+  }
+}
+
+Eigen::VectorXd MujocoPlant::MakeContinuousState(const Eigen::VectorXd& q,
+                                                 const Eigen::VectorXd& v) const {
+  const Impl& m = *impl_;
+  if (q.size() != m.nq || v.size() != m.nv) {
+    throw std::invalid_argument("MujocoPlant '" + path() +
+                                "': MakeContinuousState needs q and v of sizes " +
+                                std::to_string(m.nq) + " and " + std::to_string(m.nv) + ", got " +
+                                std::to_string(q.size()) + " and " + std::to_string(v.size()));
+  }
+  if (const std::string problem = m.coordinates.QProblem(q); !problem.empty()) {
+    throw std::invalid_argument("MujocoPlant '" + path() + "': MakeContinuousState: " + problem);
+  }
+  Scratch s(m);
+  RunKinematics(s, q, v);
+  Eigen::VectorXd x(num_continuous_states());
+  q_->Derivative(x) = q;  // the group's part of a state-sized vector
+  v_->Derivative(x) = v;
+  for (int k = 0; k < num_payloads(); ++k) {
+    HeldPayloadState(s, k, pose_[k]->Derivative(x), twist_[k]->Derivative(x));
+  }
+  return x;
+}
+
+void MujocoPlant::DeclarePayloadEvents() {
+  for (int k = 0; k < num_payloads(); ++k) {
+    const Payload& p = impl_->setup.payloads[k];
+    if (p.grasp_time) {
+      DeclareEventTimes(
+          "grasp_" + p.name, {*p.grasp_time},
+          [this, k](const BlockContext& pre, StateUpdate& next) { Grasp(k, pre, next); });
+    }
+    if (p.release_time) {
+      DeclareEventTimes(
+          "release_" + p.name, {*p.release_time},
+          [this, k](const BlockContext& pre, StateUpdate& next) { Release(k, pre, next); });
+    }
+  }
+}
+
+void MujocoPlant::DeclareRobotOutputs() {
+  const Impl& m = *impl_;
+  const auto none = Feedthrough::None();
+  const auto part = [](const StateGroup* group, int offset, int size) {
+    return [group, offset, size](const BlockContext& c, VectorRef y) {
+      y = group->Get(c).segment(offset, size);
+    };
+  };
+  DeclareOutput("q", m.nq, part(q_, 0, m.nq), none);
+  DeclareOutput("v", m.nv, part(v_, 0, m.nv), none);
+  DeclareOutput("q_m", m.n, part(q_, m.nbq, m.n), none);
+  DeclareOutput("qd_m", m.n, part(v_, m.nbv, m.n), none);
+  DeclareOutput("qdd_m", m.n, &MujocoPlant::CalcQddM);
+  DeclareOutput("x_s", m.nbq, part(q_, 0, m.nbq), none);
+  DeclareOutput("xd_s", m.nbv, part(v_, 0, m.nbv), none);
+  DeclareOutput("xdd_s", m.nbv, &MujocoPlant::CalcXddS);
+  DeclareOutput("momentum", m.planar_base ? 3 : 6, &MujocoPlant::CalcMomentum, none);
+  DeclareOutput("kinetic_energy", 1, &MujocoPlant::CalcKineticEnergy, none);
+}
+
+void MujocoPlant::DeclareTaskOutputs() {
+  const int k = TaskDimension(impl_->kind);
+  DeclareOutput("ee_pose", TaskPoseSize(impl_->kind), &MujocoPlant::CalcEePose,
+                Feedthrough::None());
+  DeclareOutput("ee_velocity", k, &MujocoPlant::CalcEeVelocity, Feedthrough::None());
+  DeclareOutput("ee_acceleration", k, &MujocoPlant::CalcEeAcceleration);
+}
+
+void MujocoPlant::DeclareModelOutputs() {
+  const Impl& m = *impl_;
+  const int k = TaskDimension(m.kind);
+  const auto none = Feedthrough::None();
+  DeclareMatrixOutput("H", m.nv, m.nv, &MujocoPlant::CalcH, none);
+  DeclareOutput("V", m.nv, &MujocoPlant::CalcV, none);
+  DeclareMatrixOutput("J", k, m.nv, &MujocoPlant::CalcJ, none);
+  DeclareOutput("J_bias", k, &MujocoPlant::CalcJBias, none);
+  DeclareMatrixOutput("H_m", m.n, m.n, &MujocoPlant::CalcHm, none);
+  DeclareOutput("V_m", m.n, &MujocoPlant::CalcVm, none);
+  DeclareMatrixOutput("x_true", m.n + 1, m.n, &MujocoPlant::CalcXTrue, none);
+  const int count = num_payloads();
+  DeclareOutput("payload_poses", 7 * count, &MujocoPlant::CalcPayloadPoses, none);
+  DeclareOutput("payload_velocities", 6 * count, &MujocoPlant::CalcPayloadVelocities, none);
+}
+
+// ---------------------------------------------------------------- realizing MuJoCo
+
+void MujocoPlant::SyncPayloads(const BlockContext& context, Scratch& s) const {
+  bool changed = false;
+  for (int k = 0; k < num_payloads(); ++k) {
+    const bool held = held_[k]->Get(context);
+    const auto hold = hold_[k]->Get(context);
+    if (held == s.held[k] && (!held || hold == s.hold[k])) continue;
+    s.SetPayload(impl_->payloads[k], k, held, hold);
+    changed = true;
+  }
+  if (changed) UpdateSubtreeMass(*s.model);
+}
+
+namespace {
+
+// A MuJoCo warning since the last check (counters reset) as a NumericalFailure.
+void ThrowOnWarning(mjData& data) {
+  for (int i = 0; i < mjNWARNING; ++i) {
+    if (data.warning[i].number == 0) continue;
+    const std::string text = mju_warningText(i, data.warning[i].lastinfo);
+    for (mjWarningStat& w : data.warning) w = mjWarningStat{};
+    throw NumericalFailure("MuJoCo: " + text);
+  }
+}
+
+}  // namespace
+
+void MujocoPlant::RunKinematics(Scratch& s, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                const Eigen::Ref<const Eigen::VectorXd>& v) const {
+  const Impl& m = *impl_;
+  if (m.setup.robot.base_kind() == BaseKind::kFree && q.head<4>().squaredNorm() == 0.0) {
+    throw NumericalFailure("the base quaternion is zero");
+  }
+  const mjModel* model = s.model.get();
+  mjData* data = s.data.get();
+  m.coordinates.QposFromQ(q, Eigen::Map<Eigen::VectorXd>(data->qpos, model->nq));
+  m.coordinates.QvelFromV(q, v, Eigen::Map<Eigen::VectorXd>(data->qvel, model->nv));
+  mj_kinematics(model, data);
+  mj_comPos(model, data);
+  mj_comVel(model, data);
+}
+
+MujocoPlant::Scratch& MujocoPlant::Kinematics(const BlockContext& context) const {
+  Scratch& s = context.scratch<Scratch>();
+  if (s.kinematics_epoch == context.epoch()) return s;
+  SyncPayloads(context, s);
+  RunKinematics(s, q_->Get(context), v_->Get(context));
+  s.kinematics_epoch = context.epoch();
+  return s;
+}
+
+MujocoPlant::Scratch& MujocoPlant::Dynamics(const BlockContext& context) const {
+  Scratch& s = Kinematics(context);
+  if (s.dynamics_epoch == context.epoch()) return s;
+  const mjModel* model = s.model.get();
+  mjData* data = s.data.get();
+  mj_crb(model, data);
+  mj_factorM(model, data);
+  mj_rne(model, data, 0, data->qfrc_bias);
+  ThrowOnWarning(*data);
+  s.dynamics_epoch = context.epoch();
+  return s;
+}
+
+MujocoPlant::Scratch& MujocoPlant::Acceleration(const BlockContext& context) const {
+  Scratch& s = Dynamics(context);
+  if (s.acceleration_epoch == context.epoch()) return s;
+  const Impl& m = *impl_;
+  const mjModel* model = s.model.get();
+  mjData* data = s.data.get();
+  // qacc = M^-1 (qfrc_applied - qfrc_bias): the torques act on the joints' dofs only.
+  s.qfrc = -Eigen::Map<const Eigen::VectorXd>(data->qfrc_bias, m.nv);
+  s.qfrc.segment(m.nbv, m.n) += u_->Eval(context);
+  mj_solveM(model, data, s.qacc.data(), s.qfrc.data(), 1);
+  for (int i = 0; i < m.nv; ++i) {
+    if (std::isfinite(s.qacc[i]) && std::abs(s.qacc[i]) > mjMAXVAL) {
+      throw NumericalFailure("MuJoCo's acceleration of dof " + std::to_string(i) + " is " +
+                             NumberText(s.qacc[i]) + ", beyond mjMAXVAL = 1e10 (unstable)");
+    }
+  }
+  m.coordinates.VFromQvel(q_->Get(context), s.qacc, s.vdot);
+  s.acceleration_epoch = context.epoch();
+  return s;
+}
+
+MujocoPlant::Scratch& MujocoPlant::Task(const BlockContext& context) const {
+  Scratch& s = Kinematics(context);
+  if (s.task_epoch == context.epoch()) return s;
+  const Impl& m = *impl_;
+  const mjModel* model = s.model.get();
+  mjData* data = s.data.get();
+  const Eigen::Isometry3d X_WB = BodyPose(*data, m.task_body);
+  const Eigen::Vector3d p = X_WB * m.task_station;
+  mj_jac(model, data, s.jacp.data(), s.jacr.data(), p.data(), m.task_body);
+  // The bias J_dot v: the task point's acceleration at qacc = 0 (data->qacc stays zero).
+  mj_rnePostConstraint(model, data);
+  Vector6d a = AtPoint(*model, *data, data->cacc + 6 * m.task_body, m.task_body, p);
+  const Vector6d V = AtPoint(*model, *data, data->cvel + 6 * m.task_body, m.task_body, p);
+  a.tail<3>() += V.head<3>().cross(V.tail<3>());  // spatial to classical
+  const auto q = q_->Get(context);
+  const auto set_row = [&](int r, const auto& mujoco_row) {
+    m.coordinates.VFromQvel(q, mujoco_row.transpose(), s.row);
+    s.J.row(r) = s.row.transpose();
+  };
+  if (m.kind == TaskKind::kPlanarPosition) {
+    const Eigen::Matrix<double, 2, 3> R_PW = m.X_WP.linear().transpose().topRows<2>();
+    s.jacr.topRows<2>().noalias() = R_PW * s.jacp;  // jacr is not needed: a workspace
+    for (int r = 0; r < 2; ++r) set_row(r, s.jacr.row(r));
+    s.bias = R_PW * a.tail<3>();
+  } else if (m.kind == TaskKind::kPosition) {
+    for (int r = 0; r < 3; ++r) set_row(r, s.jacp.row(r));
+    s.bias = a.tail<3>();
+  } else {
+    for (int r = 0; r < 3; ++r) set_row(r, s.jacr.row(r));
+    for (int r = 0; r < 3; ++r) set_row(3 + r, s.jacp.row(r));
+    s.bias = a;
+  }
+  s.task_epoch = context.epoch();
+  return s;
+}
+
+MujocoPlant::Scratch& MujocoPlant::TrueModel(const BlockContext& context) const {
+  Scratch& s = Dynamics(context);
+  if (s.model_epoch == context.epoch()) return s;
+  Task(context);
+  const Impl& m = *impl_;
+  const auto q = q_->Get(context);
+  mj_fullM(s.model.get(), s.full_m.data(), s.data->qM);  // symmetric: either storage order
+  m.coordinates.MassFromMujoco(q, s.full_m, s.H);
+  m.coordinates.VFromQvel(q, Eigen::Map<const Eigen::VectorXd>(s.data->qfrc_bias, m.nv), s.V);
+  s.reduction.Reduce(s.H, s.V, &s.reduced);
+  s.reduction.GeneralizedParameters(s.reduced, &s.x);
+  s.model_epoch = context.epoch();
+  return s;
+}
+
+void MujocoPlant::HeldPayloadState(const Scratch& s, int k, VectorRef pose, VectorRef twist) const {
+  const int b = impl_->payloads[k].body;
+  const Eigen::Isometry3d X_WP = BodyPose(*s.data, b);
+  pose = VectorFromPose(X_WP);
+  twist = AtPoint(*s.model, *s.data, s.data->cvel + 6 * b, b, X_WP.translation());
+}
+
+// ---------------------------------------------------------------- derivatives and outputs
+
+void MujocoPlant::CalcTimeDerivatives(const BlockContext& context, VectorRef xdot) const {
+  const Impl& m = *impl_;
+  const Scratch& s = Acceleration(context);
+  const auto q = q_->Get(context);
+  const auto v = v_->Get(context);
+  auto q_dot = q_->Derivative(xdot);
+  if (m.setup.robot.base_kind() == BaseKind::kFree) {
+    q_dot.head<4>() = QuaternionRate(q.head<4>(), v.head<3>());
+    q_dot.segment<3>(4) = v.segment<3>(3);
+  } else {
+    q_dot.head(m.nbq) = v.head(m.nbv);  // planar: [theta, x, y] rates; fixed: none
+  }
+  q_dot.tail(m.n) = v.tail(m.n);
+  v_->Derivative(xdot) = s.vdot;
+  for (int k = 0; k < num_payloads(); ++k) {
+    auto pose_dot = pose_[k]->Derivative(xdot);
+    auto twist_dot = twist_[k]->Derivative(xdot);
+    if (held_[k]->Get(context)) {
+      pose_dot.setZero();
+      twist_dot.setZero();
+    } else {
+      m.payloads[k].free.CalcDerivatives(pose_[k]->Get(context), twist_[k]->Get(context), pose_dot,
+                                         twist_dot);
+    }
+  }
+}
+
+void MujocoPlant::CalcQddM(const BlockContext& context, VectorRef y) const {
+  y = Acceleration(context).vdot.segment(impl_->nbv, impl_->n);
+}
+
+void MujocoPlant::CalcXddS(const BlockContext& context, VectorRef y) const {
+  y = Acceleration(context).vdot.head(impl_->nbv);
+}
+
+void MujocoPlant::CalcMomentum(const BlockContext& context, VectorRef y) const {
+  Scratch& s = Kinematics(context);
+  const mjModel& model = *s.model;
+  mjData& data = *s.data;
+  mj_subtreeVel(&model, &data);
+  // The robot with its held payloads (the world body's subtree: angular momentum about its
+  // centre of mass), then each free payload, summed about W's origin, then about the
+  // centre of mass c of everything: L_c = L_O - c x p.
+  double mass = model.body_subtreemass[0];
+  const Eigen::Vector3d c_robot = Eigen::Map<const Eigen::Vector3d>(data.subtree_com);
+  Eigen::Vector3d p = mass * Eigen::Map<const Eigen::Vector3d>(data.subtree_linvel);
+  Eigen::Vector3d L_O = Eigen::Map<const Eigen::Vector3d>(data.subtree_angmom) + c_robot.cross(p);
+  Eigen::Vector3d mc = mass * c_robot;
+  for (int k = 0; k < num_payloads(); ++k) {
+    if (held_[k]->Get(context)) continue;
+    const FreeRigidBody& body = impl_->payloads[k].free;
+    const SystemMomentum h = body.CalcMomentum(pose_[k]->Get(context), twist_[k]->Get(context));
+    mass += body.mass();
+    mc += body.mass() * h.center_of_mass;
+    p += h.linear;
+    L_O += h.angular + h.center_of_mass.cross(h.linear);
+  }
+  const Eigen::Vector3d L = L_O - (mc / mass).cross(p);
+  if (impl_->planar_base) {
+    y << L.z(), p.x(), p.y();
+  } else {
+    y << L, p;
+  }
+}
+
+void MujocoPlant::CalcKineticEnergy(const BlockContext& context, VectorRef y) const {
+  Scratch& s = Dynamics(context);
+  mj_mulM(s.model.get(), s.data.get(), s.product.data(), s.data->qvel);
+  double energy = 0.5 * s.product.dot(Eigen::Map<const Eigen::VectorXd>(s.data->qvel, impl_->nv));
+  for (int k = 0; k < num_payloads(); ++k) {
+    if (held_[k]->Get(context)) continue;
+    energy +=
+        impl_->payloads[k].free.CalcKineticEnergy(pose_[k]->Get(context), twist_[k]->Get(context));
+  }
+  y[0] = energy;
+}
+
+void MujocoPlant::CalcEePose(const BlockContext& context, VectorRef y) const {
+  const Impl& m = *impl_;
+  const Scratch& s = Kinematics(context);
+  const Eigen::Isometry3d X_WB = BodyPose(*s.data, m.task_body);
+  const Eigen::Vector3d p = X_WB * m.task_station;
+  if (m.kind == TaskKind::kPose) {
+    y << WxyzFromQuaternion(CanonicalQuaternion(Eigen::Quaterniond(X_WB.linear() * m.R_BT))), p;
+  } else if (m.kind == TaskKind::kPosition) {
+    y = p;
+  } else {
+    y = (m.X_WP.inverse() * p).head<2>();
+  }
+}
+
+void MujocoPlant::CalcEeVelocity(const BlockContext& context, VectorRef y) const {
+  const Impl& m = *impl_;
+  const Scratch& s = Kinematics(context);
+  const Eigen::Vector3d p = BodyPose(*s.data, m.task_body) * m.task_station;
+  const Vector6d V = AtPoint(*s.model, *s.data, s.data->cvel + 6 * m.task_body, m.task_body, p);
+  if (m.kind == TaskKind::kPose) {
+    y = V;
+  } else if (m.kind == TaskKind::kPosition) {
+    y = V.tail<3>();
+  } else {
+    y = (m.X_WP.linear().transpose() * V.tail<3>()).head<2>();
+  }
+}
+
+void MujocoPlant::CalcEeAcceleration(const BlockContext& context, VectorRef y) const {
+  // Eq. (48): J vdot + J_dot v.
+  const Scratch& s = Acceleration(context);
+  Task(context);
+  y.noalias() = s.J * s.vdot;
+  y += s.bias;
+}
+
+void MujocoPlant::CalcPayloadPoses(const BlockContext& context, VectorRef y) const {
+  const Scratch& s = Kinematics(context);
+  for (int k = 0; k < num_payloads(); ++k) {
+    if (held_[k]->Get(context)) {
+      y.segment<7>(7 * k) = VectorFromPose(BodyPose(*s.data, impl_->payloads[k].body));
+    } else {
+      y.segment<7>(7 * k) = VectorFromPose(PoseFromVector(pose_[k]->Get(context)));
+    }
+  }
+}
+
+void MujocoPlant::CalcPayloadVelocities(const BlockContext& context, VectorRef y) const {
+  const Scratch& s = Kinematics(context);
+  for (int k = 0; k < num_payloads(); ++k) {
+    const int b = impl_->payloads[k].body;
+    if (held_[k]->Get(context)) {
+      const Eigen::Vector3d origin = Eigen::Map<const Eigen::Vector3d>(s.data->xpos + 3 * b);
+      y.segment<6>(6 * k) = AtPoint(*s.model, *s.data, s.data->cvel + 6 * b, b, origin);
+    } else {
+      y.segment<6>(6 * k) = twist_[k]->Get(context);
+    }
+  }
+}
+
+void MujocoPlant::CalcH(const BlockContext& context, MatrixMap y) const {
+  y = TrueModel(context).H;
+}
+void MujocoPlant::CalcV(const BlockContext& context, VectorRef y) const {
+  y = TrueModel(context).V;
+}
+void MujocoPlant::CalcJ(const BlockContext& context, MatrixMap y) const {
+  y = TrueModel(context).J;
+}
+void MujocoPlant::CalcJBias(const BlockContext& context, VectorRef y) const {
+  y = TrueModel(context).bias;
+}
+void MujocoPlant::CalcHm(const BlockContext& context, MatrixMap y) const {
+  y = TrueModel(context).reduced.H_m;
+}
+void MujocoPlant::CalcVm(const BlockContext& context, VectorRef y) const {
+  y = TrueModel(context).reduced.V_m;
+}
+void MujocoPlant::CalcXTrue(const BlockContext& context, MatrixMap y) const {
+  y = Eigen::Map<const Eigen::MatrixXd>(TrueModel(context).x.data(), impl_->n + 1, impl_->n);
+}
+
+// ---------------------------------------------------------------- events
+
+void MujocoPlant::Release(int k, const BlockContext& pre, StateUpdate& next) const {
+  if (!held_[k]->Get(pre)) return;
+  const Scratch& s = Kinematics(pre);
+  HeldPayloadState(s, k, pose_[k]->Mutable(next), twist_[k]->Mutable(next));
+  held_[k]->Set(next, false);
+}
+
+void MujocoPlant::Grasp(int k, const BlockContext& pre, StateUpdate& next) const {
+  if (held_[k]->Get(pre)) return;
+  const Impl& m = *impl_;
+  const PayloadSlot& slot = m.payloads[k];
+  Scratch& s = Kinematics(pre);
+  // Caught where it is: X_FP = X_WF^-1 X_WP.
+  const auto pose = pose_[k]->Get(pre);
+  const Eigen::Isometry3d X_WP = PoseFromVector(pose);
+  const Eigen::Isometry3d X_WF = BodyPose(*s.data, slot.frame_body) * slot.X_BF;
+  const Vector7d X_FP = VectorFromPose(X_WF.inverse() * X_WP);
+  // The robot holding it there (the scratch's model until the next sync), at the same q, v.
+  s.SetPayload(slot, k, true, X_FP);
+  UpdateSubtreeMass(*s.model);
+  s.Invalidate();
+  const auto q = q_->Get(pre);
+  const auto v = v_->Get(pre);
+  RunKinematics(s, q, v);
+  const mjModel* model = s.model.get();
+  mjData* data = s.data.get();
+  mj_crb(model, data);
+  mj_factorM(model, data);
+  ThrowOnWarning(*data);
+  // Its momentum relative to its frame's motion, h = M_P (V_P - J_P v-): [L about P; p] in W.
+  const Eigen::Vector3d o = X_WP.translation();
+  const Vector6d relative =
+      twist_[k]->Get(pre) - AtPoint(*model, *data, data->cvel + 6 * slot.body, slot.body, o);
+  const SystemMomentum h = slot.free.CalcMomentum(pose, relative);
+  const Eigen::Vector3d L_P = h.angular + (h.center_of_mass - o).cross(h.linear);
+  // The impulse J_P^T h on the robot: v+ = v- + M^-1 J_P^T h, solved in MuJoCo's coordinates.
+  mj_jac(model, data, s.jacp.data(), s.jacr.data(), o.data(), slot.body);
+  s.qfrc.noalias() = s.jacr.transpose() * L_P;
+  s.qfrc.noalias() += s.jacp.transpose() * h.linear;
+  mj_solveM(model, data, s.qacc.data(), s.qfrc.data(), 1);
+  m.coordinates.VFromQvel(q, s.qacc, s.vdot);
+  v_->Mutable(next) = v + s.vdot;
+  hold_[k]->Mutable(next) = X_FP;
+  held_[k]->Set(next, true);
+  s.Invalidate();  // the accelerations and the Jacobian served as workspaces
+}
+
+}  // namespace iac
