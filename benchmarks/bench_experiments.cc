@@ -138,6 +138,7 @@ class FusedRun {
         robot_(TrueSetup(config, model_).robot, TrueSetup(config, model_).payloads,
                SimbodySystem::PayloadMode::kLockable),
         nominal_(NominalSetup(config, model_)),
+        nominal_data_(nominal_.MakeData()),
         trajectory_(MakeScenarioTrajectory(config, "trajectory")),
         n_(robot_.num_joints()),
         nb_(model_.num_v() - n_),
@@ -151,7 +152,7 @@ class FusedRun {
     // xbar(0) from the nominal model at the initial state, as the diagram does.
     const Eigen::VectorXd q0 = InitialQ(config, model_);
     const Eigen::VectorXd v0 = Eigen::VectorXd::Zero(nb_ + n_);
-    xbar0_ = NominalModel("model", NominalSetup(config, model_)).JointAndBaseEstimate(q0, v0);
+    xbar0_ = JointAndBaseEstimate(nominal_, q0, v0);
     const RobotSetup nominal = NominalSetup(config, model_);
     if (!nominal.task.offset.isApprox(Eigen::Isometry3d::Identity(), 0.0)) {
       throw std::invalid_argument("FusedRun: the task frame must be a robot frame (no offset)");
@@ -240,7 +241,7 @@ class FusedRun {
           // Eq. (50) and the extended law u = A^-1 (Xdd_c - d).
           for (int i = 0; i < q.size(); ++i) q[i] = x[i];
           for (int i = 0; i < v.size(); ++i) v[i] = x[nq_ + i];
-          nominal_.CalcTaskKinematics(q, v, &kinematics_);
+          nominal_.CalcTaskKinematics(nominal_data_, q, v, &kinematics_);
           trajectory_->Evaluate(t, X, Xd, Xdd);
           PdCommand(kinematics_, X, Xd, Xdd, kp, kv, &Xdd_c);
           J.leftCols(n_) = kinematics_.J_m;
@@ -276,7 +277,7 @@ class FusedRun {
     }
     for (int i = 0; i < q.size(); ++i) q[i] = x[i];
     for (int i = 0; i < v.size(); ++i) v[i] = x[nq_ + i];
-    nominal_.CalcTaskKinematics(q, v, &kinematics_);
+    nominal_.CalcTaskKinematics(nominal_data_, q, v, &kinematics_);
     return {kinematics_.pose, t};
   }
 
@@ -308,6 +309,7 @@ class FusedRun {
   RobotModel model_;
   SimbodySystem robot_;
   SimbodyModel nominal_;
+  mutable SimbodyModelData nominal_data_;
   std::unique_ptr<EndEffectorTrajectory> trajectory_;
   int n_, nb_, nbq_, k_, r_, m_, nq_, nu_;
   std::string task_frame_;

@@ -117,9 +117,10 @@ BENCHMARK_CAPTURE(BM_SimbodyForwardDynamics, ets7, true);
 void BM_MujocoForward(benchmark::State& bench, bool ets7) {
   const Robot robot = MakeRobot(ets7);
   const iac::MujocoModel model(robot.setup.robot, robot.setup.payloads);
+  iac::MujocoModelData model_data = model.MakeData();
   Eigen::VectorXd vdot(model.num_v());
   for (auto _ : bench) {
-    model.CalcAcceleration(robot.q, robot.v, robot.u, vdot);
+    model.CalcAcceleration(model_data, robot.q, robot.v, robot.u, vdot);
     benchmark::DoNotOptimize(vdot.data());
   }
 }

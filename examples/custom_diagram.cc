@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
   estimator_config.num_measurements = 2;
   estimator_config.form = iac::EstimatorForm::kSampled;
   estimator_config.sample_period = kSamplePeriod;
-  estimator_config.initial_estimate = model.TaskEstimate(q0, v0);
+  estimator_config.initial_estimate = TaskEstimate(model.model(), q0, v0);
   auto& estimator = builder.Add<iac::IntegratedAdaptiveEstimator>("estimator", estimator_config);
 
   auto& law = builder.Add<iac::ExtendedOperationalSpaceComputedTorque>("law", n, 2);

@@ -62,8 +62,9 @@ void WriteAtConfiguration(const RobotSetup& setup, const Eigen::VectorXd& q0, st
   const Eigen::Isometry3d X_WT = robot.FramePose(setup.task_frame_name(), q0) * setup.task.offset;
   out << "  task frame origin " << Vector(X_WT.translation()) << " m (world)\n";
   const SimbodyModel model(setup);
+  SimbodyModelData model_data = model.MakeData();
   ReducedDynamics reduced = ReducedDynamics::Sized(model.num_base_v(), model.num_joints());
-  model.CalcReducedDynamics(q0, Eigen::VectorXd::Zero(robot.num_v()), &reduced);
+  model.CalcReducedDynamics(model_data, q0, Eigen::VectorXd::Zero(robot.num_v()), &reduced);
   const Eigen::VectorXd eigenvalues =
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(reduced.H_m).eigenvalues();
   out << "  reduced inertia H_m (eq. 46): eigenvalues " << Vector(eigenvalues)

@@ -1,6 +1,8 @@
 #include "blocks/control/extended_operational_space_computed_torque.h"
 
 #include <cstdint>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "plant/model/task_kinematics.h"
@@ -9,9 +11,18 @@ namespace iac {
 
 class ExtendedOperationalSpaceComputedTorque::Scratch : public BlockScratch {
  public:
-  Scratch(int n, int k, int nb, TaskKind kind)
-      : kin(TaskKinematics::Sized(kind, nb, n)), J(k, n + nb), A(k, n), d(k), r(k), pull(n), u(n) {}
+  Scratch(const SimbodyModel* model, int n, int k, int nb)
+      : kin(TaskKinematics::Sized(model ? model->task_kind() : TaskKind::kPosition, nb, n)),
+        J(k, n + nb),
+        A(k, n),
+        d(k),
+        r(k),
+        pull(n),
+        u(n) {
+    if (model != nullptr) data.emplace(model->MakeData());
+  }
   std::uint64_t epoch = 0;
+  std::optional<SimbodyModelData> data;  // the composed form's queries of the model
   TaskKinematics kin;
   Eigen::MatrixXd J;  // [J_m, J_s]: the columns of xbar are joints first, then the base
   Eigen::MatrixXd A;
@@ -22,18 +33,23 @@ class ExtendedOperationalSpaceComputedTorque::Scratch : public BlockScratch {
 ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
     std::string name, const RobotSetup& nominal, DampedLeastSquares dls,
     const NullSpacePosture::Defaults& posture)
-    : ExtendedOperationalSpaceComputedTorque(std::move(name), SimbodyModel(nominal),
-                                             nominal.robot.num_joints(), nominal.task.dimension(),
-                                             dls, posture) {}
+    : ExtendedOperationalSpaceComputedTorque(
+          std::move(name), std::make_shared<const SimbodyModel>(nominal), dls, posture) {}
+
+ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
+    std::string name, std::shared_ptr<const SimbodyModel> nominal, DampedLeastSquares dls,
+    const NullSpacePosture::Defaults& posture)
+    : ExtendedOperationalSpaceComputedTorque(std::move(name), nominal, nominal->num_joints(),
+                                             nominal->task_dimension(), dls, posture) {}
 
 ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
     std::string name, int num_joints, int task_dimension, DampedLeastSquares dls,
     const NullSpacePosture::Defaults& posture)
-    : ExtendedOperationalSpaceComputedTorque(std::move(name), std::nullopt, num_joints,
-                                             task_dimension, dls, posture) {}
+    : ExtendedOperationalSpaceComputedTorque(std::move(name), nullptr, num_joints, task_dimension,
+                                             dls, posture) {}
 
 ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
-    std::string name, std::optional<SimbodyModel> model, int num_joints, int task_dimension,
+    std::string name, std::shared_ptr<const SimbodyModel> model, int num_joints, int task_dimension,
     DampedLeastSquares dls, const NullSpacePosture::Defaults& posture)
     : LeafBlock(std::move(name)),
       model_(std::move(model)),
@@ -76,8 +92,7 @@ ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
 }
 
 std::unique_ptr<BlockScratch> ExtendedOperationalSpaceComputedTorque::AllocateScratch() const {
-  const TaskKind kind = model_ ? model_->task_kind() : TaskKind::kPosition;
-  return std::make_unique<Scratch>(n_, k_, nb_, kind);
+  return std::make_unique<Scratch>(model_.get(), n_, k_, nb_);
 }
 
 void ExtendedOperationalSpaceComputedTorque::TaskModel(const Eigen::VectorXd& xbar,
@@ -93,7 +108,7 @@ void ExtendedOperationalSpaceComputedTorque::TaskModel(const Eigen::VectorXd& xb
   }
   // Column j of this r x (n+nb) map is row j of [M | b; M_s | b_s].
   const Eigen::Map<const Eigen::MatrixXd> X(xbar.data(), r, n_ + nb_);
-  model_->CalcTaskKinematics(*q, *v, &s->kin);
+  model_->CalcTaskKinematics(*s->data, *q, *v, &s->kin);
   s->J.leftCols(n_) = s->kin.J_m;
   s->J.rightCols(nb_) = s->kin.J_s;
   s->A.noalias() = s->J * X.topRows(n_).transpose();  // J_m M + J_s M_s
@@ -112,7 +127,7 @@ void ExtendedOperationalSpaceComputedTorque::CalcTaskModel(const Eigen::VectorXd
                                 "'::CalcTaskModel: xbar must have size " +
                                 std::to_string(xbar_->size()) + " (and q, v the model's sizes)");
   }
-  Scratch s(n_, k_, nb_, model_ ? model_->task_kind() : TaskKind::kPosition);
+  Scratch s(model_.get(), n_, k_, nb_);
   TaskModel(xbar, &q, &v, &s);
   *A = s.A;
   *d = s.d;

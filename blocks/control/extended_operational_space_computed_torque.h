@@ -39,8 +39,15 @@ namespace iac {
 /// "q_rest" (n).
 class ExtendedOperationalSpaceComputedTorque : public LeafBlock {
  public:
-  /// The composed form. Throws std::invalid_argument if n < k.
+  /// The composed form, with a nominal model of its own. Throws std::invalid_argument if
+  /// n < k.
   ExtendedOperationalSpaceComputedTorque(std::string name, const RobotSetup& nominal,
+                                         DampedLeastSquares dls = DampedLeastSquares::Relative(),
+                                         const NullSpacePosture::Defaults& posture = {});
+  /// The composed form on a nominal model shared with other blocks (each context queries it
+  /// with data of its own).
+  ExtendedOperationalSpaceComputedTorque(std::string name,
+                                         std::shared_ptr<const SimbodyModel> nominal,
                                          DampedLeastSquares dls = DampedLeastSquares::Relative(),
                                          const NullSpacePosture::Defaults& posture = {});
   /// The direct form, for `num_joints` joints and a task of `task_dimension` rows.
@@ -50,7 +57,7 @@ class ExtendedOperationalSpaceComputedTorque : public LeafBlock {
 
   int num_joints() const { return n_; }
   int task_dimension() const { return k_; }
-  bool is_direct() const { return !model_.has_value(); }
+  bool is_direct() const { return model_ == nullptr; }
 
   /// A (k x n) and d (k) from xbar (column-major) and, in the composed form, the state
   /// (allocates; for tests and diagnostics).
@@ -59,15 +66,16 @@ class ExtendedOperationalSpaceComputedTorque : public LeafBlock {
 
  private:
   class Scratch;
-  ExtendedOperationalSpaceComputedTorque(std::string name, std::optional<SimbodyModel> model,
-                                         int num_joints, int task_dimension, DampedLeastSquares dls,
+  ExtendedOperationalSpaceComputedTorque(std::string name,
+                                         std::shared_ptr<const SimbodyModel> model, int num_joints,
+                                         int task_dimension, DampedLeastSquares dls,
                                          const NullSpacePosture::Defaults& posture);
   std::unique_ptr<BlockScratch> AllocateScratch() const override;
   const Scratch& Update(const BlockContext& context) const;
   void TaskModel(const Eigen::VectorXd& xbar, const Eigen::VectorXd* q, const Eigen::VectorXd* v,
                  Scratch* s) const;
 
-  std::optional<SimbodyModel> model_;
+  std::shared_ptr<const SimbodyModel> model_;  // null: the direct form
   int n_, k_, nb_;
   DampedLeastSquaresParameters dls_;
   NullSpacePosture posture_;

@@ -8,8 +8,10 @@ namespace iac {
 
 namespace {
 
-// k copies of the paper's gain 4 (Sec. VI); none for a nonpositive k (rejected later).
-Eigen::VectorXd DefaultGains(int k) { return Eigen::VectorXd::Constant(k > 0 ? k : 0, 4.0); }
+// k copies of the paper's gain (Sec. VI); none for a nonpositive k (rejected later).
+Eigen::VectorXd DefaultGains(int k) {
+  return Eigen::VectorXd::Constant(k > 0 ? k : 0, OperationalPdLaw::kDefaultGain);
+}
 
 }  // namespace
 

@@ -28,6 +28,9 @@ namespace iac {
 /// size k; default 4 and 4 for every axis (the paper's Sec. VI).
 class OperationalPdLaw : public LeafBlock {
  public:
+  /// The default of every k_p and k_v entry: the paper's Sec. VI gain (1/s^2 and 1/s).
+  static constexpr double kDefaultGain = 4.0;
+
   /// A vector task of `dimension` coordinates, default gains.
   OperationalPdLaw(std::string name, int dimension = 2);
   /// A vector task; gains given per coordinate, finite, of one nonzero size.

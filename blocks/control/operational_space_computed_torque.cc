@@ -9,12 +9,14 @@ namespace iac {
 class OperationalSpaceComputedTorque::Scratch : public BlockScratch {
  public:
   Scratch(const SimbodyModel& model)
-      : kin(TaskKinematics::Sized(model.task_kind(), model.num_base_v(), model.num_joints())),
+      : data(model.MakeData()),
+        kin(TaskKinematics::Sized(model.task_kind(), model.num_base_v(), model.num_joints())),
         r(model.task_dimension()),
         qdd(model.num_joints()),
         pull(model.num_joints()),
         u(model.num_joints()) {}
   std::uint64_t epoch = 0;
+  SimbodyModelData data;
   TaskKinematics kin;
   Eigen::VectorXd r, qdd, pull, u;
   bool singular = false;
@@ -23,17 +25,23 @@ class OperationalSpaceComputedTorque::Scratch : public BlockScratch {
 OperationalSpaceComputedTorque::OperationalSpaceComputedTorque(
     std::string name, const RobotSetup& nominal, DampedLeastSquares dls,
     const NullSpacePosture::Defaults& posture)
+    : OperationalSpaceComputedTorque(std::move(name), std::make_shared<const SimbodyModel>(nominal),
+                                     dls, posture) {}
+
+OperationalSpaceComputedTorque::OperationalSpaceComputedTorque(
+    std::string name, std::shared_ptr<const SimbodyModel> nominal, DampedLeastSquares dls,
+    const NullSpacePosture::Defaults& posture)
     : LeafBlock(std::move(name)),
-      model_(nominal),
-      n_(model_.num_joints()),
-      k_(model_.task_dimension()) {
+      model_(std::move(nominal)),
+      n_(model_->num_joints()),
+      k_(model_->task_dimension()) {
   RequireEnoughJoints("OperationalSpaceComputedTorque", path(), n_, k_);
   Xdd_c_ = &DeclareInput("Xdd_c", k_);
   H_ = &DeclareMatrixInput("H", n_, n_);
   V_ = &DeclareInput("V", n_);
-  q_ = &DeclareInput("q", model_.num_q());
-  v_ = &DeclareInput("v", model_.num_v());
-  xdd_s_ = &DeclareInput("xdd_s", model_.num_base_v());
+  q_ = &DeclareInput("q", model_->num_q());
+  v_ = &DeclareInput("v", model_->num_v());
+  xdd_s_ = &DeclareInput("xdd_s", model_->num_base_v());
   dls_ = DampedLeastSquaresParameters(
       dls, [this](std::string parameter, double value) -> const Parameter& {
         return DeclareScalarParameter(std::move(parameter), value, ParameterSign::kPositive);
@@ -55,7 +63,7 @@ OperationalSpaceComputedTorque::OperationalSpaceComputedTorque(
 }
 
 std::unique_ptr<BlockScratch> OperationalSpaceComputedTorque::AllocateScratch() const {
-  return std::make_unique<Scratch>(model_);
+  return std::make_unique<Scratch>(*model_);
 }
 
 const OperationalSpaceComputedTorque::Scratch& OperationalSpaceComputedTorque::Update(
@@ -64,7 +72,7 @@ const OperationalSpaceComputedTorque::Scratch& OperationalSpaceComputedTorque::U
   if (s.epoch == context.epoch()) return s;
   const Eigen::VectorXd& q = q_->Eval(context);
   const Eigen::VectorXd& v = v_->Eval(context);
-  model_.CalcTaskKinematics(q, v, &s.kin);
+  model_->CalcTaskKinematics(s.data, q, v, &s.kin);
   // Eq. (49): the task acceleration the joints must supply.
   s.r = Xdd_c_->Eval(context) - s.kin.bias;
   s.r.noalias() -= s.kin.J_s * xdd_s_->Eval(context);

@@ -42,16 +42,21 @@ class OperationalSpaceComputedTorque : public LeafBlock {
   OperationalSpaceComputedTorque(std::string name, const RobotSetup& nominal,
                                  DampedLeastSquares dls = DampedLeastSquares::Absolute(),
                                  const NullSpacePosture::Defaults& posture = {});
+  /// On a nominal model shared with other blocks (each context queries it with data of its
+  /// own).
+  OperationalSpaceComputedTorque(std::string name, std::shared_ptr<const SimbodyModel> nominal,
+                                 DampedLeastSquares dls = DampedLeastSquares::Absolute(),
+                                 const NullSpacePosture::Defaults& posture = {});
 
   int num_joints() const { return n_; }
-  const SimbodyModel& model() const { return model_; }
+  const SimbodyModel& model() const { return *model_; }
 
  private:
   class Scratch;
   std::unique_ptr<BlockScratch> AllocateScratch() const override;
   const Scratch& Update(const BlockContext& context) const;
 
-  SimbodyModel model_;
+  std::shared_ptr<const SimbodyModel> model_;
   int n_, k_;
   DampedLeastSquaresParameters dls_;
   NullSpacePosture posture_;

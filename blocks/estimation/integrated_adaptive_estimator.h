@@ -6,44 +6,19 @@
 
 #include <Eigen/Core>
 
+#include "blocks/estimation/estimator_settings.h"
 #include "framework/context.h"
 #include "framework/leaf_block.h"
 
 namespace iac {
 
-/// The numerical form of the recursive least-squares estimator (all estimate the same x).
-enum class EstimatorForm {
-  /// Information (square-root-free inverse-covariance) form: Omega' = c c^T,
-  /// xi_i' = c z_i, xbar_i = Omega^-1 xi_i. The same estimator as eqs. (20-22), linear in
-  /// its state, so not stiff right after a reset. The default.
-  kInformation,
-  /// Covariance form, eqs. (20-22): xbar_i' = P c (z_i - c^T xbar_i), P' = -P c c^T P.
-  kCovariance,
-  /// Information form for torques held constant over each sample (a ZeroOrderHold before
-  /// the plant): over a sample of length T, the integral of c c^T is T c c^T and the
-  /// integral of c z_i is c (v_i(t_k) - v_i(t_(k-1))), with v the measured velocities whose
-  /// derivatives are z. No acceleration measurement is needed.
-  kSampled,
-};
-
-/// Configuration of an IntegratedAdaptiveEstimator (structure: fixed at construction).
-struct IntegratedAdaptiveEstimatorConfig {
+/// Configuration of an IntegratedAdaptiveEstimator (structure: fixed at construction): the
+/// user's settings (form, k0, resets, forgetting) and the diagram's sizes and sampling.
+struct IntegratedAdaptiveEstimatorConfig : EstimatorSettings {
   /// n_u: size of the torque input u (the regressor is c = [u; 1], of size n_u + 1).
   int num_inputs = 2;
   /// m: size of the measurement z (rows estimated in parallel with one shared P).
   int num_measurements = 2;
-  EstimatorForm form = EstimatorForm::kInformation;
-  /// Default of parameter "k0": P(0) = k0 I, eq. (17).
-  double k0 = 50.0;
-  /// Covariance resets P(t_r+) = P(0), eq. (18), at t_r = reset_period, 2 reset_period, ...
-  /// (s); 0 disables periodic resets. Ignored when reset_times is not empty.
-  double reset_period = 0.1;
-  /// An explicit list of reset times t_r (s, >= 0); replaces reset_period when not empty.
-  /// kSampled applies a reset at the first sample at or after t_r (within 1e-9 periods).
-  std::vector<double> reset_times;
-  /// Default of parameter "forgetting" (1/s, >= 0): Omega' = -lambda Omega + c c^T, i.e.
-  /// P' = lambda P - P c c^T P. In kSampled form applied per sample as exp(-lambda T).
-  double forgetting = 0.0;
   /// kSampled only: samples at t_k = sample_offset + k sample_period (s); must equal the
   /// period and offset of the ZeroOrderHold that holds u.
   double sample_period = 1e-3;

@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "blocks/estimation/inverse_estimate_settings.h"
 #include "framework/leaf_block.h"
 
 namespace iac {
@@ -27,9 +28,9 @@ namespace iac {
 /// Parameter: "alpha" (1, > 0, in the units of M, e.g. 1/(kg m^2)); default 1e-6.
 class InverseEstimate : public LeafBlock {
  public:
-  enum class Symmetry { kKeepSkew, kSymmetrize };
-  InverseEstimate(std::string name, int num_joints, double alpha = 1e-6,
-                  Symmetry symmetry = Symmetry::kKeepSkew);
+  using Symmetry = InverseSymmetry;
+  InverseEstimate(std::string name, int num_joints, double alpha = InverseEstimateSettings().alpha,
+                  Symmetry symmetry = InverseEstimateSettings().inverse_symmetry);
 
   int num_joints() const { return n_; }
 

@@ -13,13 +13,15 @@ namespace iac {
 
 class NominalModel::Scratch : public BlockScratch {
  public:
-  Scratch(int nb, int n)
-      : dynamics(ReducedDynamics::Sized(nb, n)),
+  Scratch(const SimbodyModel& model, int nb, int n)
+      : data(model.MakeData()),
+        dynamics(ReducedDynamics::Sized(nb, n)),
         x(n * (n + 1)),
         x_extended((n + nb) * (n + 1)),
         HsmM(nb, n + 1),
         ldlt(nb) {}
   std::uint64_t epoch = 0;
+  SimbodyModelData data;
   ReducedDynamics dynamics;
   Eigen::VectorXd x, x_extended;
   Eigen::MatrixXd HsmM;  // H_sm [M | b], nb x (n+1)
@@ -27,9 +29,15 @@ class NominalModel::Scratch : public BlockScratch {
 };
 
 NominalModel::NominalModel(std::string name, const RobotSetup& setup)
-    : LeafBlock(std::move(name)), model_(setup), n_(model_.num_joints()), nb_(model_.num_base_v()) {
-  q_ = &DeclareInput("q", model_.num_q());
-  v_ = &DeclareInput("v", model_.num_v());
+    : NominalModel(std::move(name), std::make_shared<const SimbodyModel>(setup)) {}
+
+NominalModel::NominalModel(std::string name, std::shared_ptr<const SimbodyModel> model)
+    : LeafBlock(std::move(name)),
+      model_(std::move(model)),
+      n_(model_->num_joints()),
+      nb_(model_->num_base_v()) {
+  q_ = &DeclareInput("q", model_->num_q());
+  v_ = &DeclareInput("v", model_->num_v());
   DeclareMatrixOutput("H", n_, n_,
                       [this](const BlockContext& context, Eigen::Map<Eigen::MatrixXd> out) {
                         out = Update(context).dynamics.H_m;
@@ -49,7 +57,7 @@ NominalModel::NominalModel(std::string name, const RobotSetup& setup)
 }
 
 std::unique_ptr<BlockScratch> NominalModel::AllocateScratch() const {
-  return std::make_unique<Scratch>(nb_, n_);
+  return std::make_unique<Scratch>(*model_, nb_, n_);
 }
 
 const NominalModel::Scratch& NominalModel::Update(const BlockContext& context) const {
@@ -57,8 +65,8 @@ const NominalModel::Scratch& NominalModel::Update(const BlockContext& context) c
   if (s.epoch == context.epoch()) return s;
   const Eigen::VectorXd& q = q_->Eval(context);
   const Eigen::VectorXd& v = v_->Eval(context);
-  model_.CalcReducedDynamics(q, v, &s.dynamics);
-  model_.CalcGeneralizedParameters(q, v, &s.x);
+  model_->CalcReducedDynamics(s.data, q, v, &s.dynamics);
+  model_->CalcGeneralizedParameters(s.data, q, v, &s.x);
   // The base rows: [M_s | b_s] = -H_ss^-1 (H_sm [M | b] + [0 | V_s]).
   const int r = n_ + 1;
   s.x_extended.head(n_ * r) = s.x;
@@ -76,73 +84,74 @@ const NominalModel::Scratch& NominalModel::Update(const BlockContext& context) c
   return s;
 }
 
-void NominalModel::CheckState(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
-  if (q.size() != model_.num_q() || v.size() != model_.num_v() || !q.allFinite() ||
-      !v.allFinite()) {
-    throw std::invalid_argument("NominalModel '" + path() + "': q and v must be finite of sizes " +
-                                std::to_string(model_.num_q()) + " and " +
-                                std::to_string(model_.num_v()) + ", got sizes " +
+namespace {
+
+void CheckState(const SimbodyModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  if (q.size() != model.num_q() || v.size() != model.num_v() || !q.allFinite() || !v.allFinite()) {
+    throw std::invalid_argument("initial estimate: q and v must be finite of sizes " +
+                                std::to_string(model.num_q()) + " and " +
+                                std::to_string(model.num_v()) + ", got sizes " +
                                 std::to_string(q.size()) + " and " + std::to_string(v.size()));
   }
 }
 
-Eigen::VectorXd NominalModel::JointEstimate(const Eigen::VectorXd& q,
-                                            const Eigen::VectorXd& v) const {
-  CheckState(q, v);
+}  // namespace
+
+Eigen::VectorXd JointEstimate(const SimbodyModel& model, const Eigen::VectorXd& q,
+                              const Eigen::VectorXd& v) {
+  CheckState(model, q, v);
   Eigen::VectorXd x;
-  model_.CalcGeneralizedParameters(q, v, &x);
+  SimbodyModelData data = model.MakeData();
+  model.CalcGeneralizedParameters(data, q, v, &x);
   return x;
 }
 
-Eigen::VectorXd NominalModel::JointAndBaseEstimate(const Eigen::VectorXd& q,
-                                                   const Eigen::VectorXd& v) const {
-  CheckState(q, v);
-  ReducedDynamics dyn = ReducedDynamics::Sized(nb_, n_);
-  model_.CalcReducedDynamics(q, v, &dyn);
+Eigen::VectorXd JointAndBaseEstimate(const SimbodyModel& model, const Eigen::VectorXd& q,
+                                     const Eigen::VectorXd& v) {
+  CheckState(model, q, v);
+  const int n = model.num_joints(), nb = model.num_base_v();
+  ReducedDynamics dyn = ReducedDynamics::Sized(nb, n);
+  SimbodyModelData data = model.MakeData();
+  model.CalcReducedDynamics(data, q, v, &dyn);
   const Eigen::MatrixXd M = dyn.H_m.inverse();
   const Eigen::VectorXd b = -M * dyn.V_m;
-  Eigen::MatrixXd M_s = Eigen::MatrixXd::Zero(nb_, n_);
-  Eigen::VectorXd b_s = Eigen::VectorXd::Zero(nb_);
-  if (nb_ > 0) {
+  Eigen::MatrixXd M_s = Eigen::MatrixXd::Zero(nb, n);
+  Eigen::VectorXd b_s = Eigen::VectorXd::Zero(nb);
+  if (nb > 0) {
     const auto Hss = dyn.H_ss.ldlt();
     M_s = -Hss.solve(dyn.H_sm * M);
     b_s = -Hss.solve(dyn.H_sm * b + dyn.V_s);
   }
-  const int r = n_ + 1;
-  Eigen::VectorXd x((n_ + nb_) * r);
-  for (int i = 0; i < n_; ++i) {
-    x.segment(i * r, n_) = M.row(i).transpose();
-    x(i * r + n_) = b(i);
+  const int r = n + 1;
+  Eigen::VectorXd x((n + nb) * r);
+  for (int i = 0; i < n; ++i) {
+    x.segment(i * r, n) = M.row(i).transpose();
+    x(i * r + n) = b(i);
   }
-  for (int i = 0; i < nb_; ++i) {
-    x.segment((n_ + i) * r, n_) = M_s.row(i).transpose();
-    x((n_ + i) * r + n_) = b_s(i);
+  for (int i = 0; i < nb; ++i) {
+    x.segment((n + i) * r, n) = M_s.row(i).transpose();
+    x((n + i) * r + n) = b_s(i);
   }
   return x;
 }
 
-Eigen::VectorXd NominalModel::TaskEstimate(const Eigen::VectorXd& q,
-                                           const Eigen::VectorXd& v) const {
-  const Eigen::VectorXd xs = JointAndBaseEstimate(q, v);
-  TaskKinematics kin = TaskKinematics::Sized(model_.task_kind(), nb_, n_);
-  model_.CalcTaskKinematics(q, v, &kin);
-  const int r = n_ + 1, k = model_.task_dimension();
-  const Eigen::Map<const Eigen::MatrixXd> X(xs.data(), r, n_ + nb_);  // column j = row j
-  Eigen::MatrixXd J(k, n_ + nb_);
+Eigen::VectorXd TaskEstimate(const SimbodyModel& model, const Eigen::VectorXd& q,
+                             const Eigen::VectorXd& v) {
+  const Eigen::VectorXd xs = JointAndBaseEstimate(model, q, v);
+  const int n = model.num_joints(), nb = model.num_base_v();
+  TaskKinematics kin = TaskKinematics::Sized(model.task_kind(), nb, n);
+  SimbodyModelData data = model.MakeData();
+  model.CalcTaskKinematics(data, q, v, &kin);
+  const int r = n + 1, k = model.task_dimension();
+  const Eigen::Map<const Eigen::MatrixXd> X(xs.data(), r, n + nb);  // column j = row j
+  Eigen::MatrixXd J(k, n + nb);
   J << kin.J_m, kin.J_s;
   const Eigen::MatrixXd Ad = J * X.transpose();  // k x r = [A | d - bias]
   Eigen::VectorXd x(k * r);
   for (int i = 0; i < k; ++i) {
     x.segment(i * r, r) = Ad.row(i).transpose();
-    x(i * r + n_) += kin.bias(i);
+    x(i * r + n) += kin.bias(i);
   }
-  return x;
-}
-
-Eigen::VectorXd NominalModel::IdentityEstimate(int num_joints) {
-  const int r = num_joints + 1;
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(num_joints * r);
-  for (int i = 0; i < num_joints; ++i) x(i * r + i) = 1.0;
   return x;
 }
 

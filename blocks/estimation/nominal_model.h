@@ -24,33 +24,40 @@ namespace iac {
 /// needs), all feeding through from q and v.
 class NominalModel : public LeafBlock {
  public:
+  /// The model of `setup`, a Simbody system of its own.
   NominalModel(std::string name, const RobotSetup& setup);
+  /// A model shared with other blocks (one Simbody system for a whole controller): each
+  /// context of this block queries it with data of its own.
+  NominalModel(std::string name, std::shared_ptr<const SimbodyModel> model);
 
   int num_joints() const { return n_; }
-  const SimbodyModel& model() const { return model_; }
-
-  /// xbar(0) for an estimator of z = qdd_m: [M | b]^T of this model at (q, v), n (n+1).
-  Eigen::VectorXd JointEstimate(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
-  /// xbar(0) for z = [qdd_m; vd_s] (the composed extended law): the rows [M | b] then
-  /// [M_s | b_s] with M_s = -H_ss^-1 H_sm M and b_s = -H_ss^-1 (H_sm b + V_s) (the base rows
-  /// of H vd + V = [0; u]); size (n+nb)(n+1).
-  Eigen::VectorXd JointAndBaseEstimate(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
-  /// xbar(0) for z = Xdd (the direct extended law): [A | d]^T with A = J_m M + J_s M_s and
-  /// d = J_m b + J_s b_s + bias; size k (n+1).
-  Eigen::VectorXd TaskEstimate(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
-  /// M = I, b = 0 (the paper's arbitrary initial estimate), size n(n+1).
-  static Eigen::VectorXd IdentityEstimate(int num_joints);
+  const SimbodyModel& model() const { return *model_; }
 
  private:
   class Scratch;
   std::unique_ptr<BlockScratch> AllocateScratch() const override;
   const Scratch& Update(const BlockContext& context) const;
-  void CheckState(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
 
-  SimbodyModel model_;
+  std::shared_ptr<const SimbodyModel> model_;
   int n_, nb_;
   const InputPort* q_;
   const InputPort* v_;
 };
+
+/// The estimators' initial estimates xbar(0) (eq. 17) from a model at (q, v) (finite, of the
+/// model's sizes; throws std::invalid_argument naming them otherwise), in the estimator's
+/// layout [x_1; x_2; ...] with x_i = [row i; its b_i].
+/// For an estimator of z = qdd_m: [M | b]^T of the model, size n (n+1).
+Eigen::VectorXd JointEstimate(const SimbodyModel& model, const Eigen::VectorXd& q,
+                              const Eigen::VectorXd& v);
+/// For z = [qdd_m; vd_s] (the composed extended law): the rows [M | b] then [M_s | b_s] with
+/// M_s = -H_ss^-1 H_sm M and b_s = -H_ss^-1 (H_sm b + V_s) (the base rows of
+/// H vd + V = [0; u]); size (n+nb)(n+1).
+Eigen::VectorXd JointAndBaseEstimate(const SimbodyModel& model, const Eigen::VectorXd& q,
+                                     const Eigen::VectorXd& v);
+/// For z = Xdd (the direct extended law): [A | d]^T with A = J_m M + J_s M_s and
+/// d = J_m b + J_s b_s + bias; size k (n+1).
+Eigen::VectorXd TaskEstimate(const SimbodyModel& model, const Eigen::VectorXd& q,
+                             const Eigen::VectorXd& v);
 
 }  // namespace iac

@@ -79,17 +79,13 @@ class ControllerBuild {
     IntegratedAdaptiveEstimatorConfig config;
     config.num_inputs = n_;
     config.num_measurements = direct_ ? k : (extended_ ? n_ + nb_ : n_);
-    config.form = a.form;
-    config.k0 = a.k0;
-    config.reset_period = a.reset_period;
-    config.reset_times = a.reset_times;
-    config.forgetting = a.forgetting;
+    static_cast<EstimatorSettings&>(config) = a;
     config.sample_period = s_.controller.sample_period;
     if (a.initial_estimate == InitialEstimate::kNominal) {
-      const NominalModel model("initial_model", nominal_);
-      config.initial_estimate = direct_     ? model.TaskEstimate(q0_, v0_)
-                                : extended_ ? model.JointAndBaseEstimate(q0_, v0_)
-                                            : model.JointEstimate(q0_, v0_);
+      const SimbodyModel& model = Model();
+      config.initial_estimate = direct_     ? TaskEstimate(model, q0_, v0_)
+                                : extended_ ? JointAndBaseEstimate(model, q0_, v0_)
+                                            : JointEstimate(model, q0_, v0_);
     }  // else empty: M = I, b = 0 (and M_s = 0, b_s = 0); direct: A = I, d = 0
     auto& estimator = b_.Add<IntegratedAdaptiveEstimator>("estimator", config);
     b_.Connect(held_u, estimator.input("u"));
@@ -99,7 +95,7 @@ class ControllerBuild {
   }
 
   const OutputPort& AddNominalModel() {
-    auto& model = b_.Add<NominalModel>("model", nominal_);
+    auto& model = b_.Add<NominalModel>("model", SharedModel());
     b_.ExportInput(model.input("q"), "q");
     b_.ExportInput(model.input("v"), "v");
     return model.output(extended_ ? "x_extended" : "x");
@@ -116,9 +112,9 @@ class ControllerBuild {
   const OutputPort& AddExtendedLaw(const OutputPort& Xdd_c, const OutputPort& xbar) {
     const int k = TaskDimension(s_.task.kind);
     auto& law =
-        direct_
-            ? b_.Add<ExtendedOperationalSpaceComputedTorque>("law", n_, k, Damping(), Posture())
-            : b_.Add<ExtendedOperationalSpaceComputedTorque>("law", nominal_, Damping(), Posture());
+        direct_ ? b_.Add<ExtendedOperationalSpaceComputedTorque>("law", n_, k, Damping(), Posture())
+                : b_.Add<ExtendedOperationalSpaceComputedTorque>("law", SharedModel(), Damping(),
+                                                                 Posture());
     b_.Connect(Xdd_c, law.input("Xdd_c"));
     b_.Connect(xbar, law.input("xbar"));
     if (!direct_) {
@@ -132,7 +128,7 @@ class ControllerBuild {
   }
 
   const OutputPort& AddPaperLaw(const OutputPort& Xdd_c, const OutputPort& xbar) {
-    auto& law = b_.Add<OperationalSpaceComputedTorque>("law", nominal_, Damping(), Posture());
+    auto& law = b_.Add<OperationalSpaceComputedTorque>("law", SharedModel(), Damping(), Posture());
     b_.Connect(Xdd_c, law.input("Xdd_c"));
     if (adaptive_) {
       auto& inverse = b_.Add<InverseEstimate>("inverse", n_, s_.adaptation.alpha,
@@ -151,8 +147,17 @@ class ControllerBuild {
     return law.output("u");
   }
 
+  /// The controller's nominal model, one Simbody system for every block that queries it
+  /// (each context of each block with data of its own), built when first needed.
+  const std::shared_ptr<const SimbodyModel>& SharedModel() {
+    if (model_ == nullptr) model_ = std::make_shared<const SimbodyModel>(nominal_);
+    return model_;
+  }
+  const SimbodyModel& Model() { return *SharedModel(); }
+
   const Scenario& s_;
   const RobotSetup& nominal_;
+  std::shared_ptr<const SimbodyModel> model_;
   const Eigen::VectorXd& q0_;
   const Eigen::VectorXd& v0_;
   DiagramBuilder b_;

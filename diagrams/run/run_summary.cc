@@ -4,19 +4,7 @@
 #include <limits>
 #include <ostream>
 
-#include "diagrams/run/run_summary_accumulator.h"
-
 namespace iac {
-
-RunSummary RunSummary::FromLog(const LogTable& log, const SummarySpec& spec) {
-  const std::vector<std::string> columns(log.names().begin() + 1, log.names().end());
-  RunSummaryAccumulator accumulator(columns, spec);
-  for (int k = 0; k < log.num_rows(); ++k) {
-    const double* row = log.row(k);
-    accumulator.OnRow(row[0], Eigen::Map<const Eigen::VectorXd>(row + 1, log.num_columns() - 1));
-  }
-  return accumulator.summary();
-}
 
 namespace {
 

@@ -3,13 +3,10 @@
 #include <iosfwd>
 #include <string>
 
-#include "diagrams/run/log_table.h"
-#include "diagrams/run/summary_spec.h"
-
 namespace iac {
 
 /// The figures of merit of one run, computed from its log row by row (RunSummaryAccumulator,
-/// while the run goes) or from its CSV (FromLog):
+/// while the run goes, or RunSummaryAccumulator::FromLog from its CSV):
 ///   rms_error_m, max_error_m, final_error_m: |p - p_des| of the task position over the
 ///     logged samples, m;
 ///   orientation_rms_deg, orientation_max_deg: the attitude error's angle (pose tasks;
@@ -42,9 +39,6 @@ struct RunSummary {
   long long steps = 0;
   double wall_time_s = 0;
 
-  /// The log-derived figures of a run from its table ("t" first), by feeding its rows to a
-  /// RunSummaryAccumulator.
-  static RunSummary FromLog(const LogTable& log, const SummarySpec& spec);
   /// JSON object with the fields above (NaN written as null).
   void WriteJson(std::ostream& out, const std::string& name) const;
 };

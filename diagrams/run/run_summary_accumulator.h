@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "diagrams/run/log_table.h"
 #include "diagrams/run/run_summary.h"
 #include "diagrams/run/summary_spec.h"
 #include "framework/log_observer.h"
@@ -15,7 +16,7 @@ namespace iac {
 /// The log-derived figures of a RunSummary, accumulated row by row: a LogObserver of an
 /// ExperimentDiagram's logger, so a run's summary needs none of its rows kept. It holds
 /// the running sums and extremes, the first momentum and attitude, and the last row. Fed
-/// the rows of the run or of its CSV read back (RunSummary::FromLog), it gives the same
+/// the rows of the run or of its CSV read back (FromLog), it gives the same
 /// figures bit for bit, since the CSV's numbers read back exactly.
 ///
 /// It reads the columns of diagrams/scenario/signal_groups.h by name: the task position (ee_x, ee_y
@@ -32,6 +33,10 @@ class RunSummaryAccumulator : public LogObserver {
   /// The figures over the rows so far (all zero before the first row); the fields that
   /// come from the simulation (diverged, steps, ...) are left at their defaults.
   RunSummary summary() const;
+
+  /// The log-derived figures of a run from its table ("t" first), by feeding its rows to an
+  /// accumulator.
+  static RunSummary FromLog(const LogTable& log, const SummarySpec& spec);
 
  private:
   /// |x_hat - x| / |x| of the joint-space estimate in the last row (NaN without pairs).

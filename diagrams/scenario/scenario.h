@@ -6,8 +6,8 @@
 
 #include <Eigen/Core>
 
-#include "blocks/estimation/integrated_adaptive_estimator.h"
-#include "blocks/estimation/inverse_estimate.h"
+#include "blocks/estimation/estimator_settings.h"
+#include "blocks/estimation/inverse_estimate_settings.h"
 #include "framework/simulator_config.h"
 #include "plant/model/coordinates.h"
 #include "plant/plant_engine.h"
@@ -108,7 +108,8 @@ struct Scenario {
   struct Controller {
     ControlLaw law = ControlLaw::kPaper;
     ExtendedForm extended_form = ExtendedForm::kDirect;
-    Eigen::VectorXd kp, kv;       ///< k each; empty: 4 on every axis (the paper's Sec. VI)
+    /// k each; empty: OperationalPdLaw::kDefaultGain on every axis (the paper's Sec. VI)
+    Eigen::VectorXd kp, kv;
     double sample_period = 1e-3;  ///< s, the sample-and-hold
     /// Damped least squares; empty: the law's defaults (DampedLeastSquares::Absolute for
     /// eq. 49, Relative for the extended law).
@@ -119,16 +120,11 @@ struct Scenario {
     std::vector<PayloadSpec> model_payloads;
   };
 
-  struct Adaptation {
+  /// The estimator's and the inverse estimate's own settings (form, k0, reset_period,
+  /// reset_times, forgetting; alpha, inverse_symmetry), with the blocks' defaults.
+  struct Adaptation : EstimatorSettings, InverseEstimateSettings {
     AdaptationKind kind = AdaptationKind::kNone;
-    EstimatorForm form = EstimatorForm::kInformation;
-    double k0 = 50.0;                 ///< P(0) = k0 I, eq. (17)
-    double reset_period = 0.1;        ///< s, resets t_r = k reset_period, eq. (18); 0: none
-    std::vector<double> reset_times;  ///< s, replaces reset_period when not empty
-    double forgetting = 0.0;          ///< 1/s
     InitialEstimate initial_estimate = InitialEstimate::kNominal;
-    double alpha = 1e-6;  ///< floor of the eigenvalues of Mbar
-    InverseEstimate::Symmetry inverse_symmetry = InverseEstimate::Symmetry::kKeepSkew;
   };
 
   struct Logging {

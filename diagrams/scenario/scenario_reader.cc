@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "blocks/control/damped_least_squares.h"
+#include "blocks/control/operational_pd_law.h"
 #include "diagrams/scenario/scenario_path.h"
 #include "diagrams/scenario/scenario_writer.h"
 #include "diagrams/scenario/signal_groups.h"
@@ -397,9 +398,8 @@ void ScenarioReader::ReadAdaptation(const YamlNode& node) {
   }
   if (const auto v = map.Optional("alpha")) a.alpha = v->Number(kPositive);
   if (const auto v = map.Optional("inverse_symmetry")) {
-    a.inverse_symmetry = v->Choice<InverseEstimate::Symmetry>(
-        {{"keep_skew", InverseEstimate::Symmetry::kKeepSkew},
-         {"symmetrize", InverseEstimate::Symmetry::kSymmetrize}});
+    a.inverse_symmetry = v->Choice<InverseSymmetry>(
+        {{"keep_skew", InverseSymmetry::kKeepSkew}, {"symmetrize", InverseSymmetry::kSymmetrize}});
   }
 }
 
@@ -449,8 +449,9 @@ void ScenarioReader::Resolve(const YamlNode& root) {
   if (s.robot.initial_velocity.size() == 0) {
     s.robot.initial_velocity = Eigen::VectorXd::Zero(robot_->num_v());
   }
-  if (s.controller.kp.size() == 0) s.controller.kp = Eigen::VectorXd::Constant(k(), 4.0);
-  if (s.controller.kv.size() == 0) s.controller.kv = Eigen::VectorXd::Constant(k(), 4.0);
+  const double gain = OperationalPdLaw::kDefaultGain;
+  if (s.controller.kp.size() == 0) s.controller.kp = Eigen::VectorXd::Constant(k(), gain);
+  if (s.controller.kv.size() == 0) s.controller.kv = Eigen::VectorXd::Constant(k(), gain);
   if (s.controller.q_rest.size() == 0) s.controller.q_rest = s.robot.initial_joints;
   const DampedLeastSquares dls = s.controller.law == ControlLaw::kPaper
                                      ? DampedLeastSquares::Absolute()

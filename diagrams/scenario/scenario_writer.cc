@@ -141,8 +141,7 @@ void WriteAdaptation(YamlWriter& out, const Scenario::Adaptation& a) {
       .Value(a.initial_estimate == InitialEstimate::kNominal ? "nominal" : "identity");
   out.Key("alpha").Value(a.alpha);
   out.Key("inverse_symmetry")
-      .Value(a.inverse_symmetry == InverseEstimate::Symmetry::kKeepSkew ? "keep_skew"
-                                                                        : "symmetrize");
+      .Value(a.inverse_symmetry == InverseSymmetry::kKeepSkew ? "keep_skew" : "symmetrize");
   out.EndMap();
 }
 

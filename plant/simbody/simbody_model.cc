@@ -15,34 +15,34 @@ struct SimbodyModel::Impl {
       : setup(Validated(s)),
         system(setup.robot, setup.payloads, SimbodySystem::PayloadMode::kWelded),
         task(system, setup.task, setup.task_frame_name()),
-        task_scratch(task.MakeScratch()),
-        nb(system.num_robot_u() - system.num_joints()),
-        reduction(nb, system.num_joints()),
-        reduced(ReducedDynamics::Sized(nb, system.num_joints())) {
-    const int nu = system.num_robot_u();
-    state = system.default_state();
-    last_q.setConstant(system.num_robot_q(), std::nan(""));
-    last_v.setConstant(nu, std::nan(""));
-    H.setZero(nu, nu);
-    C.setZero(nu);
-    J.setZero(setup.task.dimension(), nu);
-    M_simbody.resize(nu, nu);
-    C_simbody.resize(nu);
-  }
+        nb(system.num_robot_u() - system.num_joints()) {}
 
   static const RobotSetup& Validated(const RobotSetup& s) {
     s.Validate();
     return s;
   }
 
-  void CheckSizes(const char* query, const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
-    const int nq = system.num_robot_q(), nu = system.num_robot_u();
-    if (q.size() != nq || v.size() != nu) {
-      throw std::invalid_argument("SimbodyModel::" + std::string(query) + ": q and v must have " +
-                                  std::to_string(nq) + " and " + std::to_string(nu) +
-                                  " entries (plant/model/coordinates.h), got " +
-                                  std::to_string(q.size()) + " and " + std::to_string(v.size()));
-    }
+  RobotSetup setup;
+  SimbodySystem system;
+  SimbodyTask task;
+  int nb;
+};
+
+struct SimbodyModelData::Impl {
+  explicit Impl(const SimbodyModel::Impl& m)
+      : model(&m),
+        task_scratch(m.task.MakeScratch()),
+        reduction(m.nb, m.system.num_joints()),
+        reduced(ReducedDynamics::Sized(m.nb, m.system.num_joints())),
+        state(m.system.default_state()) {
+    const int nu = m.system.num_robot_u();
+    last_q.setConstant(m.system.num_robot_q(), std::nan(""));
+    last_v.setConstant(nu, std::nan(""));
+    H.setZero(nu, nu);
+    C.setZero(nu);
+    J.setZero(m.setup.task.dimension(), nu);
+    M_simbody.resize(nu, nu);
+    C_simbody.resize(nu);
   }
 
   // Sets (q, v) and realizes to Velocity, unless they equal the previous query's.
@@ -52,7 +52,7 @@ struct SimbodyModel::Impl {
     SimTK::Vector& su = state.updU();
     for (int i = 0; i < q.size(); ++i) sq[i] = q[i];
     for (int i = 0; i < v.size(); ++i) su[i] = v[i];
-    system.system().realize(state, SimTK::Stage::Velocity);
+    model->system.system().realize(state, SimTK::Stage::Velocity);
     last_q = q;
     last_v = v;
     dynamics_valid = false;
@@ -61,6 +61,7 @@ struct SimbodyModel::Impl {
   // H, C and their reduction (eq. 46) at the current configuration.
   void EnsureDynamics() {
     if (dynamics_valid) return;
+    const SimbodySystem& system = model->system;
     const int nu = system.num_robot_u();
     system.matter().calcM(state, M_simbody);
     for (int j = 0; j < nu; ++j) {
@@ -74,11 +75,8 @@ struct SimbodyModel::Impl {
     dynamics_valid = true;
   }
 
-  RobotSetup setup;
-  SimbodySystem system;
-  SimbodyTask task;
+  const SimbodyModel::Impl* model;  // the model that made this data
   SimbodyTask::Scratch task_scratch;
-  int nb;
   DynamicsReduction reduction;
   ReducedDynamics reduced;  // at the current configuration
   SimTK::State state;
@@ -93,6 +91,11 @@ struct SimbodyModel::Impl {
   Eigen::MatrixXd J;  // k x nu
 };
 
+SimbodyModelData::SimbodyModelData(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+SimbodyModelData::~SimbodyModelData() = default;
+SimbodyModelData::SimbodyModelData(SimbodyModelData&&) noexcept = default;
+SimbodyModelData& SimbodyModelData::operator=(SimbodyModelData&&) noexcept = default;
+
 SimbodyModel::SimbodyModel(const RobotSetup& setup) : impl_(std::make_unique<Impl>(setup)) {}
 SimbodyModel::~SimbodyModel() = default;
 SimbodyModel::SimbodyModel(SimbodyModel&&) noexcept = default;
@@ -104,48 +107,63 @@ int SimbodyModel::num_base_v() const { return impl_->nb; }
 int SimbodyModel::num_q() const { return impl_->system.num_robot_q(); }
 int SimbodyModel::num_v() const { return impl_->system.num_robot_u(); }
 
-void SimbodyModel::CalcReducedDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-                                       ReducedDynamics* out) const {
-  Impl& m = *impl_;
-  m.CheckSizes("CalcReducedDynamics", q, v);
-  m.SetConfiguration(q, v);
-  m.EnsureDynamics();
-  *out = m.reduced;
+SimbodyModelData SimbodyModel::MakeData() const {
+  return SimbodyModelData(std::make_unique<SimbodyModelData::Impl>(*impl_));
 }
 
-void SimbodyModel::CalcTaskKinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-                                      TaskKinematics* out) const {
-  Impl& m = *impl_;
-  m.CheckSizes("CalcTaskKinematics", q, v);
-  m.SetConfiguration(q, v);
-  m.EnsureDynamics();
-  const int n = num_joints(), nb = m.nb;
-  m.task.CalcPose(m.state, out->pose);
-  m.task.CalcVelocity(m.state, out->velocity);
-  m.task.CalcJacobian(m.state, m.task_scratch, m.J);
-  out->J_s = m.J.leftCols(nb);
-  out->J_m = m.J.rightCols(n);
-  m.task.CalcBias(m.state, m.task_scratch, out->bias);
+SimbodyModelData::Impl& SimbodyModel::At(SimbodyModelData& data, const char* query,
+                                         const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
+  if (data.impl_ == nullptr || data.impl_->model != impl_.get()) {
+    throw std::invalid_argument("SimbodyModel::" + std::string(query) +
+                                ": the data was made by another model (or moved from); make it "
+                                "with this model's MakeData()");
+  }
+  const int nq = num_q(), nu = num_v();
+  if (q.size() != nq || v.size() != nu) {
+    throw std::invalid_argument("SimbodyModel::" + std::string(query) + ": q and v must have " +
+                                std::to_string(nq) + " and " + std::to_string(nu) +
+                                " entries (plant/model/coordinates.h), got " +
+                                std::to_string(q.size()) + " and " + std::to_string(v.size()));
+  }
+  data.impl_->SetConfiguration(q, v);
+  return *data.impl_;
+}
+
+void SimbodyModel::CalcReducedDynamics(SimbodyModelData& data, const Eigen::VectorXd& q,
+                                       const Eigen::VectorXd& v, ReducedDynamics* out) const {
+  SimbodyModelData::Impl& d = At(data, "CalcReducedDynamics", q, v);
+  d.EnsureDynamics();
+  *out = d.reduced;
+}
+
+void SimbodyModel::CalcTaskKinematics(SimbodyModelData& data, const Eigen::VectorXd& q,
+                                      const Eigen::VectorXd& v, TaskKinematics* out) const {
+  SimbodyModelData::Impl& d = At(data, "CalcTaskKinematics", q, v);
+  d.EnsureDynamics();
+  const SimbodyTask& task = impl_->task;
+  const int n = num_joints(), nb = impl_->nb;
+  task.CalcPose(d.state, out->pose);
+  task.CalcVelocity(d.state, out->velocity);
+  task.CalcJacobian(d.state, d.task_scratch, d.J);
+  out->J_s = d.J.leftCols(nb);
+  out->J_m = d.J.rightCols(n);
+  task.CalcBias(d.state, d.task_scratch, out->bias);
   out->J_star = out->J_m;
-  if (nb > 0) out->J_star.noalias() -= out->J_s * m.reduction.base_solve();
+  if (nb > 0) out->J_star.noalias() -= out->J_s * d.reduction.base_solve();
 }
 
-void SimbodyModel::CalcGeneralizedParameters(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-                                             Eigen::VectorXd* x) const {
-  Impl& m = *impl_;
-  m.CheckSizes("CalcGeneralizedParameters", q, v);
-  m.SetConfiguration(q, v);
-  m.EnsureDynamics();
-  m.reduction.GeneralizedParameters(m.reduced, x);
+void SimbodyModel::CalcGeneralizedParameters(SimbodyModelData& data, const Eigen::VectorXd& q,
+                                             const Eigen::VectorXd& v, Eigen::VectorXd* x) const {
+  SimbodyModelData::Impl& d = At(data, "CalcGeneralizedParameters", q, v);
+  d.EnsureDynamics();
+  d.reduction.GeneralizedParameters(d.reduced, x);
 }
 
-SystemMomentum SimbodyModel::CalcMomentum(const Eigen::VectorXd& q,
+SystemMomentum SimbodyModel::CalcMomentum(SimbodyModelData& data, const Eigen::VectorXd& q,
                                           const Eigen::VectorXd& v) const {
-  Impl& m = *impl_;
-  m.CheckSizes("CalcMomentum", q, v);
-  m.SetConfiguration(q, v);
-  const SimTK::SpatialVec h = m.system.matter().calcSystemCentralMomentum(m.state);
-  const SimTK::Vec3 c = m.system.matter().calcSystemMassCenterLocationInGround(m.state);
+  const SimbodyModelData::Impl& d = At(data, "CalcMomentum", q, v);
+  const SimTK::SpatialVec h = impl_->system.matter().calcSystemCentralMomentum(d.state);
+  const SimTK::Vec3 c = impl_->system.matter().calcSystemMassCenterLocationInGround(d.state);
   SystemMomentum out;
   out.angular << h[0][0], h[0][1], h[0][2];
   out.linear << h[1][0], h[1][1], h[1][2];
@@ -153,11 +171,10 @@ SystemMomentum SimbodyModel::CalcMomentum(const Eigen::VectorXd& q,
   return out;
 }
 
-double SimbodyModel::CalcKineticEnergy(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
-  Impl& m = *impl_;
-  m.CheckSizes("CalcKineticEnergy", q, v);
-  m.SetConfiguration(q, v);
-  return m.system.matter().calcKineticEnergy(m.state);
+double SimbodyModel::CalcKineticEnergy(SimbodyModelData& data, const Eigen::VectorXd& q,
+                                       const Eigen::VectorXd& v) const {
+  const SimbodyModelData::Impl& d = At(data, "CalcKineticEnergy", q, v);
+  return impl_->system.matter().calcKineticEnergy(d.state);
 }
 
 void SimbodyModel::PackGeneralizedParameters(const Eigen::MatrixXd& M, const Eigen::VectorXd& b,

@@ -21,9 +21,12 @@ namespace iac {
 /// independent of any plant's state: every query takes the configuration explicitly, in the
 /// coordinates of plant/model/coordinates.h: q (robot().num_q()), v (robot().num_v()).
 ///
-/// Queries are const but use a mutable Simbody State inside (re-realized only when q or v
-/// differ from the previous query's): one SimbodyModel must not be queried from two
-/// threads at once.
+/// The model and its data, as in Pinocchio (Model / Data) and MuJoCo (mjModel / mjData): the
+/// model (the Simbody system) is built once and never changes; every query writes only the
+/// SimbodyModelData it is given (a Simbody State, re-realized only when q or v differ from
+/// that data's previous query, and the workspaces). One model serves any number of callers
+/// at once, each with its own data (one per context, one per thread): a block keeps its data
+/// in its scratch. Data made by one model must not be passed to another (checked).
 ///
 /// Heap allocation, after the first call with outputs sized by ReducedDynamics::Sized /
 /// TaskKinematics::Sized: our code and the realization of a new (q, v) allocate nothing, but
@@ -35,6 +38,23 @@ namespace iac {
 ///  - CalcTaskKinematics: ~19 allocations on every call (the station or frame Jacobian), plus
 ///    the ~31 above at a new (q, v), because it also needs H_ss^-1 H_sm for J*.
 ///  - CalcMomentum, CalcKineticEnergy: none.
+class SimbodyModel;
+
+/// The workspace of one caller's SimbodyModel queries (see SimbodyModel); made by
+/// SimbodyModel::MakeData, movable, not copyable.
+class SimbodyModelData {
+ public:
+  ~SimbodyModelData();
+  SimbodyModelData(SimbodyModelData&&) noexcept;
+  SimbodyModelData& operator=(SimbodyModelData&&) noexcept;
+
+ private:
+  friend class SimbodyModel;
+  struct Impl;
+  explicit SimbodyModelData(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
 class SimbodyModel {
  public:
   /// Throws RobotModelError (naming the field) if `setup` is invalid.
@@ -54,23 +74,28 @@ class SimbodyModel {
   /// k, the task's rows.
   int task_dimension() const { return TaskDimension(task_kind()); }
 
+  /// A workspace for the queries below, at no configuration yet.
+  SimbodyModelData MakeData() const;
+
   /// H, V partitions and the reduced H_m, V_m of eq. (46) at (q, v).
-  void CalcReducedDynamics(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-                           ReducedDynamics* out) const;
+  void CalcReducedDynamics(SimbodyModelData& data, const Eigen::VectorXd& q,
+                           const Eigen::VectorXd& v, ReducedDynamics* out) const;
   /// The task's pose, velocity, J_s, J_m, bias (eqs. 47-48) and J* at (q, v).
-  void CalcTaskKinematics(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-                          TaskKinematics* out) const;
+  void CalcTaskKinematics(SimbodyModelData& data, const Eigen::VectorXd& q,
+                          const Eigen::VectorXd& v, TaskKinematics* out) const;
   /// The true x of eq. (13) at (q, v), size n (n + 1), in the estimator's layout: the
   /// column-major (n+1) x n matrix [M | b]^T, i.e. x = [m_1; b_1; m_2; b_2; ...] with m_i^T
   /// row i of M = H_m^-1 (eq. 8) and b = -H_m^-1 V_m (eq. 9). (The paper stacks
   /// [m_1; ...; m_n; b]; the estimator's C matrix of eq. 13 is permuted to match.)
-  void CalcGeneralizedParameters(const Eigen::VectorXd& q, const Eigen::VectorXd& v,
-                                 Eigen::VectorXd* x) const;
+  void CalcGeneralizedParameters(SimbodyModelData& data, const Eigen::VectorXd& q,
+                                 const Eigen::VectorXd& v, Eigen::VectorXd* x) const;
 
   /// The whole model's momentum about its centre of mass, and the centre of mass, in W.
-  SystemMomentum CalcMomentum(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
+  SystemMomentum CalcMomentum(SimbodyModelData& data, const Eigen::VectorXd& q,
+                              const Eigen::VectorXd& v) const;
   /// Kinetic energy, J, at (q, v).
-  double CalcKineticEnergy(const Eigen::VectorXd& q, const Eigen::VectorXd& v) const;
+  double CalcKineticEnergy(SimbodyModelData& data, const Eigen::VectorXd& q,
+                           const Eigen::VectorXd& v) const;
 
   /// x = [M | b]^T column-major (M n x n, b size n); x is resized to n (n + 1).
   static void PackGeneralizedParameters(const Eigen::MatrixXd& M, const Eigen::VectorXd& b,
@@ -80,7 +105,12 @@ class SimbodyModel {
                                           Eigen::VectorXd* b);
 
  private:
+  friend class SimbodyModelData;
   struct Impl;
+  /// The data's workspace, after checking that this model made it and that q and v have
+  /// the robot's sizes; realized at (q, v).
+  SimbodyModelData::Impl& At(SimbodyModelData& data, const char* query, const Eigen::VectorXd& q,
+                             const Eigen::VectorXd& v) const;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -126,22 +126,23 @@ TEST(BlocksAllocation, ModelBasedBlocksDoNotAllocate) {
   // plant/'s model queries are outside blocks/: count what they allocate by themselves and
   // require the blocks to add nothing on top.
   SimbodyModel bare(PlanarSetup(p));
+  SimbodyModelData bare_data = bare.MakeData();
   ReducedDynamics d = ReducedDynamics::Sized(3, 2);
   TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
   Eigen::VectorXd x(6);
-  bare.CalcReducedDynamics(q, v, &d);
-  bare.CalcGeneralizedParameters(q, v, &x);
-  bare.CalcTaskKinematics(q, v, &kin);
+  bare.CalcReducedDynamics(bare_data, q, v, &d);
+  bare.CalcGeneralizedParameters(bare_data, q, v, &x);
+  bare.CalcTaskKinematics(bare_data, q, v, &kin);
   long queries = 0, blocks = 0;
   for (int k = 1; k <= 20; ++k) {
     q(4) = 2.0 + 0.01 * k;
     long before = testing::allocation_count().load();
-    bare.CalcReducedDynamics(q, v, &d);
-    bare.CalcGeneralizedParameters(q, v, &x);  // NominalModel's queries
+    bare.CalcReducedDynamics(bare_data, q, v, &d);
+    bare.CalcGeneralizedParameters(bare_data, q, v, &x);  // NominalModel's queries
     q(4) += 1e-3;
-    bare.CalcTaskKinematics(q, v, &kin);  // OperationalSpaceComputedTorque's
+    bare.CalcTaskKinematics(bare_data, q, v, &kin);  // OperationalSpaceComputedTorque's
     q(4) += 1e-3;
-    bare.CalcTaskKinematics(q, v, &kin);  // ExtendedOperationalSpaceComputedTorque's
+    bare.CalcTaskKinematics(bare_data, q, v, &kin);  // ExtendedOperationalSpaceComputedTorque's
     queries += testing::allocation_count().load() - before;
     q(4) -= 2e-3;
     before = testing::allocation_count().load();

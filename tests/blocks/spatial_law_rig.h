@@ -94,8 +94,9 @@ struct ExactModel {
       : model(truth),
         dynamics(ReducedDynamics::Sized(model.num_base_v(), model.num_joints())),
         kinematics(TaskKinematics::Sized(truth.task.kind, model.num_base_v(), model.num_joints())) {
-    model.CalcReducedDynamics(state.q, state.v, &dynamics);
-    model.CalcTaskKinematics(state.q, state.v, &kinematics);
+    SimbodyModelData data = model.MakeData();
+    model.CalcReducedDynamics(data, state.q, state.v, &dynamics);
+    model.CalcTaskKinematics(data, state.q, state.v, &kinematics);
   }
   Eigen::VectorXd H() const { return dynamics.H_m.reshaped(); }
   SimbodyModel model;

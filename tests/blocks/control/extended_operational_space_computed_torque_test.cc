@@ -28,8 +28,9 @@ Eigen::Vector2d EndEffectorAcceleration(const RobotParameters& truth, const Eige
   Eigen::VectorXd qdd, xdd_s;
   oracle.Accelerations(u, &qdd, &xdd_s);
   SimbodyModel model(PlanarSetup(truth));
+  SimbodyModelData model_data = model.MakeData();
   TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
-  model.CalcTaskKinematics(q, v, &kin);
+  model.CalcTaskKinematics(model_data, q, v, &kin);
   return kin.J_s * xdd_s + kin.J_m * qdd + kin.bias;
 }
 
@@ -43,7 +44,7 @@ TEST(ExtendedOperationalSpaceComputedTorque,
     ExtendedOperationalSpaceComputedTorque law("law", PlanarSetup(truth));
     auto context = law.CreateDefaultContext();
     context->FixInput(law.input("Xdd_c"), Xdd_c);
-    context->FixInput(law.input("xbar"), model.JointAndBaseEstimate(TestQ(), TestV()));
+    context->FixInput(law.input("xbar"), JointAndBaseEstimate(model.model(), TestQ(), TestV()));
     context->FixInput(law.input("q"), TestQ());
     context->FixInput(law.input("v"), TestV());
     const Eigen::VectorXd u = context->Eval(law.output("u"));
@@ -54,7 +55,7 @@ TEST(ExtendedOperationalSpaceComputedTorque,
     ExtendedOperationalSpaceComputedTorque direct("direct", 2, 2);
     auto direct_context = direct.CreateDefaultContext();
     direct_context->FixInput(direct.input("Xdd_c"), Xdd_c);
-    direct_context->FixInput(direct.input("xbar"), model.TaskEstimate(TestQ(), TestV()));
+    direct_context->FixInput(direct.input("xbar"), TaskEstimate(model.model(), TestQ(), TestV()));
     EXPECT_LT((direct_context->Eval(direct.output("u")) - u).norm(), 1e-9 * u.norm());
     EXPECT_EQ(direct_context->Eval(direct.output("singular"))(0), 0.0);
   }
@@ -69,7 +70,7 @@ TEST(ExtendedOperationalSpaceComputedTorque, IsTheFixedPointOfTheHeldLaw) {
   auto context = law.CreateDefaultContext();
   const Eigen::Vector2d Xdd_c(-0.2, 0.5);
   context->FixInput(law.input("Xdd_c"), Xdd_c);
-  context->FixInput(law.input("xbar"), model.JointAndBaseEstimate(TestQ(), TestV()));
+  context->FixInput(law.input("xbar"), JointAndBaseEstimate(model.model(), TestQ(), TestV()));
   context->FixInput(law.input("q"), TestQ());
   context->FixInput(law.input("v"), TestV());
   const Eigen::VectorXd u = context->Eval(law.output("u"));
@@ -79,7 +80,8 @@ TEST(ExtendedOperationalSpaceComputedTorque, IsTheFixedPointOfTheHeldLaw) {
   OperationalSpaceComputedTorque held("held", PlanarSetup(truth));
   auto held_context = held.CreateDefaultContext();
   ReducedDynamics d = ReducedDynamics::Sized(3, 2);
-  held.model().CalcReducedDynamics(TestQ(), TestV(), &d);
+  SimbodyModelData data = held.model().MakeData();
+  held.model().CalcReducedDynamics(data, TestQ(), TestV(), &d);
   held_context->FixInput(held.input("Xdd_c"), Xdd_c);
   held_context->FixInput(held.input("H"), Eigen::VectorXd(d.H_m.reshaped()));
   held_context->FixInput(held.input("V"), d.V_m);
@@ -95,12 +97,13 @@ TEST(ExtendedOperationalSpaceComputedTorque, TaskModelAndSingularity) {
   ExtendedOperationalSpaceComputedTorque law("law", PlanarSetup(truth));
   Eigen::MatrixXd A;
   Eigen::VectorXd d;
-  law.CalcTaskModel(model.JointAndBaseEstimate(TestQ(), TestV()), TestQ(), TestV(), &A, &d);
+  law.CalcTaskModel(JointAndBaseEstimate(model.model(), TestQ(), TestV()), TestQ(), TestV(), &A,
+                    &d);
   Eigen::MatrixXd A_direct;
   Eigen::VectorXd d_direct;
   ExtendedOperationalSpaceComputedTorque("direct", 2, 2)
-      .CalcTaskModel(model.TaskEstimate(TestQ(), TestV()), Eigen::VectorXd(), Eigen::VectorXd(),
-                     &A_direct, &d_direct);
+      .CalcTaskModel(TaskEstimate(model.model(), TestQ(), TestV()), Eigen::VectorXd(),
+                     Eigen::VectorXd(), &A_direct, &d_direct);
   EXPECT_LT((A - A_direct).norm(), 1e-12 * A.norm());
   EXPECT_LT((d - d_direct).norm(), 1e-12 * (1 + d.norm()));
   // Unlike J_m, A is not singular at the stretched arm (the base recoils, so the tip can
@@ -110,7 +113,7 @@ TEST(ExtendedOperationalSpaceComputedTorque, TaskModelAndSingularity) {
     const Eigen::VectorXd q = TestQ(1e-5);
     auto context = law.CreateDefaultContext();
     context->FixInput(law.input("Xdd_c"), Eigen::Vector2d(0.3, -0.7));
-    context->FixInput(law.input("xbar"), model.JointAndBaseEstimate(q, TestV()));
+    context->FixInput(law.input("xbar"), JointAndBaseEstimate(model.model(), q, TestV()));
     context->FixInput(law.input("q"), q);
     context->FixInput(law.input("v"), TestV());
     EXPECT_EQ(context->Eval(law.output("singular"))(0), 0.0);
@@ -161,13 +164,13 @@ Eigen::VectorXd ExtendedTaskAcceleration(const RobotSetup& truth, bool direct,
   auto context = law->CreateDefaultContext();
   context->FixInput(law->input("Xdd_c"), testing::SomeCommand(k));
   if (direct) {
-    context->FixInput(law->input("xbar"), model.TaskEstimate(state.q, state.v));
+    context->FixInput(law->input("xbar"), TaskEstimate(model.model(), state.q, state.v));
     if (n > k) {
       context->FixInput(law->input("q_m"), state.q.tail(n));
       context->FixInput(law->input("qd_m"), state.v.tail(n));
     }
   } else {
-    context->FixInput(law->input("xbar"), model.JointAndBaseEstimate(state.q, state.v));
+    context->FixInput(law->input("xbar"), JointAndBaseEstimate(model.model(), state.q, state.v));
     context->FixInput(law->input("q"), state.q);
     context->FixInput(law->input("v"), state.v);
   }

@@ -44,8 +44,9 @@ TEST(JointSpaceComputedTorque, ExactModelGivesTheCommandedJointAccelerationOnThe
   for (double payload : {0.0, 200.0}) {
     const RobotParameters truth = PaperRobot(payload);
     SimbodyModel model(PlanarSetup(truth));
+    SimbodyModelData model_data = model.MakeData();
     ReducedDynamics d = ReducedDynamics::Sized(3, 2);
-    model.CalcReducedDynamics(TestQ(), TestV(), &d);
+    model.CalcReducedDynamics(model_data, TestQ(), TestV(), &d);
     JointSpaceComputedTorque law("law", 2);  // k_p = k_v = 4
     auto context = law.CreateDefaultContext();
     const Eigen::Vector2d q = TestQ().tail(2), v = TestV().tail(2);

@@ -28,8 +28,9 @@ struct Rig {
         law("law", PlanarSetup(truth)),
         oracle(truth, q, v),
         context(law.CreateDefaultContext()) {
-    law.model().CalcReducedDynamics(q, v, &dyn);
-    law.model().CalcTaskKinematics(q, v, &kin);
+    SimbodyModelData data = law.model().MakeData();
+    law.model().CalcReducedDynamics(data, q, v, &dyn);
+    law.model().CalcTaskKinematics(data, q, v, &kin);
     context->FixInput(law.input("H"), Eigen::VectorXd(dyn.H_m.reshaped()));
     context->FixInput(law.input("V"), dyn.V_m);
     context->FixInput(law.input("q"), q);

@@ -47,10 +47,11 @@ double ClosedFormRho(const RobotParameters& p, const Eigen::VectorXd& q) {
 // rho(G) from the model's own queries, by another factorization and eigen-solver path.
 double ModelRho(const RobotParameters& p, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   const SimbodyModel model(PlanarSetup(p));
+  SimbodyModelData model_data = model.MakeData();
   ReducedDynamics d = ReducedDynamics::Sized(3, 2);
   TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
-  model.CalcReducedDynamics(q, v, &d);
-  model.CalcTaskKinematics(q, v, &kin);
+  model.CalcReducedDynamics(model_data, q, v, &d);
+  model.CalcTaskKinematics(model_data, q, v, &kin);
   return ReferenceRho(d.H_ss, d.H_sm, kin.J_s, kin.J_m);
 }
 
@@ -61,10 +62,11 @@ Eigen::VectorXd InitialQ(const RobotParameters& p) { return PlanarInitialQ(p); }
 void TrueHJ(const RobotParameters& p, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
             Eigen::MatrixXd* H, Eigen::MatrixXd* J) {
   const SimbodyModel model(PlanarSetup(p));
+  SimbodyModelData model_data = model.MakeData();
   ReducedDynamics d = ReducedDynamics::Sized(3, 2);
   TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
-  model.CalcReducedDynamics(q, v, &d);
-  model.CalcTaskKinematics(q, v, &kin);
+  model.CalcReducedDynamics(model_data, q, v, &d);
+  model.CalcTaskKinematics(model_data, q, v, &kin);
   H->resize(5, 5);
   *H << d.H_ss, d.H_sm, d.H_sm.transpose(), d.H_mm;
   J->resize(2, 5);

@@ -280,7 +280,7 @@ TEST(IntegratedAdaptiveEstimator, ConstantInputOutputErrorVanishesWhileXNeedNot)
 // Joint-space computed torque (eq. 4) on qdd = M u + b with the estimate (Sec. IV), to a
 // constant set point, which is not exciting (u tends to a constant, eq. 44). Returns the
 // final |e|, |v|, |innovation| and |x_e|.
-Eigen::Vector4d RegulateToSetPoint(InverseEstimate::Symmetry symmetry) {
+Eigen::Vector4d RegulateToSetPoint(InverseSymmetry symmetry) {
   const Eigen::Vector2d q_d(0.4, -0.3);
   DiagramBuilder builder("closed_loop");
   auto& plant = builder.Add<ToyPlant>("plant", TrueM(), TrueB(), Eigen::Vector2d::Zero(),
@@ -310,7 +310,7 @@ Eigen::Vector4d RegulateToSetPoint(InverseEstimate::Symmetry symmetry) {
 }
 
 TEST(IntegratedAdaptiveEstimator, ClosedLoopNonExcitingTrackingErrorVanishesWhileXNeedNot) {
-  const Eigen::Vector4d r = RegulateToSetPoint(InverseEstimate::Symmetry::kKeepSkew);
+  const Eigen::Vector4d r = RegulateToSetPoint(InverseSymmetry::kKeepSkew);
   EXPECT_LT(r(0), 1e-8);  // e -> 0 (eq. 40)
   EXPECT_LT(r(1), 1e-8);
   EXPECT_LT(r(2), 1e-10);  // C x_e -> 0 (eq. 39)
@@ -321,7 +321,7 @@ TEST(IntegratedAdaptiveEstimator, SymmetrizingTheEstimateLeavesASteadyTrackingEr
   // Documents why InverseEstimate keeps the skew part by default: with Hbar = S^-1 the law
   // no longer inverts the estimator's model, and the loop settles with e != 0 while the
   // innovation vanishes.
-  const Eigen::Vector4d r = RegulateToSetPoint(InverseEstimate::Symmetry::kSymmetrize);
+  const Eigen::Vector4d r = RegulateToSetPoint(InverseSymmetry::kSymmetrize);
   EXPECT_GT(r(0), 1e-3);
   EXPECT_LT(r(2), 1e-10);
 }

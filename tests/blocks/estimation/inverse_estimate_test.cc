@@ -21,8 +21,7 @@ TEST(InverseEstimate, InactiveForAWellConditionedEstimate) {
   const Eigen::Matrix3d M =
       (Eigen::Matrix3d() << 2.0, 0.3, 0.1, 0.3, 1.0, -0.2, 0.1, -0.2, 0.5).finished();
   const Eigen::Vector3d b(0.4, -1.0, 0.25);
-  for (auto symmetry :
-       {InverseEstimate::Symmetry::kKeepSkew, InverseEstimate::Symmetry::kSymmetrize}) {
+  for (auto symmetry : {InverseSymmetry::kKeepSkew, InverseSymmetry::kSymmetrize}) {
     InverseEstimate inverse("inverse", 3, 1e-3, symmetry);
     auto context = inverse.CreateDefaultContext();
     context->FixInput(inverse.input("xbar"), Pack(M, b));
@@ -43,8 +42,7 @@ TEST(InverseEstimate, FloorKeepsMAboveAlpha) {
   const Eigen::Matrix2d K = (Eigen::Matrix2d() << 0.0, 0.3, -0.3, 0.0).finished();
   const Eigen::Vector2d b(1.0, 2.0);
   const double alpha = 0.01;
-  for (auto symmetry :
-       {InverseEstimate::Symmetry::kKeepSkew, InverseEstimate::Symmetry::kSymmetrize}) {
+  for (auto symmetry : {InverseSymmetry::kKeepSkew, InverseSymmetry::kSymmetrize}) {
     InverseEstimate inverse("inverse", 2, alpha, symmetry);
     auto context = inverse.CreateDefaultContext();
     context->FixInput(inverse.input("xbar"), Pack(S + K, b));
@@ -57,8 +55,7 @@ TEST(InverseEstimate, FloorKeepsMAboveAlpha) {
     // Skew part kept or dropped as asked.
     const Eigen::Matrix2d skew = 0.5 * (Mf - Mf.transpose());
     EXPECT_LT(
-        (skew - (symmetry == InverseEstimate::Symmetry::kKeepSkew ? K : Eigen::Matrix2d::Zero()))
-            .norm(),
+        (skew - (symmetry == InverseSymmetry::kKeepSkew ? K : Eigen::Matrix2d::Zero())).norm(),
         1e-12);
     const Eigen::MatrixXd H = Eigen::MatrixXd(context->EvalMatrix(inverse.output("H")));
     EXPECT_LT((H * Mf - Eigen::Matrix2d::Identity()).norm(), 1e-10);

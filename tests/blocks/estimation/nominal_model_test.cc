@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
 
+#include "blocks/estimation/integrated_adaptive_estimator.h"
 #include "plant/model/planar_setup.h"
 #include "plant/model/reduced_dynamics.h"
 #include "plant/model/task_kinematics.h"
@@ -30,17 +31,19 @@ TEST(NominalModel, OutputsTheReducedModelOfEq46) {
   context->FixInput(model.input("q"), TestQ());
   context->FixInput(model.input("v"), TestV());
   SimbodyModel reference(PlanarSetup(p));
+  SimbodyModelData reference_data = reference.MakeData();
   ReducedDynamics d = ReducedDynamics::Sized(3, 2);
-  reference.CalcReducedDynamics(TestQ(), TestV(), &d);
+  reference.CalcReducedDynamics(reference_data, TestQ(), TestV(), &d);
   const Eigen::MatrixXd H = Eigen::MatrixXd(context->EvalMatrix(model.output("H")));
   EXPECT_LT((H - d.H_m).norm(), 1e-12 * d.H_m.norm());
   EXPECT_LT((context->Eval(model.output("V")) - d.V_m).norm(), 1e-12 * (1 + d.V_m.norm()));
-  EXPECT_LT((context->Eval(model.output("x")) - model.JointEstimate(TestQ(), TestV())).norm(),
-            1e-15);
   EXPECT_LT(
-      (context->Eval(model.output("x_extended")) - model.JointAndBaseEstimate(TestQ(), TestV()))
-          .norm(),
-      1e-12);
+      (context->Eval(model.output("x")) - JointEstimate(model.model(), TestQ(), TestV())).norm(),
+      1e-15);
+  EXPECT_LT((context->Eval(model.output("x_extended")) -
+             JointAndBaseEstimate(model.model(), TestQ(), TestV()))
+                .norm(),
+            1e-12);
 }
 
 TEST(NominalModel, EstimatesPredictThePlantsAccelerations) {
@@ -52,11 +55,12 @@ TEST(NominalModel, EstimatesPredictThePlantsAccelerations) {
   PlantOracle oracle(p, TestQ(), TestV());
   Eigen::MatrixXd M, Ms, A;
   Eigen::VectorXd b, bs, d;
-  const Eigen::VectorXd xs = model.JointAndBaseEstimate(TestQ(), TestV());
+  const Eigen::VectorXd xs = JointAndBaseEstimate(model.model(), TestQ(), TestV());
   Unpack(xs, 5, 2, &M, &b);
-  Unpack(model.TaskEstimate(TestQ(), TestV()), 2, 2, &A, &d);
+  Unpack(TaskEstimate(model.model(), TestQ(), TestV()), 2, 2, &A, &d);
   TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
-  model.model().CalcTaskKinematics(TestQ(), TestV(), &kin);
+  SimbodyModelData data = model.model().MakeData();
+  model.model().CalcTaskKinematics(data, TestQ(), TestV(), &kin);
   for (const Eigen::Vector2d& u :
        {Eigen::Vector2d(0, 0), Eigen::Vector2d(30.0, -12.0), Eigen::Vector2d(-5.0, 40.0)}) {
     Eigen::VectorXd qdd, xdd_s;
@@ -70,9 +74,11 @@ TEST(NominalModel, EstimatesPredictThePlantsAccelerations) {
 }
 
 TEST(NominalModel, IdentityEstimateAndValidation) {
-  EXPECT_EQ(NominalModel::IdentityEstimate(2), (Eigen::VectorXd(6) << 1, 0, 0, 0, 1, 0).finished());
+  EXPECT_EQ(IntegratedAdaptiveEstimator::IdentityEstimate(2, 2),
+            (Eigen::VectorXd(6) << 1, 0, 0, 0, 1, 0).finished());
   NominalModel model("model", PlanarSetup(PaperRobot(0.0)));
-  EXPECT_THROW(model.JointEstimate(Eigen::VectorXd::Zero(3), TestV()), std::invalid_argument);
+  EXPECT_THROW(JointEstimate(model.model(), Eigen::VectorXd::Zero(3), TestV()),
+               std::invalid_argument);
   RobotParameters bad = PaperRobot(0.0);
   bad.links[0].mass = -1.0;
   EXPECT_THROW(NominalModel("model", PlanarSetup(bad)), std::invalid_argument);

@@ -14,6 +14,7 @@
 
 #include "diagrams/experiment/experiment_diagram.h"
 #include "diagrams/run/log_table.h"
+#include "diagrams/run/run_summary_accumulator.h"
 #include "diagrams/scenario/shipped_scenarios.h"
 #include "framework/simulator.h"
 #include "tests/diagrams/shipped_scenario.h"
@@ -138,7 +139,7 @@ TEST(ExperimentRunnerTest, SummaryIsRecomputedExactlyFromTheCsv) {
   // CSV equals the one accumulated while the run went, bit for bit.
   for (const std::string name : {"fig3", "fig4", "fig8-ext"}) {
     const ExperimentRun& run = Cached(name);
-    const RunSummary again = RunSummary::FromLog(
+    const RunSummary again = RunSummaryAccumulator::FromLog(
         LogTable::ReadCsv(run.csv_path),
         SummarySpec::Of(run.scenario, TrueSetup(run.scenario, LoadScenarioRobot(run.scenario))));
     EXPECT_EQ(again.rms_error_m, run.summary.rms_error_m) << name;

@@ -98,7 +98,7 @@ TEST(RunSummaryAccumulatorTest, EqualsTheComputationFromTheWholeTable) {
     SCOPED_TRACE(name);
     EXPECT_TRUE(std::isfinite(run.summary.param_error_final) || name == "fig3");
     ExpectSameFigures(run.summary, ReferenceSummary(table, spec));
-    ExpectSameFigures(RunSummary::FromLog(table, spec), ReferenceSummary(table, spec));
+    ExpectSameFigures(RunSummaryAccumulator::FromLog(table, spec), ReferenceSummary(table, spec));
   }
 }
 

@@ -49,6 +49,7 @@ TEST(FreeRigidBody, DerivativesAreMujocosFreeBody) {
   // MuJoCo's free body beside a robot at rest: the same convention (plant/mujoco/mujoco_model.h).
   const RobotModel ets7 = LoadUrdfFile(std::string(IAC_SOURCE_DIR) + "/robots/ets7.urdf");
   const MujocoModel mujoco(ets7, {}, {Debris()});
+  MujocoModelData mujoco_data = mujoco.MakeData();
   const FreeRigidBody body(Debris().mass_properties, false);
   std::mt19937 rng(3);
   for (int trial = 0; trial < 10; ++trial) {
@@ -56,7 +57,7 @@ TEST(FreeRigidBody, DerivativesAreMujocosFreeBody) {
     Eigen::VectorXd q(20), v = Eigen::VectorXd::Zero(18), vdot(18);
     q << ets7.DefaultQ(), s.pose;
     v.tail<6>() = s.twist;
-    mujoco.CalcAcceleration(q, v, Eigen::VectorXd::Zero(6), vdot);
+    mujoco.CalcAcceleration(mujoco_data, q, v, Eigen::VectorXd::Zero(6), vdot);
     Eigen::VectorXd pose_dot(7), twist_dot(6);
     body.CalcDerivatives(s.pose, s.twist, pose_dot, twist_dot);
     EXPECT_LT(RelativeError(twist_dot, vdot.tail<6>()), 1e-12) << trial;
@@ -66,12 +67,13 @@ TEST(FreeRigidBody, DerivativesAreMujocosFreeBody) {
     EXPECT_LT(RelativeError(pose_dot.head<4>(), rate), 1e-15) << trial;
     EXPECT_EQ(pose_dot.tail<3>(), s.twist.tail<3>());
     // Its energy and momentum, MuJoCo's (about W's origin there).
-    EXPECT_NEAR(body.CalcKineticEnergy(s.pose, s.twist), mujoco.CalcKineticEnergy(q, v),
-                1e-13 * mujoco.CalcKineticEnergy(q, v));
+    EXPECT_NEAR(body.CalcKineticEnergy(s.pose, s.twist),
+                mujoco.CalcKineticEnergy(mujoco_data, q, v),
+                1e-13 * mujoco.CalcKineticEnergy(mujoco_data, q, v));
     const SystemMomentum h = body.CalcMomentum(s.pose, s.twist);
     Vector6d about_origin;
     about_origin << h.angular + h.center_of_mass.cross(h.linear), h.linear;
-    EXPECT_LT(RelativeError(about_origin, mujoco.CalcMomentum(q, v)), 1e-13) << trial;
+    EXPECT_LT(RelativeError(about_origin, mujoco.CalcMomentum(mujoco_data, q, v)), 1e-13) << trial;
   }
 }
 

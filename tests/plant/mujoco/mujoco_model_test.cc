@@ -6,6 +6,7 @@
 #include <iostream>
 #include <random>
 #include <stdexcept>
+#include <thread>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -112,6 +113,7 @@ Payload HeldBox() {
 TEST(MujocoModel, MassPropertiesAreCompiledUnchanged) {
   const RobotModel ets7 = LoadUrdfFile(RobotPath("ets7.urdf"));
   const MujocoModel model(ets7, {HeldBox()}, {Debris("debris")});
+  MujocoModelData model_data = model.MakeData();
   WorstError worst("compiled mass properties vs RobotModel, max relative error");
   auto expect_same = [&](const std::string& name, const MassProperties& expected) {
     const MassProperties compiled = model.CompiledMassProperties(name);
@@ -134,13 +136,14 @@ TEST(MujocoModel, BodyPosesMatchRobotModelForEveryBaseKind) {
     const RobotModel robot = WithBase(ets7, kind, X_W);
     const Payload box = HeldBox();
     const MujocoModel model(robot, {box}, {Debris("debris")});
+    MujocoModelData model_data = model.MakeData();
     ASSERT_EQ(model.num_q(), robot.num_q() + 7) << BaseKindName(kind);
     ASSERT_EQ(model.num_v(), robot.num_v() + 6) << BaseKindName(kind);
     for (int trial = 0; trial < 5; ++trial) {
       const Eigen::VectorXd q = RandomQ(model, kind, robot.num_q(), rng);
       const std::vector<Eigen::Isometry3d> expected = robot.BodyPoses(q.head(robot.num_q()));
       auto expect_pose = [&](const std::string& name, const Eigen::Isometry3d& X) {
-        const Eigen::Isometry3d actual = model.CalcBodyPose(q, name);
+        const Eigen::Isometry3d actual = model.CalcBodyPose(model_data, q, name);
         EXPECT_LT(worst((actual.matrix() - X.matrix()).cwiseAbs().maxCoeff()), 1e-14)
             << BaseKindName(kind) << " " << name;
       };
@@ -165,9 +168,11 @@ TEST_P(MujocoVsSimbody, PaperRobotDynamicsMatchSimbodyModel) {
   RobotParameters parameters = RobotParameters::Paper();
   parameters.payload_mass = payload_mass;
   const SimbodyModel simbody(PlanarSetup(parameters));
+  SimbodyModelData simbody_data = simbody.MakeData();
   std::vector<Payload> held;
   if (payload_mass > 0.0) held.push_back(Payload::PointMass("payload", "tool", payload_mass));
   const MujocoModel mujoco(LoadUrdfFile(RobotPath("paper.urdf")), held);
+  MujocoModelData mujoco_data = mujoco.MakeData();
   ASSERT_EQ(mujoco.num_v(), 5);
   ReducedDynamics d = ReducedDynamics::Sized(3, 2);
   Eigen::MatrixXd H(5, 5), M(5, 5);
@@ -179,12 +184,12 @@ TEST_P(MujocoVsSimbody, PaperRobotDynamicsMatchSimbodyModel) {
   for (int trial = 0; trial < 20; ++trial) {
     Eigen::VectorXd q = Uniform(5, M_PI, rng), v = Uniform(5, 1.5, rng);
     const Eigen::VectorXd u = Uniform(2, 50.0, rng);
-    simbody.CalcReducedDynamics(q, v, &d);
+    simbody.CalcReducedDynamics(simbody_data, q, v, &d);
     H << d.H_ss, d.H_sm, d.H_sm.transpose(), d.H_mm;
     V << d.V_s, d.V_mq;
-    mujoco.CalcMassMatrix(q, M);
-    mujoco.CalcBias(q, v, c);
-    mujoco.CalcAcceleration(q, v, u, vdot);
+    mujoco.CalcMassMatrix(mujoco_data, q, M);
+    mujoco.CalcBias(mujoco_data, q, v, c);
+    mujoco.CalcAcceleration(mujoco_data, q, v, u, vdot);
     EXPECT_LT(worst_h(RelativeError(M, H)), 1e-10) << "trial " << trial;
     EXPECT_LT(worst_v(RelativeError(c, V)), 1e-10) << "trial " << trial;
     Eigen::VectorXd force(5);
@@ -203,8 +208,9 @@ INSTANTIATE_TEST_SUITE_P(MujocoPayloads, MujocoVsSimbody, ::testing::Values(0.0,
 // [L + p_WB x p; p], which zero gravity and internal torques conserve.
 Vector6d MomentumFromMassMatrix(const MujocoModel& model, const Eigen::VectorXd& q,
                                 const Eigen::VectorXd& v) {
+  MujocoModelData model_data = model.MakeData();
   Eigen::MatrixXd M(model.num_v(), model.num_v());
-  model.CalcMassMatrix(q, M);
+  model.CalcMassMatrix(model_data, q, M);
   const Vector6d base_rows = (M * v).head<6>();
   Vector6d h;
   h << base_rows.head<3>() + Eigen::Vector3d(q.segment<3>(4)).cross(base_rows.tail<3>()),
@@ -217,8 +223,9 @@ struct State {
   Eigen::VectorXd q, v;
 };
 State Advanced(const MujocoModel& model, const State& s, const Eigen::VectorXd& vdot, double dt) {
+  MujocoModelData model_data = model.MakeData();
   State next{Eigen::VectorXd(s.q.size()), s.v + dt * vdot};
-  model.IntegrateQ(s.q, s.v, dt, next.q);
+  model.IntegrateQ(model_data, s.q, s.v, dt, next.q);
   return next;
 }
 
@@ -238,6 +245,7 @@ Eigen::VectorXd Rate(const MujocoModel& model, const State& s, const Eigen::Vect
 
 TEST(MujocoModel, FreeBaseConservesMomentumAndKeepsThePowerBalance) {
   const MujocoModel model(LoadUrdfFile(RobotPath("ets7.urdf")), {HeldBox()});
+  MujocoModelData model_data = model.MakeData();
   ASSERT_EQ(model.num_q(), 13);
   ASSERT_EQ(model.num_v(), 12);
   std::mt19937 rng(5);
@@ -250,9 +258,9 @@ TEST(MujocoModel, FreeBaseConservesMomentumAndKeepsThePowerBalance) {
     const Eigen::VectorXd u = Uniform(6, 50.0, rng);
     Eigen::VectorXd vdot(12), c(12);
     Eigen::MatrixXd M(12, 12);
-    model.CalcAcceleration(s.q, s.v, u, vdot);
-    model.CalcMassMatrix(s.q, M);
-    model.CalcBias(s.q, s.v, c);
+    model.CalcAcceleration(model_data, s.q, s.v, u, vdot);
+    model.CalcMassMatrix(model_data, s.q, M);
+    model.CalcBias(model_data, s.q, s.v, c);
     Eigen::VectorXd force = Eigen::VectorXd::Zero(12);
     force.tail<6>() = u;
     EXPECT_LT(worst_m(RelativeError(M * vdot + c, force)), 1e-12) << "trial " << trial;
@@ -260,11 +268,11 @@ TEST(MujocoModel, FreeBaseConservesMomentumAndKeepsThePowerBalance) {
     auto momentum = [&](const State& x) -> Eigen::VectorXd {
       return MomentumFromMassMatrix(model, x.q, x.v);
     };
-    EXPECT_LT(worst_p(RelativeError(momentum(s), model.CalcMomentum(s.q, s.v))), 1e-12);
+    EXPECT_LT(worst_p(RelativeError(momentum(s), model.CalcMomentum(model_data, s.q, s.v))), 1e-12);
     EXPECT_LT(worst_dp(Rate(model, s, vdot, momentum).norm() / u.norm()), 1e-9)
         << "trial " << trial;
     auto energy = [&](const State& x) -> Eigen::VectorXd {
-      return Eigen::VectorXd::Constant(1, model.CalcKineticEnergy(x.q, x.v));
+      return Eigen::VectorXd::Constant(1, model.CalcKineticEnergy(model_data, x.q, x.v));
     };
     const double power = u.dot(s.v.tail<6>());
     const double scale = u.cwiseProduct(s.v.tail<6>()).cwiseAbs().sum();
@@ -280,6 +288,7 @@ TEST(MujocoModel, FreeBaseConservesMomentumAndKeepsThePowerBalance) {
 TEST(MujocoModel, FreejointVelocitiesAreOriginVelocityAndBodyRate) {
   const Payload debris = Debris("debris");
   const MujocoModel model(LoadUrdfFile(RobotPath("ets7.urdf")), {}, {debris});
+  MujocoModelData model_data = model.MakeData();
   std::mt19937 rng(8);
   WorstError worst("freejoint semantics (integration, energy, momentum), max relative error");
   for (int trial = 0; trial < 5; ++trial) {
@@ -287,7 +296,7 @@ TEST(MujocoModel, FreejointVelocitiesAreOriginVelocityAndBodyRate) {
     Eigen::VectorXd v = Uniform(18, 0.8, rng);
     constexpr double kDt = 1e-6;
     Eigen::VectorXd q_next(20);
-    model.IntegrateQ(q, v, kDt, q_next);
+    model.IntegrateQ(model_data, q, v, kDt, q_next);
     for (const int block : {0, 13}) {  // the base, the debris
       const int vb = block == 0 ? 0 : 12;
       const Eigen::Vector3d w = v.segment<3>(vb);
@@ -311,10 +320,10 @@ TEST(MujocoModel, FreejointVelocitiesAreOriginVelocityAndBodyRate) {
     const Eigen::Matrix3d I_W = R * debris.mass_properties.inertia * R.transpose();
     const double m = debris.mass_properties.mass;
     const double energy = 0.5 * m * v_c.squaredNorm() + 0.5 * w.dot(I_W * w);
-    EXPECT_LT(worst(std::abs(model.CalcKineticEnergy(q, v) - energy) / energy), 1e-14);
+    EXPECT_LT(worst(std::abs(model.CalcKineticEnergy(model_data, q, v) - energy) / energy), 1e-14);
     Vector6d h;
     h << (q.segment<3>(17) + r).cross(m * v_c) + I_W * w, m * v_c;
-    EXPECT_LT(worst(RelativeError(model.CalcMomentum(q, v), h)), 1e-14);
+    EXPECT_LT(worst(RelativeError(model.CalcMomentum(model_data, q, v), h)), 1e-14);
   }
 }
 
@@ -326,6 +335,8 @@ TEST(MujocoModel, PaperRobotOnAFreeBaseMovesAsOnThePlanarOne) {
       WithBase(planar_robot, BaseKind::kFree, Eigen::Isometry3d::Identity());
   const std::vector<Payload> held{Payload::PointMass("payload", "tool", 200.0)};
   const MujocoModel planar(planar_robot, held), free(free_robot, held);
+  MujocoModelData planar_data = planar.MakeData();
+  MujocoModelData free_data = free.MakeData();
   ASSERT_EQ(free.num_v(), 8);
   std::mt19937 rng(13);
   WorstError worst("paper robot free vs planar base: vdot");
@@ -335,8 +346,8 @@ TEST(MujocoModel, PaperRobotOnAFreeBaseMovesAsOnThePlanarOne) {
     Eigen::VectorXd q_free(9), v_free(8), vdot(5), vdot_free(8), expected(8);
     q_free << std::cos(q[0] / 2), 0.0, 0.0, std::sin(q[0] / 2), q[1], q[2], 0.0, q.tail<2>();
     v_free << 0.0, 0.0, v[0], v[1], v[2], 0.0, v.tail<2>();
-    planar.CalcAcceleration(q, v, u, vdot);
-    free.CalcAcceleration(q_free, v_free, u, vdot_free);
+    planar.CalcAcceleration(planar_data, q, v, u, vdot);
+    free.CalcAcceleration(free_data, q_free, v_free, u, vdot_free);
     expected << 0.0, 0.0, vdot[0], vdot[1], vdot[2], 0.0, vdot.tail<2>();
     EXPECT_LT(worst(RelativeError(vdot_free, expected)), 1e-10) << "trial " << trial;
   }
@@ -348,14 +359,16 @@ TEST(MujocoModel, FreeBodyTumblesTorqueFreeAndLeavesTheRobotAlone) {
   const RobotModel ets7 = LoadUrdfFile(RobotPath("ets7.urdf"));
   const Payload debris = Debris("debris");
   const MujocoModel alone(ets7), with_debris(ets7, {}, {debris});
+  MujocoModelData alone_data = alone.MakeData();
+  MujocoModelData with_debris_data = with_debris.MakeData();
   std::mt19937 rng(17);
   WorstError worst("free body: robot vdot unchanged and debris vdot vs Euler's equations");
   for (int trial = 0; trial < 5; ++trial) {
     const Eigen::VectorXd q = RandomQ(with_debris, BaseKind::kFree, 13, rng);
     const Eigen::VectorXd v = Uniform(18, 0.8, rng), u = Uniform(6, 50.0, rng);
     Eigen::VectorXd vdot(18), vdot_alone(12);
-    with_debris.CalcAcceleration(q, v, u, vdot);
-    alone.CalcAcceleration(q.head<13>(), v.head<12>(), u, vdot_alone);
+    with_debris.CalcAcceleration(with_debris_data, q, v, u, vdot);
+    alone.CalcAcceleration(alone_data, q.head<13>(), v.head<12>(), u, vdot_alone);
     EXPECT_LT(worst(RelativeError(vdot.head<12>(), vdot_alone)), 1e-14) << "trial " << trial;
 
     // Torque-free: the centre of mass does not accelerate, I_W wdot + w x I_W w = 0, and the
@@ -371,7 +384,8 @@ TEST(MujocoModel, FreeBodyTumblesTorqueFreeAndLeavesTheRobotAlone) {
   // At rest it stays at rest.
   Eigen::VectorXd vdot(18);
   const Eigen::VectorXd q = RandomQ(with_debris, BaseKind::kFree, 13, rng);
-  with_debris.CalcAcceleration(q, Eigen::VectorXd::Zero(18), Eigen::VectorXd::Zero(6), vdot);
+  with_debris.CalcAcceleration(with_debris_data, q, Eigen::VectorXd::Zero(18),
+                               Eigen::VectorXd::Zero(6), vdot);
   EXPECT_EQ(vdot.tail<6>(), Vector6d::Zero());
 }
 
@@ -385,13 +399,14 @@ TEST(MujocoModel, EveryShippedRobotLoadsWithASymmetricPositiveDefiniteMassMatrix
     ++robots;
     const RobotModel robot = LoadUrdfFile(entry.path().string());
     const MujocoModel model(robot);
+    MujocoModelData model_data = model.MakeData();
     const std::string name = entry.path().filename().string();
     ASSERT_EQ(model.num_q(), robot.num_q()) << name;
     ASSERT_EQ(model.num_v(), robot.num_v()) << name;
     ASSERT_EQ(model.num_joints(), robot.num_joints()) << name;
     Eigen::MatrixXd M(model.num_v(), model.num_v());
     for (int trial = 0; trial < 5; ++trial) {
-      model.CalcMassMatrix(RandomQ(model, robot.base_kind(), robot.num_q(), rng), M);
+      model.CalcMassMatrix(model_data, RandomQ(model, robot.base_kind(), robot.num_q(), rng), M);
       EXPECT_EQ(M, M.transpose()) << name;
       EXPECT_EQ(Eigen::LLT<Eigen::MatrixXd>(M).info(), Eigen::Success) << name;
     }
@@ -405,6 +420,7 @@ TEST(MujocoModel, MujocosRejectionIsReportedWithItsMessage) {
   const RobotModel paper = LoadUrdfFile(RobotPath("paper.urdf"));
   try {
     const MujocoModel model(paper, {Payload::PointMass("link1", "tool", 1.0)});
+    MujocoModelData model_data = model.MakeData();
     FAIL() << "a payload named as a body was accepted";
   } catch (const RobotModelError& e) {
     EXPECT_THAT(e.what(), HasSubstr("MuJoCo rejected the MJCF written for the robot: "));
@@ -414,6 +430,7 @@ TEST(MujocoModel, MujocosRejectionIsReportedWithItsMessage) {
   Payload feather = Payload::PointMass("feather", "tool", 1e-20, 1e-20);
   try {
     const MujocoModel model(paper, {}, {feather});
+    MujocoModelData model_data = model.MakeData();
     FAIL() << "a free body lighter than mjMINVAL was accepted";
   } catch (const RobotModelError& e) {
     EXPECT_THAT(e.what(),
@@ -423,11 +440,12 @@ TEST(MujocoModel, MujocosRejectionIsReportedWithItsMessage) {
 
 TEST(MujocoModel, BadArgumentsAreNamed) {
   const MujocoModel model(LoadUrdfFile(RobotPath("ets7.urdf")));
+  MujocoModelData model_data = model.MakeData();
   Eigen::VectorXd q = Eigen::VectorXd::Zero(13), v = Eigen::VectorXd::Zero(12), vdot(12);
   EXPECT_THROW(
       {
         try {
-          model.CalcAcceleration(q, v, Eigen::VectorXd::Zero(6), vdot);
+          model.CalcAcceleration(model_data, q, v, Eigen::VectorXd::Zero(6), vdot);
         } catch (const std::invalid_argument& e) {
           EXPECT_THAT(e.what(), HasSubstr("MujocoModel::CalcAcceleration: q's quaternion at q[0] "
                                           "must be non-zero, got (0, 0, 0, 0)"));
@@ -436,26 +454,28 @@ TEST(MujocoModel, BadArgumentsAreNamed) {
       },
       std::invalid_argument);
   q[0] = 1.0;
-  EXPECT_THROW(model.CalcAcceleration(q, v, Eigen::VectorXd::Zero(5), vdot), std::invalid_argument);
-  EXPECT_THROW(model.CalcBias(q.head(12), v, vdot), std::invalid_argument);
-  EXPECT_THROW(model.CalcBodyPose(q, "nothing"), std::invalid_argument);
+  EXPECT_THROW(model.CalcAcceleration(model_data, q, v, Eigen::VectorXd::Zero(5), vdot),
+               std::invalid_argument);
+  EXPECT_THROW(model.CalcBias(model_data, q.head(12), v, vdot), std::invalid_argument);
+  EXPECT_THROW(model.CalcBodyPose(model_data, q, "nothing"), std::invalid_argument);
 }
 
 TEST(MujocoModel, QueriesDoNotAllocate) {
   const MujocoModel model(LoadUrdfFile(RobotPath("ets7.urdf")), {HeldBox()}, {Debris("debris")});
+  MujocoModelData model_data = model.MakeData();
   std::mt19937 rng(23);
   const Eigen::VectorXd q = RandomQ(model, BaseKind::kFree, 13, rng);
   const Eigen::VectorXd v = Uniform(18, 0.5, rng), u = Uniform(6, 10.0, rng);
   Eigen::VectorXd vdot(18), c(18), q_next(20);
   Eigen::MatrixXd M(18, 18);
   const long before = testing::allocation_count();
-  model.CalcAcceleration(q, v, u, vdot);
-  model.CalcMassMatrix(q, M);
-  model.CalcBias(q, v, c);
-  const double energy = model.CalcKineticEnergy(q, v);
-  const Vector6d h = model.CalcMomentum(q, v);
-  const Eigen::Isometry3d X = model.CalcBodyPose(q, "box");
-  model.IntegrateQ(q, v, 0.01, q_next);
+  model.CalcAcceleration(model_data, q, v, u, vdot);
+  model.CalcMassMatrix(model_data, q, M);
+  model.CalcBias(model_data, q, v, c);
+  const double energy = model.CalcKineticEnergy(model_data, q, v);
+  const Vector6d h = model.CalcMomentum(model_data, q, v);
+  const Eigen::Isometry3d X = model.CalcBodyPose(model_data, q, "box");
+  model.IntegrateQ(model_data, q, v, 0.01, q_next);
   EXPECT_EQ(testing::allocation_count() - before, 0);
   EXPECT_TRUE(vdot.allFinite() && M.allFinite() && c.allFinite() && std::isfinite(energy) &&
               h.allFinite() && X.matrix().allFinite() && q_next.allFinite());
@@ -492,6 +512,7 @@ TEST_P(MujocoVsSimbodyPlant, AccelerationsAgreeForEveryShippedRobot) {
     setup.payloads.push_back(box);
   }
   const MujocoModel mujoco(setup.robot, setup.payloads);
+  MujocoModelData mujoco_data = mujoco.MakeData();
   const SimbodyPlant plant("plant", setup);
   auto context = plant.CreateDefaultContext();
   WorstError worst("mujoco vs simbody, " + GetParam().file);
@@ -505,7 +526,7 @@ TEST_P(MujocoVsSimbodyPlant, AccelerationsAgreeForEveryShippedRobot) {
     Eigen::VectorXd simbody(mujoco.num_v());
     simbody << context->Eval(plant.output("xdd_s")), context->Eval(plant.output("qdd_m"));
     Eigen::VectorXd vdot(mujoco.num_v());
-    mujoco.CalcAcceleration(q, v, u, vdot);
+    mujoco.CalcAcceleration(mujoco_data, q, v, u, vdot);
     EXPECT_LT(worst(RelativeError(vdot, simbody)), 1e-8) << "trial " << trial;
   }
 }
@@ -515,6 +536,50 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(ShippedCase{"paper.urdf", false}, ShippedCase{"paper.urdf", true},
                       ShippedCase{"planar3.urdf", false}, ShippedCase{"planar3.urdf", true},
                       ShippedCase{"ets7.urdf", false}, ShippedCase{"ets7.urdf", true}));
+
+TEST(MujocoModel, TwoThreadsQueryOneModelWithTwoDataObjectsAtOnce) {
+  const MujocoModel model(LoadUrdfFile(RobotPath("ets7.urdf")), {HeldBox()}, {Debris("debris")});
+  std::mt19937 rng(13);
+  const int nv = model.num_v();
+  std::vector<Eigen::VectorXd> qs(200), vs(200), expected(200);
+  // M, c and the momentum at a state, in one vector.
+  const auto queries = [&](MujocoModelData& data, int i) {
+    Eigen::VectorXd all(nv * nv + nv + 6);
+    Eigen::MatrixXd M(nv, nv);
+    model.CalcMassMatrix(data, qs[i], M);
+    all.head(nv * nv) = M.reshaped();
+    model.CalcBias(data, qs[i], vs[i], all.segment(nv * nv, nv));
+    all.tail(6) = model.CalcMomentum(data, qs[i], vs[i]);
+    return all;
+  };
+  MujocoModelData reference = model.MakeData();
+  for (int i = 0; i < 200; ++i) {
+    qs[i] = RandomQ(model, BaseKind::kFree, model.num_q() - 7, rng);
+    vs[i] = Uniform(nv, 1.0, rng);
+    expected[i] = queries(reference, i);
+  }
+  std::vector<Eigen::VectorXd> forward(200), backward(200);
+  std::thread one([&] {
+    MujocoModelData data = model.MakeData();
+    for (int i = 0; i < 200; ++i) forward[i] = queries(data, i);
+  });
+  std::thread two([&] {
+    MujocoModelData data = model.MakeData();
+    for (int i = 199; i >= 0; --i) backward[i] = queries(data, i);
+  });
+  one.join();
+  two.join();
+  for (int i = 0; i < 200; ++i) {
+    EXPECT_EQ(forward[i], expected[i]) << i;
+    EXPECT_EQ(backward[i], expected[i]) << i;
+  }
+  const MujocoModel other(LoadUrdfFile(RobotPath("ets7.urdf")));
+  MujocoModelData foreign = other.MakeData();
+  Eigen::MatrixXd M(nv, nv);
+  EXPECT_THAT([&] { model.CalcMassMatrix(foreign, qs[0], M); },
+              ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr(
+                  "MujocoModel::CalcMassMatrix: the data was made by another model")));
+}
 
 }  // namespace
 }  // namespace iac

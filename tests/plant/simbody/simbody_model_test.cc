@@ -3,6 +3,8 @@
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -49,13 +51,14 @@ class ModelVsClosedForm : public ::testing::TestWithParam<Case> {};
 TEST_P(ModelVsClosedForm, FullAndReducedDynamicsMatchLagrangian) {
   const RobotParameters p = OddRobot(GetParam().links, GetParam().payload);
   const SimbodyModel model(PlanarSetup(p));
+  SimbodyModelData model_data = model.MakeData();
   const ClosedFormPlanarRobot reference(p, /*with_payload=*/true);
   const int n = p.num_joints();
   ReducedDynamics d = ReducedDynamics::Sized(3, n);
   std::mt19937 rng(7);
   for (int trial = 0; trial < 8; ++trial) {
     const RandomState s = MakeRandomState(n, rng);
-    model.CalcReducedDynamics(s.q, s.v, &d);
+    model.CalcReducedDynamics(model_data, s.q, s.v, &d);
     const Eigen::MatrixXd H = reference.H(s.q);
     const Eigen::VectorXd V = reference.V(s.q, s.v);
     EXPECT_LT(RelativeError(d.H_ss, H.topLeftCorner(3, 3)), 1e-12) << "trial " << trial;
@@ -77,6 +80,7 @@ TEST_P(ModelVsClosedForm, FullAndReducedDynamicsMatchLagrangian) {
 TEST_P(ModelVsClosedForm, EndEffectorMatchesClosedFormAndFiniteDifferences) {
   const RobotParameters p = OddRobot(GetParam().links, GetParam().payload);
   const SimbodyModel model(PlanarSetup(p));
+  SimbodyModelData model_data = model.MakeData();
   const ClosedFormPlanarRobot reference(p, true);
   const int n = p.num_joints();
   TaskKinematics k = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, n);
@@ -85,7 +89,7 @@ TEST_P(ModelVsClosedForm, EndEffectorMatchesClosedFormAndFiniteDifferences) {
   const double h = 1e-6;
   for (int trial = 0; trial < 6; ++trial) {
     const RandomState s = MakeRandomState(n, rng);
-    model.CalcTaskKinematics(s.q, s.v, &k);
+    model.CalcTaskKinematics(model_data, s.q, s.v, &k);
     EXPECT_LT((k.pose - reference.TipPosition(s.q)).norm(), 1e-12);
     const Eigen::MatrixXd J = reference.TipJacobian(s.q);
     EXPECT_LT(RelativeError(k.J_s, J.leftCols(3)), 1e-12);
@@ -98,8 +102,8 @@ TEST_P(ModelVsClosedForm, EndEffectorMatchesClosedFormAndFiniteDifferences) {
       Eigen::VectorXd qp = s.q, qm = s.q;
       qp[j] += h;
       qm[j] -= h;
-      model.CalcTaskKinematics(qp, s.v, &kp);
-      model.CalcTaskKinematics(qm, s.v, &km);
+      model.CalcTaskKinematics(model_data, qp, s.v, &kp);
+      model.CalcTaskKinematics(model_data, qm, s.v, &km);
       J_fd.col(j) = (kp.pose - km.pose) / (2 * h);
     }
     EXPECT_LT(RelativeError(k.J_s, J_fd.leftCols(3)), 1e-8);
@@ -107,8 +111,8 @@ TEST_P(ModelVsClosedForm, EndEffectorMatchesClosedFormAndFiniteDifferences) {
     // eq. (47): xd = J_s xd_s + J_m qd_m.
     EXPECT_LT(RelativeError(k.velocity, k.J_s * s.v.head(3) + k.J_m * s.v.tail(n)), 1e-12);
     // Bias = d/dt (J) v along q(t) = q + t v with v held: d/dt of the velocity.
-    model.CalcTaskKinematics(s.q + h * s.v, s.v, &kp);
-    model.CalcTaskKinematics(s.q - h * s.v, s.v, &km);
+    model.CalcTaskKinematics(model_data, s.q + h * s.v, s.v, &kp);
+    model.CalcTaskKinematics(model_data, s.q - h * s.v, s.v, &km);
     EXPECT_LT(RelativeError(k.bias, (kp.velocity - km.velocity) / (2 * h)), 1e-7);
   }
 }
@@ -116,6 +120,7 @@ TEST_P(ModelVsClosedForm, EndEffectorMatchesClosedFormAndFiniteDifferences) {
 TEST_P(ModelVsClosedForm, GeneralizedJacobianGivesTipVelocityAtZeroMomentum) {
   const RobotParameters p = OddRobot(GetParam().links, GetParam().payload);
   const SimbodyModel model(PlanarSetup(p));
+  SimbodyModelData model_data = model.MakeData();
   const ClosedFormPlanarRobot reference(p, true);
   const int n = p.num_joints();
   std::mt19937 rng(13);
@@ -126,9 +131,9 @@ TEST_P(ModelVsClosedForm, GeneralizedJacobianGivesTipVelocityAtZeroMomentum) {
     // base rows with H_ss xd_s + H_sm qd_m = 0.
     const Eigen::MatrixXd H = reference.H(s.q);
     s.v.head(3) = -H.topLeftCorner(3, 3).ldlt().solve(H.topRightCorner(3, n) * s.v.tail(n));
-    const SystemMomentum h = model.CalcMomentum(s.q, s.v);
+    const SystemMomentum h = model.CalcMomentum(model_data, s.q, s.v);
     EXPECT_LT(h.linear.norm() + h.angular.norm(), 1e-9);
-    model.CalcTaskKinematics(s.q, s.v, &k);
+    model.CalcTaskKinematics(model_data, s.q, s.v, &k);
     EXPECT_LT(RelativeError(k.J_star * s.v.tail(n), k.velocity), 1e-10);
   }
 }
@@ -136,6 +141,7 @@ TEST_P(ModelVsClosedForm, GeneralizedJacobianGivesTipVelocityAtZeroMomentum) {
 TEST_P(ModelVsClosedForm, MomentumAndKineticEnergyMatchClosedForm) {
   const RobotParameters p = OddRobot(GetParam().links, GetParam().payload);
   const SimbodyModel model(PlanarSetup(p));
+  SimbodyModelData model_data = model.MakeData();
   const ClosedFormPlanarRobot reference(p, true);
   std::mt19937 rng(17);
   for (int trial = 0; trial < 5; ++trial) {
@@ -143,13 +149,13 @@ TEST_P(ModelVsClosedForm, MomentumAndKineticEnergyMatchClosedForm) {
     // The closed form's (p_x, p_y, L_z) about the origin; the model's angular momentum is
     // about the centre of mass c: L_c = L_o - (c x p).
     const Eigen::Vector3d expected = reference.Momentum(s.q, s.v);
-    const SystemMomentum h = model.CalcMomentum(s.q, s.v);
+    const SystemMomentum h = model.CalcMomentum(model_data, s.q, s.v);
     const Eigen::Vector3d p_world(expected.x(), expected.y(), 0.0);
     const double L_c = expected.z() - h.center_of_mass.cross(p_world).z();
     EXPECT_LT(RelativeError(h.linear, p_world), 1e-12);
     EXPECT_NEAR(h.angular.z(), L_c, 1e-12 * std::abs(expected.z()) + 1e-12);
     EXPECT_NEAR(h.angular.head<2>().norm(), 0.0, 1e-12);
-    EXPECT_NEAR(model.CalcKineticEnergy(s.q, s.v), reference.KineticEnergy(s.q, s.v),
+    EXPECT_NEAR(model.CalcKineticEnergy(model_data, s.q, s.v), reference.KineticEnergy(s.q, s.v),
                 1e-12 * reference.KineticEnergy(s.q, s.v));
   }
 }
@@ -160,10 +166,11 @@ INSTANTIATE_TEST_SUITE_P(Robots, ModelVsClosedForm,
 
 TEST(SimbodyModel, PaperRobotStartsWithTheTipAtOnePointFiveRootThree) {
   const SimbodyModel model(PlanarSetup(RobotParameters::Paper()));
+  SimbodyModelData model_data = model.MakeData();
   Eigen::VectorXd q(5), v = Eigen::VectorXd::Zero(5);
   q << 0, 0, 0, 0, 2 * M_PI / 3;
   TaskKinematics k = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
-  model.CalcTaskKinematics(q, v, &k);
+  model.CalcTaskKinematics(model_data, q, v, &k);
   EXPECT_NEAR(k.pose.x(), 1.5, 1e-14);
   EXPECT_NEAR(k.pose.y(), std::sqrt(3.0), 1e-14);
   EXPECT_EQ(k.velocity, Eigen::VectorXd(Eigen::Vector2d::Zero()));
@@ -173,14 +180,16 @@ TEST(SimbodyModel, PaperRobotStartsWithTheTipAtOnePointFiveRootThree) {
 TEST(SimbodyModel, PayloadChangesTheReducedModelAsAPointMassAtTheTip) {
   RobotParameters p = RobotParameters::Paper();
   const SimbodyModel bare(PlanarSetup(p));
+  SimbodyModelData bare_data = bare.MakeData();
   p.payload_mass = 200.0;
   const SimbodyModel loaded(PlanarSetup(p));
+  SimbodyModelData loaded_data = loaded.MakeData();
   Eigen::VectorXd q(5), v(5);
   q << 0.2, 0.1, -0.3, 0.4, 1.9;
   v << 0.1, -0.2, 0.3, 0.5, -0.7;
   ReducedDynamics a = ReducedDynamics::Sized(3, 2), b = ReducedDynamics::Sized(3, 2);
-  bare.CalcReducedDynamics(q, v, &a);
-  loaded.CalcReducedDynamics(q, v, &b);
+  bare.CalcReducedDynamics(bare_data, q, v, &a);
+  loaded.CalcReducedDynamics(loaded_data, q, v, &b);
   // The total mass (H_ss(x, x)) grows by exactly the payload.
   EXPECT_NEAR(b.H_ss(1, 1) - a.H_ss(1, 1), 200.0, 1e-9);
   EXPECT_NEAR(a.H_ss(1, 1), 550.0, 1e-9);
@@ -190,15 +199,16 @@ TEST(SimbodyModel, PayloadChangesTheReducedModelAsAPointMassAtTheTip) {
 TEST(SimbodyModel, GeneralizedParametersAreRowWiseInverseAndBias) {
   const RobotParameters p = OddRobot(3, 40.0);
   const SimbodyModel model(PlanarSetup(p));
+  SimbodyModelData model_data = model.MakeData();
   const int n = 3;
   Eigen::VectorXd q(6), v(6);
   q << 0.3, 1.0, -2.0, 0.5, -1.2, 2.2;
   v << 0.2, 0.1, -0.4, 0.7, -0.3, 0.9;
   Eigen::VectorXd x;
-  model.CalcGeneralizedParameters(q, v, &x);
+  model.CalcGeneralizedParameters(model_data, q, v, &x);
   ASSERT_EQ(x.size(), n * (n + 1));
   ReducedDynamics d = ReducedDynamics::Sized(3, n);
-  model.CalcReducedDynamics(q, v, &d);
+  model.CalcReducedDynamics(model_data, q, v, &d);
   // x = [m_1; b_1; m_2; b_2; m_3; b_3], m_i^T = row i of H_m^-1.
   for (int i = 0; i < n; ++i) {
     const Eigen::RowVectorXd m_i = x.segment(i * (n + 1), n).transpose();
@@ -223,42 +233,47 @@ TEST(SimbodyModel, GeneralizedParametersAreRowWiseInverseAndBias) {
 TEST(SimbodyModel, InterleavedQueriesAtDifferentStatesAreNotStale) {
   const RobotParameters p = OddRobot(2, 60.0);
   const SimbodyModel model(PlanarSetup(p));
+  SimbodyModelData model_data = model.MakeData();
   std::mt19937 rng(3);
   const RandomState s1 = MakeRandomState(2, rng), s2 = MakeRandomState(2, rng);
   ReducedDynamics d1 = ReducedDynamics::Sized(3, 2), d2 = d1, again = d1;
   TaskKinematics k1 = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2), k2 = k1;
-  model.CalcReducedDynamics(s1.q, s1.v, &d1);
-  model.CalcTaskKinematics(s2.q, s2.v, &k2);
-  model.CalcReducedDynamics(s2.q, s2.v, &d2);
-  model.CalcTaskKinematics(s1.q, s1.v, &k1);
-  model.CalcReducedDynamics(s1.q, s1.v, &again);
+  model.CalcReducedDynamics(model_data, s1.q, s1.v, &d1);
+  model.CalcTaskKinematics(model_data, s2.q, s2.v, &k2);
+  model.CalcReducedDynamics(model_data, s2.q, s2.v, &d2);
+  model.CalcTaskKinematics(model_data, s1.q, s1.v, &k1);
+  model.CalcReducedDynamics(model_data, s1.q, s1.v, &again);
   const SimbodyModel fresh(PlanarSetup(p));
+  SimbodyModelData fresh_data = fresh.MakeData();
   ReducedDynamics expected = ReducedDynamics::Sized(3, 2);
   TaskKinematics expected_k = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
-  fresh.CalcReducedDynamics(s1.q, s1.v, &expected);
-  fresh.CalcTaskKinematics(s1.q, s1.v, &expected_k);
+  fresh.CalcReducedDynamics(fresh_data, s1.q, s1.v, &expected);
+  fresh.CalcTaskKinematics(fresh_data, s1.q, s1.v, &expected_k);
   EXPECT_EQ(again.H_m, expected.H_m);
   EXPECT_EQ(again.V_m, expected.V_m);
   EXPECT_EQ(k1.J_star, expected_k.J_star);
   EXPECT_EQ(k1.pose, expected_k.pose);
   // Only v changes: V must follow, H must not.
   Eigen::VectorXd v = s1.v * 2.0;
-  model.CalcReducedDynamics(s1.q, v, &d2);
+  model.CalcReducedDynamics(model_data, s1.q, v, &d2);
   EXPECT_EQ(d2.H_m, d1.H_m);
   EXPECT_LT(RelativeError(d2.V_m, 4.0 * d1.V_m), 1e-12);  // V is quadratic in v
 }
 
 TEST(SimbodyModel, RejectsBadSizesAndBadParameters) {
   const SimbodyModel model(PlanarSetup(RobotParameters::Paper()));
+  SimbodyModelData model_data = model.MakeData();
   ReducedDynamics d = ReducedDynamics::Sized(3, 2);
-  EXPECT_THAT([&] { model.CalcReducedDynamics(Eigen::VectorXd(4), Eigen::VectorXd(5), &d); },
-              ::testing::ThrowsMessage<std::invalid_argument>(::testing::StrEq(
-                  "SimbodyModel::CalcReducedDynamics: q and v must have 5 and 5 entries "
-                  "(plant/model/coordinates.h), got 4 and 5")));
+  EXPECT_THAT(
+      [&] { model.CalcReducedDynamics(model_data, Eigen::VectorXd(4), Eigen::VectorXd(5), &d); },
+      ::testing::ThrowsMessage<std::invalid_argument>(
+          ::testing::StrEq("SimbodyModel::CalcReducedDynamics: q and v must have 5 and 5 entries "
+                           "(plant/model/coordinates.h), got 4 and 5")));
   TaskKinematics k = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
-  EXPECT_THAT([&] { model.CalcTaskKinematics(Eigen::VectorXd(5), Eigen::VectorXd(2), &k); },
-              ::testing::ThrowsMessage<std::invalid_argument>(
-                  ::testing::HasSubstr("CalcTaskKinematics: q and v must have 5 and 5 entries")));
+  EXPECT_THAT(
+      [&] { model.CalcTaskKinematics(model_data, Eigen::VectorXd(5), Eigen::VectorXd(2), &k); },
+      ::testing::ThrowsMessage<std::invalid_argument>(
+          ::testing::HasSubstr("CalcTaskKinematics: q and v must have 5 and 5 entries")));
   RobotParameters bad = RobotParameters::Paper();
   bad.links[1].inertia = 0.0;
   EXPECT_THAT([&] { SimbodyModel m(PlanarSetup(bad)); },
@@ -272,6 +287,7 @@ TEST(SimbodyModel, AllocatesOnlyInsideSimbodyOperatorsAtANewState) {
   RobotParameters p = RobotParameters::Paper();
   p.payload_mass = 200.0;
   const SimbodyModel model(PlanarSetup(p));
+  SimbodyModelData model_data = model.MakeData();
   ReducedDynamics d = ReducedDynamics::Sized(3, 2);
   TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
   Eigen::VectorXd x(6);
@@ -284,23 +300,23 @@ TEST(SimbodyModel, AllocatesOnlyInsideSimbodyOperatorsAtANewState) {
     return testing::allocation_count().load() - before;
   };
   count([&] {  // warm-up: the first realization sizes Simbody's caches
-    model.CalcReducedDynamics(q, v, &d);
-    model.CalcTaskKinematics(q, v, &kin);
-    model.CalcGeneralizedParameters(q, v, &x);
+    model.CalcReducedDynamics(model_data, q, v, &d);
+    model.CalcTaskKinematics(model_data, q, v, &kin);
+    model.CalcGeneralizedParameters(model_data, q, v, &x);
   });
   long new_state = 0, end_effector = 0;
   for (int k = 1; k <= 5; ++k) {
     q(4) = 1.9 + 0.01 * k;
-    new_state += count([&] { model.CalcReducedDynamics(q, v, &d); });
+    new_state += count([&] { model.CalcReducedDynamics(model_data, q, v, &d); });
     // At the same (q, v): cached, no allocation.
-    EXPECT_EQ(count([&] { model.CalcReducedDynamics(q, v, &d); }), 0);
-    EXPECT_EQ(count([&] { model.CalcGeneralizedParameters(q, v, &x); }), 0);
+    EXPECT_EQ(count([&] { model.CalcReducedDynamics(model_data, q, v, &d); }), 0);
+    EXPECT_EQ(count([&] { model.CalcGeneralizedParameters(model_data, q, v, &x); }), 0);
     // Simbody's station Jacobian allocates on every call.
-    end_effector += count([&] { model.CalcTaskKinematics(q, v, &kin); });
+    end_effector += count([&] { model.CalcTaskKinematics(model_data, q, v, &kin); });
     q(3) += 1e-3;  // a new state: realization itself does not allocate
     EXPECT_EQ(count([&] {
-                model.CalcMomentum(q, v);
-                model.CalcKineticEnergy(q, v);
+                model.CalcMomentum(model_data, q, v);
+                model.CalcKineticEnergy(model_data, q, v);
               }),
               0);
   }
@@ -369,6 +385,7 @@ TEST_P(TaskKinematicsOfEveryRobot, JacobianAndBiasMatchFiniteDifferences) {
   RobotSetup setup{LoadUrdfFile(RobotFile(GetParam().file)), {}, {}};
   setup.task.kind = GetParam().kind;
   const SimbodyModel model(setup);
+  SimbodyModelData model_data = model.MakeData();
   const RobotModel& robot = setup.robot;
   const int nb = NumBaseV(robot.base_kind()), n = robot.num_joints();
   TaskKinematics k = TaskKinematics::Sized(GetParam().kind, nb, n), kp = k, km = k;
@@ -377,9 +394,9 @@ TEST_P(TaskKinematicsOfEveryRobot, JacobianAndBiasMatchFiniteDifferences) {
   for (int trial = 0; trial < 5; ++trial) {
     Eigen::VectorXd q, v;
     RandomRobotState(robot, rng, &q, &v);
-    model.CalcTaskKinematics(q, v, &k);
-    model.CalcTaskKinematics(Advance(robot, q, v, h), v, &kp);
-    model.CalcTaskKinematics(Advance(robot, q, v, -h), v, &km);
+    model.CalcTaskKinematics(model_data, q, v, &k);
+    model.CalcTaskKinematics(model_data, Advance(robot, q, v, h), v, &kp);
+    model.CalcTaskKinematics(model_data, Advance(robot, q, v, -h), v, &km);
     const Eigen::VectorXd velocity_fd = PoseDifference(GetParam().kind, kp.pose, km.pose) / (2 * h);
     const Eigen::VectorXd Jv = k.J_s * v.head(nb) + k.J_m * v.tail(n);
     EXPECT_LT(RelativeError(Jv, velocity_fd), 1e-7) << "trial " << trial;
@@ -411,6 +428,8 @@ TEST(SimbodyModelSpatial, ThePaperRobotOnAFreeBaseEqualsThePlanarModelInThePlane
   RobotSetup spatial = planar;
   spatial.robot = WithFreeBase(planar.robot);
   const SimbodyModel planar_model(planar), spatial_model(spatial);
+  SimbodyModelData planar_model_data = planar_model.MakeData();
+  SimbodyModelData spatial_model_data = spatial_model.MakeData();
   std::mt19937 rng(29);
   std::uniform_real_distribution<double> d(-1.0, 1.0);
   for (int trial = 0; trial < 5; ++trial) {
@@ -424,14 +443,14 @@ TEST(SimbodyModelSpatial, ThePaperRobotOnAFreeBaseEqualsThePlanarModelInThePlane
     qs << std::cos(q[0] / 2), 0, 0, std::sin(q[0] / 2), q[1], q[2], 0, q[3], q[4];
     vs << 0, 0, v[0], v[1], v[2], 0, v[3], v[4];
     ReducedDynamics a = ReducedDynamics::Sized(3, 2), b = ReducedDynamics::Sized(6, 2);
-    planar_model.CalcReducedDynamics(q, v, &a);
-    spatial_model.CalcReducedDynamics(qs, vs, &b);
+    planar_model.CalcReducedDynamics(planar_model_data, q, v, &a);
+    spatial_model.CalcReducedDynamics(spatial_model_data, qs, vs, &b);
     EXPECT_LT(RelativeError(b.H_m, a.H_m), 1e-10) << trial;
     EXPECT_LT(RelativeError(b.V_m, a.V_m), 1e-10) << trial;
     TaskKinematics ka = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
     TaskKinematics kb = TaskKinematics::Sized(TaskKind::kPlanarPosition, 6, 2);
-    planar_model.CalcTaskKinematics(q, v, &ka);
-    spatial_model.CalcTaskKinematics(qs, vs, &kb);
+    planar_model.CalcTaskKinematics(planar_model_data, q, v, &ka);
+    spatial_model.CalcTaskKinematics(spatial_model_data, qs, vs, &kb);
     // The planar base's (theta, x, y) are the free base's (w_z, v_x, v_y).
     Eigen::MatrixXd J_s_in_plane(2, 3);
     J_s_in_plane << kb.J_s.col(2), kb.J_s.col(3), kb.J_s.col(4);
@@ -452,14 +471,16 @@ TEST(SimbodyModelSpatial, PaperUrdfBuildsTodaysSystem) {
   RobotSetup from_file{LoadUrdfFile(std::string(IAC_SOURCE_DIR) + "/robots/paper.urdf"), {}, {}};
   from_file.task.frame = "tool";
   const SimbodyModel urdf(from_file), parameters(PlanarSetup(RobotParameters::Paper()));
+  SimbodyModelData urdf_data = urdf.MakeData();
+  SimbodyModelData parameters_data = parameters.MakeData();
   std::mt19937 rng(31);
   std::uniform_real_distribution<double> d(-2.0, 2.0);
   ReducedDynamics a = ReducedDynamics::Sized(3, 2), b = a;
   for (int trial = 0; trial < 10; ++trial) {
     const Eigen::VectorXd q = Eigen::VectorXd::NullaryExpr(5, [&] { return d(rng); });
     const Eigen::VectorXd v = Eigen::VectorXd::NullaryExpr(5, [&] { return d(rng); });
-    urdf.CalcReducedDynamics(q, v, &a);
-    parameters.CalcReducedDynamics(q, v, &b);
+    urdf.CalcReducedDynamics(urdf_data, q, v, &a);
+    parameters.CalcReducedDynamics(parameters_data, q, v, &b);
     for (const auto& [x, y] :
          {std::pair{&a.H_ss, &b.H_ss}, std::pair{&a.H_sm, &b.H_sm}, std::pair{&a.H_mm, &b.H_mm}}) {
       EXPECT_LT((*x - *y).norm(), 1e-12 * y->norm()) << trial;
@@ -467,6 +488,69 @@ TEST(SimbodyModelSpatial, PaperUrdfBuildsTodaysSystem) {
     EXPECT_LT((a.V_s - b.V_s).norm(), 1e-12 * std::max(1.0, b.V_s.norm())) << trial;
     EXPECT_LT((a.V_mq - b.V_mq).norm(), 1e-12 * std::max(1.0, b.V_mq.norm())) << trial;
   }
+}
+
+/// Every query of `model` at (q, v) with `data`, gathered (task kinematics, reduced
+/// dynamics, x, momentum, energy), for comparing two evaluations bit for bit.
+Eigen::VectorXd AllQueries(const SimbodyModel& model, SimbodyModelData& data,
+                           const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  ReducedDynamics d = ReducedDynamics::Sized(model.num_base_v(), model.num_joints());
+  TaskKinematics k =
+      TaskKinematics::Sized(model.task_kind(), model.num_base_v(), model.num_joints());
+  Eigen::VectorXd x;
+  model.CalcTaskKinematics(data, q, v, &k);
+  model.CalcReducedDynamics(data, q, v, &d);
+  model.CalcGeneralizedParameters(data, q, v, &x);
+  const SystemMomentum h = model.CalcMomentum(data, q, v);
+  std::vector<double> all;
+  for (const Eigen::MatrixXd& m : {d.H_m, Eigen::MatrixXd(d.V_m), k.J_star, Eigen::MatrixXd(k.pose),
+                                   Eigen::MatrixXd(x), Eigen::MatrixXd(h.angular)}) {
+    all.insert(all.end(), m.data(), m.data() + m.size());
+  }
+  all.push_back(model.CalcKineticEnergy(data, q, v));
+  return Eigen::Map<Eigen::VectorXd>(all.data(), static_cast<Eigen::Index>(all.size()));
+}
+
+TEST(SimbodyModel, TwoThreadsQueryOneModelWithTwoDataObjectsAtOnce) {
+  RobotSetup setup{LoadUrdfFile(RobotFile("ets7.urdf")), {}, {}};
+  setup.task.kind = TaskKind::kPose;
+  const SimbodyModel model(setup);
+  std::mt19937 rng(11);
+  std::vector<Eigen::VectorXd> qs(200), vs(200), expected(200);
+  SimbodyModelData reference = model.MakeData();
+  for (int i = 0; i < 200; ++i) {
+    RandomRobotState(setup.robot, rng, &qs[i], &vs[i]);
+    expected[i] = AllQueries(model, reference, qs[i], vs[i]);
+  }
+  // Each thread walks every state with its own data, in its own order, both at once.
+  std::vector<Eigen::VectorXd> forward(200), backward(200);
+  std::thread one([&] {
+    SimbodyModelData data = model.MakeData();
+    for (int i = 0; i < 200; ++i) forward[i] = AllQueries(model, data, qs[i], vs[i]);
+  });
+  std::thread two([&] {
+    SimbodyModelData data = model.MakeData();
+    for (int i = 199; i >= 0; --i) backward[i] = AllQueries(model, data, qs[i], vs[i]);
+  });
+  one.join();
+  two.join();
+  for (int i = 0; i < 200; ++i) {
+    EXPECT_EQ(forward[i], expected[i]) << i;
+    EXPECT_EQ(backward[i], expected[i]) << i;
+  }
+}
+
+TEST(SimbodyModel, DataOfAnotherModelIsRejected) {
+  const SimbodyModel model(PlanarSetup(RobotParameters::Paper()));
+  const SimbodyModel other(PlanarSetup(RobotParameters::Paper()));
+  SimbodyModelData data = other.MakeData();
+  ReducedDynamics d = ReducedDynamics::Sized(3, 2);
+  EXPECT_THAT(
+      [&] {
+        model.CalcReducedDynamics(data, Eigen::VectorXd::Zero(5), Eigen::VectorXd::Zero(5), &d);
+      },
+      ::testing::ThrowsMessage<std::invalid_argument>(::testing::HasSubstr(
+          "SimbodyModel::CalcReducedDynamics: the data was made by another model")));
 }
 
 }  // namespace

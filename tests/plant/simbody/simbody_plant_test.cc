@@ -198,8 +198,9 @@ TEST_P(PlantAccelerations, MatchClosedFormReducedDynamics) {
     EXPECT_LT(RelativeError(context->Eval(plant.output("xdd_s")), xdd_s), 1e-9) << trial;
     // The tip's acceleration, eq. (48): J_s xdd_s + J_m qdd_m + bias.
     const SimbodyModel model(PlanarSetup(truth));
+    SimbodyModelData model_data = model.MakeData();
     TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
-    model.CalcTaskKinematics(q, v, &kin);
+    model.CalcTaskKinematics(model_data, q, v, &kin);
     const Eigen::Vector2d ee_acceleration = kin.J_s * xdd_s + kin.J_m * qdd + kin.bias;
     EXPECT_LT(RelativeError(context->EvalMatrix(plant.output("J")),
                             (Eigen::MatrixXd(2, 5) << kin.J_s, kin.J_m).finished()),
@@ -233,7 +234,7 @@ TEST_P(PlantAccelerations, MatchClosedFormReducedDynamics) {
     // Momentum (L_z about the centre of mass c, p_x, p_y) and energy against the closed
     // form (whose L_z is about the origin: L_c = L_o - (c x p)).
     const Eigen::Vector3d h = reference.Momentum(q, v);
-    const SystemMomentum model_momentum = model.CalcMomentum(q, v);
+    const SystemMomentum model_momentum = model.CalcMomentum(model_data, q, v);
     const Eigen::Vector3d p(h.x(), h.y(), 0.0);
     const Eigen::Vector3d expected(h.z() - model_momentum.center_of_mass.cross(p).z(), h.x(),
                                    h.y());
@@ -319,6 +320,7 @@ TEST(SimbodyPlant, AfterReleaseThePayloadFliesStraightAndTheRobotIsUnloaded) {
     p.payload_mass = 0;
     return PlanarSetup(p);
   }());
+  SimbodyModelData unloaded_data = unloaded.MakeData();
   RobotParameters unloaded_parameters = truth;
   unloaded_parameters.payload_mass = 0.0;
   const ClosedFormPlanarRobot unloaded_reference(unloaded_parameters, false);
@@ -358,7 +360,7 @@ TEST(SimbodyPlant, AfterReleaseThePayloadFliesStraightAndTheRobotIsUnloaded) {
       unloaded_reference.Reduced(q, v, &H_m, &V_m);
       EXPECT_LT(RelativeError(qdd, H_m.ldlt().solve(u - V_m)), 1e-9) << c.time();
       ReducedDynamics d = ReducedDynamics::Sized(3, 2);
-      unloaded.CalcReducedDynamics(q, v, &d);
+      unloaded.CalcReducedDynamics(unloaded_data, q, v, &d);
       EXPECT_LT(RelativeError(c.EvalMatrix(plant.output("H_m")), d.H_m), 1e-12);
       EXPECT_LT(RelativeError(c.Eval(plant.output("V_m")), d.V_m), 1e-12);
     }
@@ -544,8 +546,9 @@ TEST(SimbodyPlantSpatial, TheTrueModelLeavesAFreePayloadOut) {
   RobotSetup holding_box = setup;
   holding_box.payloads = {setup.payloads[1]};
   const SimbodyModel model(holding_box);
+  SimbodyModelData model_data = model.MakeData();
   ReducedDynamics d = ReducedDynamics::Sized(6, 6);
-  model.CalcReducedDynamics(q, v, &d);
+  model.CalcReducedDynamics(model_data, q, v, &d);
   EXPECT_LT(RelativeError(context->EvalMatrix(plant.output("H_m")), d.H_m), 1e-10);
   EXPECT_LT(RelativeError(context->Eval(plant.output("V_m")), d.V_m), 1e-9);
 }
