@@ -5,8 +5,9 @@
 
 namespace iac {
 
-std::unique_ptr<LeafBlock> MakePlant(PlantEngine engine, std::string name, const RobotSetup& setup,
-                                     Eigen::VectorXd q0, Eigen::VectorXd v0) {
+std::unique_ptr<FreeFloatingPlant> MakePlant(PlantEngine engine, std::string name,
+                                             const RobotSetup& setup, Eigen::VectorXd q0,
+                                             Eigen::VectorXd v0) {
   if (engine == PlantEngine::kMujoco) {
     return std::make_unique<MujocoPlant>(std::move(name), setup, std::move(q0), std::move(v0));
   }

@@ -69,3 +69,25 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(doc_paths_finds_a_stale_path PROPERTIES
                        PASS_REGULAR_EXPRESSION "README.md:1: names plant/free_floating_plant.h")
 endif()
+
+# The libraries' includes keep the layers of docs/design.md and have no cycle
+# (scripts/check-includes.py), and the check catches an include that points up a layer and a
+# cycle, in a small tree of its own.
+if(Python3_Interpreter_FOUND)
+  set(include_check ${PROJECT_SOURCE_DIR}/scripts/check-includes.py)
+  add_test(NAME include_layers COMMAND ${Python3_EXECUTABLE} ${include_check} ${PROJECT_SOURCE_DIR})
+  set(bad ${CMAKE_CURRENT_BINARY_DIR}/include_layers_bad)
+  file(WRITE ${bad}/plant/model/robot.h "#include \"blocks/control/law.h\"\n")
+  file(WRITE ${bad}/blocks/control/law.h "#include \"plant/model/robot.h\"\n")
+  file(WRITE ${bad}/diagrams/sweep/plan.h "#include \"diagrams/animation/page.h\"\n")
+  file(WRITE ${bad}/diagrams/animation/page.h "\n")
+  add_test(NAME include_layers_finds_an_upward_include COMMAND ${Python3_EXECUTABLE} ${include_check} ${bad})
+  set_tests_properties(include_layers_finds_an_upward_include PROPERTIES PASS_REGULAR_EXPRESSION
+    "plant/model/robot.h:1: includes blocks/control/law.h, a layer above")
+  add_test(NAME include_layers_finds_a_cycle COMMAND ${Python3_EXECUTABLE} ${include_check} ${bad})
+  set_tests_properties(include_layers_finds_a_cycle PROPERTIES PASS_REGULAR_EXPRESSION
+    "include cycle: plant/model/robot.h -> blocks/control/law.h -> plant/model/robot.h")
+  add_test(NAME include_layers_finds_a_sibling COMMAND ${Python3_EXECUTABLE} ${include_check} ${bad})
+  set_tests_properties(include_layers_finds_a_sibling PROPERTIES PASS_REGULAR_EXPRESSION
+    "diagrams/sweep may not include its sibling diagrams/animation")
+endif()

@@ -9,16 +9,16 @@
 
 namespace iac {
 
-class ExtendedOperationalSpaceComputedTorque::Scratch : public BlockScratch {
+class ExtendedOperationalSpaceComputedTorque::Scratch : public BlockScratch, public Torques {
  public:
   Scratch(const SimbodyModel* model, int n, int k, int nb)
-      : kin(TaskKinematics::Sized(model ? model->task_kind() : TaskKind::kPosition, nb, n)),
+      : Torques(n),
+        kin(TaskKinematics::Sized(model ? model->task_kind() : TaskKind::kPosition, nb, n)),
         J(k, n + nb),
         A(k, n),
         d(k),
         r(k),
-        pull(n),
-        u(n) {
+        pull(n) {
     if (model != nullptr) data.emplace(model->MakeData());
   }
   std::uint64_t epoch = 0;
@@ -26,8 +26,7 @@ class ExtendedOperationalSpaceComputedTorque::Scratch : public BlockScratch {
   TaskKinematics kin;
   Eigen::MatrixXd J;  // [J_m, J_s]: the columns of xbar are joints first, then the base
   Eigen::MatrixXd A;
-  Eigen::VectorXd d, r, pull, u;
-  bool singular = false;
+  Eigen::VectorXd d, r, pull;
 };
 
 ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
@@ -51,17 +50,10 @@ ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
 ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
     std::string name, std::shared_ptr<const SimbodyModel> model, int num_joints, int task_dimension,
     DampedLeastSquares dls, const NullSpacePosture::Defaults& posture)
-    : LeafBlock(std::move(name)),
+    : OperationalSpaceLaw(std::move(name), "ExtendedOperationalSpaceComputedTorque", num_joints,
+                          task_dimension),
       model_(std::move(model)),
-      n_(num_joints),
-      k_(task_dimension),
       nb_(model_ ? model_->num_base_v() : 0) {
-  if (n_ < 1 || k_ < 1) {
-    throw std::invalid_argument("ExtendedOperationalSpaceComputedTorque '" + path() +
-                                "': num_joints and task_dimension must be >= 1, got " +
-                                std::to_string(n_) + " and " + std::to_string(k_));
-  }
-  RequireEnoughJoints("ExtendedOperationalSpaceComputedTorque", path(), n_, k_);
   Xdd_c_ = &DeclareInput("Xdd_c", k_);
   xbar_ = &DeclareMatrixInput("xbar", n_ + 1, is_direct() ? k_ : n_ + nb_);
   if (!is_direct()) {
@@ -71,24 +63,7 @@ ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
     q_m_ = &DeclareInput("q_m", n_);
     qd_m_ = &DeclareInput("qd_m", n_);
   }
-  dls_ = DampedLeastSquaresParameters(
-      dls, [this](std::string parameter, double value) -> const Parameter& {
-        return DeclareScalarParameter(std::move(parameter), value, ParameterSign::kPositive);
-      });
-  if (n_ > k_) {
-    posture_ = NullSpacePosture(posture, n_,
-                                [this](std::string parameter, const Eigen::VectorXd& value,
-                                       ParameterSign sign) -> const Parameter& {
-                                  return DeclareParameter(std::move(parameter), value, sign);
-                                });
-  }
-  DeclareOutput("u", n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> u) {
-    u = Update(context).u;
-  });
-  DeclareOutput("singular", 1,
-                [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out) {
-                  out(0) = Update(context).singular ? 1.0 : 0.0;
-                });
+  DeclareSettingsAndOutputs(dls, posture);
 }
 
 std::unique_ptr<BlockScratch> ExtendedOperationalSpaceComputedTorque::AllocateScratch() const {
@@ -133,8 +108,8 @@ void ExtendedOperationalSpaceComputedTorque::CalcTaskModel(const Eigen::VectorXd
   *d = s.d;
 }
 
-const ExtendedOperationalSpaceComputedTorque::Scratch&
-ExtendedOperationalSpaceComputedTorque::Update(const BlockContext& context) const {
+const OperationalSpaceLaw::Torques& ExtendedOperationalSpaceComputedTorque::Solve(
+    const BlockContext& context) const {
   auto& s = context.scratch<Scratch>();
   if (s.epoch == context.epoch()) return s;
   const Eigen::VectorXd& xbar = xbar_->Eval(context);

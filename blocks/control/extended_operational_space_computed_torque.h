@@ -4,9 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "blocks/control/damped_least_squares.h"
-#include "blocks/control/null_space_posture.h"
-#include "framework/leaf_block.h"
+#include "blocks/control/operational_space_law.h"
 #include "plant/model/robot_setup.h"
 #include "plant/simbody/simbody_model.h"
 
@@ -37,7 +35,7 @@ namespace iac {
 /// task acceleration per N m and scales with the inertia, so absolute settings would not
 /// carry from one payload to another; with n > k: "null_kp", "null_kv" (default 0: off),
 /// "q_rest" (n).
-class ExtendedOperationalSpaceComputedTorque : public LeafBlock {
+class ExtendedOperationalSpaceComputedTorque : public OperationalSpaceLaw {
  public:
   /// The composed form, with a nominal model of its own. Throws std::invalid_argument if
   /// n < k.
@@ -55,8 +53,6 @@ class ExtendedOperationalSpaceComputedTorque : public LeafBlock {
                                          DampedLeastSquares dls = DampedLeastSquares::Relative(),
                                          const NullSpacePosture::Defaults& posture = {});
 
-  int num_joints() const { return n_; }
-  int task_dimension() const { return k_; }
   bool is_direct() const { return model_ == nullptr; }
 
   /// A (k x n) and d (k) from xbar (column-major) and, in the composed form, the state
@@ -71,14 +67,12 @@ class ExtendedOperationalSpaceComputedTorque : public LeafBlock {
                                          int task_dimension, DampedLeastSquares dls,
                                          const NullSpacePosture::Defaults& posture);
   std::unique_ptr<BlockScratch> AllocateScratch() const override;
-  const Scratch& Update(const BlockContext& context) const;
+  const Torques& Solve(const BlockContext& context) const override;
   void TaskModel(const Eigen::VectorXd& xbar, const Eigen::VectorXd* q, const Eigen::VectorXd* v,
                  Scratch* s) const;
 
   std::shared_ptr<const SimbodyModel> model_;  // null: the direct form
-  int n_, k_, nb_;
-  DampedLeastSquaresParameters dls_;
-  NullSpacePosture posture_;
+  int nb_;
   const InputPort* Xdd_c_ = nullptr;
   const InputPort* xbar_ = nullptr;
   const InputPort* q_ = nullptr;

@@ -6,20 +6,19 @@
 
 namespace iac {
 
-class OperationalSpaceComputedTorque::Scratch : public BlockScratch {
+class OperationalSpaceComputedTorque::Scratch : public BlockScratch, public Torques {
  public:
   Scratch(const SimbodyModel& model)
-      : data(model.MakeData()),
+      : Torques(model.num_joints()),
+        data(model.MakeData()),
         kin(TaskKinematics::Sized(model.task_kind(), model.num_base_v(), model.num_joints())),
         r(model.task_dimension()),
         qdd(model.num_joints()),
-        pull(model.num_joints()),
-        u(model.num_joints()) {}
+        pull(model.num_joints()) {}
   std::uint64_t epoch = 0;
   SimbodyModelData data;
   TaskKinematics kin;
-  Eigen::VectorXd r, qdd, pull, u;
-  bool singular = false;
+  Eigen::VectorXd r, qdd, pull;
 };
 
 OperationalSpaceComputedTorque::OperationalSpaceComputedTorque(
@@ -31,42 +30,23 @@ OperationalSpaceComputedTorque::OperationalSpaceComputedTorque(
 OperationalSpaceComputedTorque::OperationalSpaceComputedTorque(
     std::string name, std::shared_ptr<const SimbodyModel> nominal, DampedLeastSquares dls,
     const NullSpacePosture::Defaults& posture)
-    : LeafBlock(std::move(name)),
-      model_(std::move(nominal)),
-      n_(model_->num_joints()),
-      k_(model_->task_dimension()) {
-  RequireEnoughJoints("OperationalSpaceComputedTorque", path(), n_, k_);
+    : OperationalSpaceLaw(std::move(name), "OperationalSpaceComputedTorque", nominal->num_joints(),
+                          nominal->task_dimension()),
+      model_(std::move(nominal)) {
   Xdd_c_ = &DeclareInput("Xdd_c", k_);
   H_ = &DeclareMatrixInput("H", n_, n_);
   V_ = &DeclareInput("V", n_);
   q_ = &DeclareInput("q", model_->num_q());
   v_ = &DeclareInput("v", model_->num_v());
   xdd_s_ = &DeclareInput("xdd_s", model_->num_base_v());
-  dls_ = DampedLeastSquaresParameters(
-      dls, [this](std::string parameter, double value) -> const Parameter& {
-        return DeclareScalarParameter(std::move(parameter), value, ParameterSign::kPositive);
-      });
-  if (n_ > k_) {
-    posture_ = NullSpacePosture(posture, n_,
-                                [this](std::string parameter, const Eigen::VectorXd& value,
-                                       ParameterSign sign) -> const Parameter& {
-                                  return DeclareParameter(std::move(parameter), value, sign);
-                                });
-  }
-  DeclareOutput("u", n_, [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> u) {
-    u = Update(context).u;
-  });
-  DeclareOutput("singular", 1,
-                [this](const BlockContext& context, Eigen::Ref<Eigen::VectorXd> out) {
-                  out(0) = Update(context).singular ? 1.0 : 0.0;
-                });
+  DeclareSettingsAndOutputs(dls, posture);
 }
 
 std::unique_ptr<BlockScratch> OperationalSpaceComputedTorque::AllocateScratch() const {
   return std::make_unique<Scratch>(*model_);
 }
 
-const OperationalSpaceComputedTorque::Scratch& OperationalSpaceComputedTorque::Update(
+const OperationalSpaceLaw::Torques& OperationalSpaceComputedTorque::Solve(
     const BlockContext& context) const {
   auto& s = context.scratch<Scratch>();
   if (s.epoch == context.epoch()) return s;

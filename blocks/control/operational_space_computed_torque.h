@@ -3,9 +3,7 @@
 #include <memory>
 #include <string>
 
-#include "blocks/control/damped_least_squares.h"
-#include "blocks/control/null_space_posture.h"
-#include "framework/leaf_block.h"
+#include "blocks/control/operational_space_law.h"
 #include "plant/model/robot_setup.h"
 #include "plant/simbody/simbody_model.h"
 
@@ -32,10 +30,10 @@ namespace iac {
 /// Inputs: "Xdd_c" (k), "H" (n x n, Hbar), "V" (n, Vbar), "q" (nq) and "v" (nv) measured
 /// (plant/model/coordinates.h), "xdd_s" (base v) measured base acceleration.
 /// Outputs: "u" (n, N m), "singular" (1: 1 when damping acts). Both feed through all inputs.
-/// Parameters: "singular_threshold" (1, in J_m's units, m/rad; default 0.05),
-/// "max_damping" (1; default 0.1); with n > k: "null_kp", "null_kv" (default 0: off),
+/// Parameters (OperationalSpaceLaw): "singular_threshold" (1, in J_m's units, m/rad; default
+/// 0.05), "max_damping" (1; default 0.1); with n > k: "null_kp", "null_kv" (default 0: off),
 /// "q_rest" (n).
-class OperationalSpaceComputedTorque : public LeafBlock {
+class OperationalSpaceComputedTorque : public OperationalSpaceLaw {
  public:
   /// Throws std::invalid_argument naming the block, n and k if the arm has fewer joints
   /// than the task has rows.
@@ -48,18 +46,14 @@ class OperationalSpaceComputedTorque : public LeafBlock {
                                  DampedLeastSquares dls = DampedLeastSquares::Absolute(),
                                  const NullSpacePosture::Defaults& posture = {});
 
-  int num_joints() const { return n_; }
   const SimbodyModel& model() const { return *model_; }
 
  private:
   class Scratch;
   std::unique_ptr<BlockScratch> AllocateScratch() const override;
-  const Scratch& Update(const BlockContext& context) const;
+  const Torques& Solve(const BlockContext& context) const override;
 
   std::shared_ptr<const SimbodyModel> model_;
-  int n_, k_;
-  DampedLeastSquaresParameters dls_;
-  NullSpacePosture posture_;
   const InputPort* Xdd_c_;
   const InputPort* H_;
   const InputPort* V_;

@@ -231,7 +231,7 @@ class MujocoPlant::Scratch : public BlockScratch {
 
 MujocoPlant::MujocoPlant(std::string name, const RobotSetup& setup, Eigen::VectorXd q0,
                          Eigen::VectorXd v0)
-    : LeafBlock(std::move(name)) {
+    : FreeFloatingPlant(std::move(name), setup) {
   impl_ = std::make_unique<Impl>(setup);
   if (const std::string problem = PlanarPayloadProblem(impl_->setup); !problem.empty()) {
     throw std::invalid_argument("MujocoPlant '" + path() + "': on a planar base, " + problem +
@@ -239,19 +239,13 @@ MujocoPlant::MujocoPlant(std::string name, const RobotSetup& setup, Eigen::Vecto
   }
   u_ = &DeclareInput("u", impl_->n);
   DeclareState(q0, v0);
-  DeclareRobotOutputs();
-  DeclareTaskOutputs();
-  DeclareModelOutputs();
+  DeclareOutputs(*q_, *v_);
   DeclarePayloadEvents();
 }
 
 MujocoPlant::~MujocoPlant() = default;
 
 const RobotSetup& MujocoPlant::setup() const { return impl_->setup; }
-int MujocoPlant::num_joints() const { return impl_->n; }
-int MujocoPlant::num_q() const { return impl_->nq; }
-int MujocoPlant::num_v() const { return impl_->nv; }
-int MujocoPlant::num_payloads() const { return static_cast<int>(impl_->payloads.size()); }
 
 std::unique_ptr<BlockScratch> MujocoPlant::AllocateScratch() const {
   return std::make_unique<Scratch>(*impl_);
@@ -326,50 +320,6 @@ void MujocoPlant::DeclarePayloadEvents() {
           [this, k](const BlockContext& pre, StateUpdate& next) { Release(k, pre, next); });
     }
   }
-}
-
-void MujocoPlant::DeclareRobotOutputs() {
-  const Impl& m = *impl_;
-  const auto none = Feedthrough::None();
-  const auto part = [](const StateGroup* group, int offset, int size) {
-    return [group, offset, size](const BlockContext& c, VectorRef y) {
-      y = group->Get(c).segment(offset, size);
-    };
-  };
-  DeclareOutput("q", m.nq, part(q_, 0, m.nq), none);
-  DeclareOutput("v", m.nv, part(v_, 0, m.nv), none);
-  DeclareOutput("q_m", m.n, part(q_, m.nbq, m.n), none);
-  DeclareOutput("qd_m", m.n, part(v_, m.nbv, m.n), none);
-  DeclareOutput("qdd_m", m.n, &MujocoPlant::CalcQddM);
-  DeclareOutput("x_s", m.nbq, part(q_, 0, m.nbq), none);
-  DeclareOutput("xd_s", m.nbv, part(v_, 0, m.nbv), none);
-  DeclareOutput("xdd_s", m.nbv, &MujocoPlant::CalcXddS);
-  DeclareOutput("momentum", m.planar_base ? 3 : 6, &MujocoPlant::CalcMomentum, none);
-  DeclareOutput("kinetic_energy", 1, &MujocoPlant::CalcKineticEnergy, none);
-}
-
-void MujocoPlant::DeclareTaskOutputs() {
-  const int k = TaskDimension(impl_->kind);
-  DeclareOutput("ee_pose", TaskPoseSize(impl_->kind), &MujocoPlant::CalcEePose,
-                Feedthrough::None());
-  DeclareOutput("ee_velocity", k, &MujocoPlant::CalcEeVelocity, Feedthrough::None());
-  DeclareOutput("ee_acceleration", k, &MujocoPlant::CalcEeAcceleration);
-}
-
-void MujocoPlant::DeclareModelOutputs() {
-  const Impl& m = *impl_;
-  const int k = TaskDimension(m.kind);
-  const auto none = Feedthrough::None();
-  DeclareMatrixOutput("H", m.nv, m.nv, &MujocoPlant::CalcH, none);
-  DeclareOutput("V", m.nv, &MujocoPlant::CalcV, none);
-  DeclareMatrixOutput("J", k, m.nv, &MujocoPlant::CalcJ, none);
-  DeclareOutput("J_bias", k, &MujocoPlant::CalcJBias, none);
-  DeclareMatrixOutput("H_m", m.n, m.n, &MujocoPlant::CalcHm, none);
-  DeclareOutput("V_m", m.n, &MujocoPlant::CalcVm, none);
-  DeclareMatrixOutput("x_true", m.n + 1, m.n, &MujocoPlant::CalcXTrue, none);
-  const int count = num_payloads();
-  DeclareOutput("payload_poses", 7 * count, &MujocoPlant::CalcPayloadPoses, none);
-  DeclareOutput("payload_velocities", 6 * count, &MujocoPlant::CalcPayloadVelocities, none);
 }
 
 // ---------------------------------------------------------------- realizing MuJoCo

@@ -6,17 +6,16 @@
 
 #include <Eigen/Core>
 
-#include "framework/leaf_block.h"
+#include "plant/free_floating_plant.h"
 #include "plant/model/robot_setup.h"
 
 namespace iac {
 
-/// The true free-floating space robot computed by MuJoCo 2.2 instead of Simbody: the same
-/// block as SimbodyPlant to a diagram (input "u", every output with its size, frame,
-/// definition and feedthrough, the "held_<payload>" flags, the "grasp_<payload>" and
-/// "release_<payload>" events: see plant/simbody/simbody_plant.h), so plant/make_plant.h
-/// can put either in its place. The robot is the MJCF of plant/mujoco/mujoco_mjcf.h, queried in our
-/// coordinates (plant/mujoco/mujoco_coordinates.h); zero gravity, no contact, no limits.
+/// The true free-floating space robot (the port contract of plant/free_floating_plant.h)
+/// computed by MuJoCo 2.2 instead of Simbody: the same block as SimbodyPlant to a diagram,
+/// so plant/make_plant.h can put either in its place. The robot is the MJCF of
+/// plant/mujoco/mujoco_mjcf.h, queried in our coordinates (plant/mujoco/mujoco_coordinates.h); zero
+/// gravity, no contact, no limits.
 ///
 /// Continuous state (a layout of its own; MakeContinuousState builds one):
 ///  - "q" (nq), "u" (nv): the robot's q and v (plant/model/coordinates.h), nothing else;
@@ -46,7 +45,7 @@ namespace iac {
 /// Requires, on a planar base, that a payload which ever flies free keep its frame's z axis
 /// along the plane normal (the arm's revolute axes along it, prismatic axes in the plane):
 /// the motion for which both plants' planar payloads agree. Throws std::invalid_argument.
-class MujocoPlant : public LeafBlock {
+class MujocoPlant : public FreeFloatingPlant {
  public:
   /// The robot starts at `q0` (robot nq; empty: the model's default) moving with `v0`
   /// (robot nv; empty: at rest), payloads at their hold poses moving with their frames.
@@ -56,11 +55,6 @@ class MujocoPlant : public LeafBlock {
   ~MujocoPlant() override;
 
   const RobotSetup& setup() const;
-  int num_joints() const;
-  /// Sizes of the robot's q and v (the groups "q" and "u").
-  int num_q() const;
-  int num_v() const;
-  int num_payloads() const;
 
   /// A continuous state with the robot at (q, v) (robot nq, nv) and every payload at its
   /// hold pose (Payload::pose) moving with its frame; for Context::mutable_continuous_state.
@@ -73,32 +67,26 @@ class MujocoPlant : public LeafBlock {
  private:
   struct Impl;
   class Scratch;
-  using VectorRef = Eigen::Ref<Eigen::VectorXd>;
-  using MatrixMap = Eigen::Map<Eigen::MatrixXd>;
-
   void DeclareState(const Eigen::VectorXd& q0, const Eigen::VectorXd& v0);
-  void DeclareRobotOutputs();
-  void DeclareTaskOutputs();
-  void DeclareModelOutputs();
   void DeclarePayloadEvents();
 
-  // Outputs (see SimbodyPlant).
-  void CalcQddM(const BlockContext& context, VectorRef y) const;
-  void CalcXddS(const BlockContext& context, VectorRef y) const;
-  void CalcMomentum(const BlockContext& context, VectorRef y) const;
-  void CalcKineticEnergy(const BlockContext& context, VectorRef y) const;
-  void CalcEePose(const BlockContext& context, VectorRef y) const;
-  void CalcEeVelocity(const BlockContext& context, VectorRef y) const;
-  void CalcEeAcceleration(const BlockContext& context, VectorRef y) const;
-  void CalcPayloadPoses(const BlockContext& context, VectorRef y) const;
-  void CalcPayloadVelocities(const BlockContext& context, VectorRef y) const;
-  void CalcH(const BlockContext& context, MatrixMap y) const;
-  void CalcV(const BlockContext& context, VectorRef y) const;
-  void CalcJ(const BlockContext& context, MatrixMap y) const;
-  void CalcJBias(const BlockContext& context, VectorRef y) const;
-  void CalcHm(const BlockContext& context, MatrixMap y) const;
-  void CalcVm(const BlockContext& context, VectorRef y) const;
-  void CalcXTrue(const BlockContext& context, MatrixMap y) const;
+  // The outputs of the contract that are not parts of the state (FreeFloatingPlant).
+  void CalcQddM(const BlockContext& context, VectorRef y) const override;
+  void CalcXddS(const BlockContext& context, VectorRef y) const override;
+  void CalcMomentum(const BlockContext& context, VectorRef y) const override;
+  void CalcKineticEnergy(const BlockContext& context, VectorRef y) const override;
+  void CalcEePose(const BlockContext& context, VectorRef y) const override;
+  void CalcEeVelocity(const BlockContext& context, VectorRef y) const override;
+  void CalcEeAcceleration(const BlockContext& context, VectorRef y) const override;
+  void CalcPayloadPoses(const BlockContext& context, VectorRef y) const override;
+  void CalcPayloadVelocities(const BlockContext& context, VectorRef y) const override;
+  void CalcH(const BlockContext& context, MatrixMap y) const override;
+  void CalcV(const BlockContext& context, VectorRef y) const override;
+  void CalcJ(const BlockContext& context, MatrixMap y) const override;
+  void CalcJBias(const BlockContext& context, VectorRef y) const override;
+  void CalcHm(const BlockContext& context, MatrixMap y) const override;
+  void CalcVm(const BlockContext& context, VectorRef y) const override;
+  void CalcXTrue(const BlockContext& context, MatrixMap y) const override;
 
   void Grasp(int k, const BlockContext& pre, StateUpdate& next) const;
   void Release(int k, const BlockContext& pre, StateUpdate& next) const;

@@ -91,26 +91,19 @@ class SimbodyPlant::Scratch : public BlockScratch {
 
 SimbodyPlant::SimbodyPlant(std::string name, const RobotSetup& setup, Eigen::VectorXd q0,
                            Eigen::VectorXd v0)
-    : LeafBlock(std::move(name)) {
+    : FreeFloatingPlant(std::move(name), setup) {
   impl_ = std::make_unique<Impl>(setup);
   u_ = &DeclareInput("u", impl_->n);
   DeclareState(q0, v0);
-  DeclareRobotOutputs();
-  DeclareTaskOutputs();
-  DeclareModelOutputs();
-  DeclarePayloadOutputs();
+  DeclareOutputs(*q_, *v_);
   DeclarePayloadEvents();
 }
 
 SimbodyPlant::~SimbodyPlant() = default;
 
 const RobotSetup& SimbodyPlant::setup() const { return impl_->setup; }
-int SimbodyPlant::num_joints() const { return impl_->n; }
-int SimbodyPlant::num_q() const { return impl_->nq; }
-int SimbodyPlant::num_v() const { return impl_->nv; }
 int SimbodyPlant::num_state_q() const { return impl_->nq_all; }
 int SimbodyPlant::num_state_u() const { return impl_->nu_all; }
-int SimbodyPlant::num_payloads() const { return impl_->system.num_payloads(); }
 
 void SimbodyPlant::DeclareState(const Eigen::VectorXd& q0, const Eigen::VectorXd& v0) {
   const SimTK::State& s = impl_->system.default_state();
@@ -151,138 +144,75 @@ void SimbodyPlant::DeclarePayloadEvents() {
   }
 }
 
-void SimbodyPlant::DeclareRobotOutputs() {
-  const Impl& m = *impl_;
-  const auto none = Feedthrough::None();
-  const auto q_part = [this](int offset, int size) {
-    return [this, offset, size](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-      y = q_->Get(c).segment(offset, size);
-    };
-  };
-  const auto u_part = [this](int offset, int size) {
-    return [this, offset, size](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-      y = v_->Get(c).segment(offset, size);
-    };
-  };
-  const auto udot_part = [this](int offset, int size) {
-    return [this, offset, size](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-      const SimTK::Vector& udot = RealizeAcceleration(c).getUDot();
-      for (int i = 0; i < size; ++i) y[i] = udot[offset + i];
-    };
-  };
-  DeclareOutput("q", m.nq, q_part(0, m.nq), none);
-  DeclareOutput("v", m.nv, u_part(0, m.nv), none);
-  DeclareOutput("q_m", m.n, q_part(m.nbq, m.n), none);
-  DeclareOutput("qd_m", m.n, u_part(m.nbv, m.n), none);
-  DeclareOutput("qdd_m", m.n, udot_part(m.nbv, m.n));
-  DeclareOutput("x_s", m.nbq, q_part(0, m.nbq), none);
-  DeclareOutput("xd_s", m.nbv, u_part(0, m.nbv), none);
-  DeclareOutput("xdd_s", m.nbv, udot_part(0, m.nbv));
-  const bool planar = m.setup.robot.base_kind() == BaseKind::kPlanar;
-  DeclareOutput(
-      "momentum", planar ? 3 : 6,
-      [this, planar](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-        const SimTK::SpatialVec h =
-            impl_->system.matter().calcSystemCentralMomentum(RealizeVelocity(c));
-        if (planar) {
-          y << h[0][2], h[1][0], h[1][1];
-        } else {
-          y << h[0][0], h[0][1], h[0][2], h[1][0], h[1][1], h[1][2];
-        }
-      },
-      none);
-  DeclareOutput(
-      "kinetic_energy", 1,
-      [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-        y[0] = impl_->system.matter().calcKineticEnergy(RealizeVelocity(c));
-      },
-      none);
+void SimbodyPlant::CalcQddM(const BlockContext& c, VectorRef y) const {
+  const SimTK::Vector& udot = RealizeAcceleration(c).getUDot();
+  for (int i = 0; i < impl_->n; ++i) y[i] = udot[impl_->nbv + i];
 }
 
-void SimbodyPlant::DeclareTaskOutputs() {
-  const int k = impl_->task.dimension();
-  DeclareOutput(
-      "ee_pose", impl_->setup.task.pose_size(),
-      [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-        impl_->task.CalcPose(RealizeVelocity(c), y);
-      },
-      Feedthrough::None());
-  DeclareOutput(
-      "ee_velocity", k,
-      [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-        impl_->task.CalcVelocity(RealizeVelocity(c), y);
-      },
-      Feedthrough::None());
-  DeclareOutput("ee_acceleration", k, [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-    impl_->task.CalcAcceleration(RealizeAcceleration(c), y);
-  });
+void SimbodyPlant::CalcXddS(const BlockContext& c, VectorRef y) const {
+  const SimTK::Vector& udot = RealizeAcceleration(c).getUDot();
+  for (int i = 0; i < impl_->nbv; ++i) y[i] = udot[i];
 }
 
-void SimbodyPlant::DeclareModelOutputs() {
-  const Impl& m = *impl_;
-  const int k = m.task.dimension();
-  const auto none = Feedthrough::None();
-  DeclareMatrixOutput(
-      "H", m.nv, m.nv,
-      [this](const BlockContext& c, Eigen::Map<Eigen::MatrixXd> y) { y = TrueModel(c).H; }, none);
-  DeclareOutput(
-      "V", m.nv,
-      [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) { y = TrueModel(c).V; }, none);
-  DeclareMatrixOutput(
-      "J", k, m.nv,
-      [this](const BlockContext& c, Eigen::Map<Eigen::MatrixXd> y) { y = TrueModel(c).J; }, none);
-  DeclareOutput(
-      "J_bias", k,
-      [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) { y = TrueModel(c).bias; },
-      none);
-  DeclareMatrixOutput(
-      "H_m", m.n, m.n,
-      [this](const BlockContext& c, Eigen::Map<Eigen::MatrixXd> y) {
-        y = TrueModel(c).reduced.H_m;
-      },
-      none);
-  DeclareOutput(
-      "V_m", m.n,
-      [this](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-        y = TrueModel(c).reduced.V_m;
-      },
-      none);
-  DeclareMatrixOutput(
-      "x_true", m.n + 1, m.n,
-      [this](const BlockContext& c, Eigen::Map<Eigen::MatrixXd> y) {
-        y = Eigen::Map<const Eigen::MatrixXd>(TrueModel(c).x.data(), impl_->n + 1, impl_->n);
-      },
-      none);
+void SimbodyPlant::CalcMomentum(const BlockContext& c, VectorRef y) const {
+  const SimTK::SpatialVec h = impl_->system.matter().calcSystemCentralMomentum(RealizeVelocity(c));
+  if (impl_->setup.robot.base_kind() == BaseKind::kPlanar) {
+    y << h[0][2], h[1][0], h[1][1];
+  } else {
+    y << h[0][0], h[0][1], h[0][2], h[1][0], h[1][1], h[1][2];
+  }
 }
 
-void SimbodyPlant::DeclarePayloadOutputs() {
-  const int count = num_payloads();
-  DeclareOutput(
-      "payload_poses", 7 * count,
-      [this, count](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-        const SimTK::State& s = RealizeVelocity(c);
-        for (int k = 0; k < count; ++k) {
-          const SimTK::Transform& X = impl_->system.payload(k).getBodyTransform(s);
-          const SimTK::Quaternion quaternion = X.R().convertRotationToQuaternion();
-          const double sign = quaternion[0] < 0.0 ? -1.0 : 1.0;
-          for (int i = 0; i < 4; ++i) y[7 * k + i] = sign * quaternion[i];
-          for (int i = 0; i < 3; ++i) y[7 * k + 4 + i] = X.p()[i];
-        }
-      },
-      Feedthrough::None());
-  DeclareOutput(
-      "payload_velocities", 6 * count,
-      [this, count](const BlockContext& c, Eigen::Ref<Eigen::VectorXd> y) {
-        const SimTK::State& s = RealizeVelocity(c);
-        for (int k = 0; k < count; ++k) {
-          const SimTK::SpatialVec& V = impl_->system.payload(k).getBodyVelocity(s);
-          for (int i = 0; i < 3; ++i) {
-            y[6 * k + i] = V[0][i];
-            y[6 * k + 3 + i] = V[1][i];
-          }
-        }
-      },
-      Feedthrough::None());
+void SimbodyPlant::CalcKineticEnergy(const BlockContext& c, VectorRef y) const {
+  y[0] = impl_->system.matter().calcKineticEnergy(RealizeVelocity(c));
+}
+
+void SimbodyPlant::CalcEePose(const BlockContext& c, VectorRef y) const {
+  impl_->task.CalcPose(RealizeVelocity(c), y);
+}
+
+void SimbodyPlant::CalcEeVelocity(const BlockContext& c, VectorRef y) const {
+  impl_->task.CalcVelocity(RealizeVelocity(c), y);
+}
+
+void SimbodyPlant::CalcEeAcceleration(const BlockContext& c, VectorRef y) const {
+  impl_->task.CalcAcceleration(RealizeAcceleration(c), y);
+}
+
+void SimbodyPlant::CalcH(const BlockContext& c, MatrixMap y) const { y = TrueModel(c).H; }
+void SimbodyPlant::CalcV(const BlockContext& c, VectorRef y) const { y = TrueModel(c).V; }
+void SimbodyPlant::CalcJ(const BlockContext& c, MatrixMap y) const { y = TrueModel(c).J; }
+void SimbodyPlant::CalcJBias(const BlockContext& c, VectorRef y) const { y = TrueModel(c).bias; }
+void SimbodyPlant::CalcHm(const BlockContext& c, MatrixMap y) const {
+  y = TrueModel(c).reduced.H_m;
+}
+void SimbodyPlant::CalcVm(const BlockContext& c, VectorRef y) const {
+  y = TrueModel(c).reduced.V_m;
+}
+void SimbodyPlant::CalcXTrue(const BlockContext& c, MatrixMap y) const {
+  y = Eigen::Map<const Eigen::MatrixXd>(TrueModel(c).x.data(), impl_->n + 1, impl_->n);
+}
+
+void SimbodyPlant::CalcPayloadPoses(const BlockContext& c, VectorRef y) const {
+  const SimTK::State& s = RealizeVelocity(c);
+  for (int k = 0; k < num_payloads(); ++k) {
+    const SimTK::Transform& X = impl_->system.payload(k).getBodyTransform(s);
+    const SimTK::Quaternion quaternion = X.R().convertRotationToQuaternion();
+    const double sign = quaternion[0] < 0.0 ? -1.0 : 1.0;
+    for (int i = 0; i < 4; ++i) y[7 * k + i] = sign * quaternion[i];
+    for (int i = 0; i < 3; ++i) y[7 * k + 4 + i] = X.p()[i];
+  }
+}
+
+void SimbodyPlant::CalcPayloadVelocities(const BlockContext& c, VectorRef y) const {
+  const SimTK::State& s = RealizeVelocity(c);
+  for (int k = 0; k < num_payloads(); ++k) {
+    const SimTK::SpatialVec& V = impl_->system.payload(k).getBodyVelocity(s);
+    for (int i = 0; i < 3; ++i) {
+      y[6 * k + i] = V[0][i];
+      y[6 * k + 3 + i] = V[1][i];
+    }
+  }
 }
 
 Eigen::VectorXd SimbodyPlant::MakeContinuousState(const Eigen::VectorXd& q,

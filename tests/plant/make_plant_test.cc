@@ -1,5 +1,7 @@
 #include "plant/make_plant.h"
 
+#include <iterator>
+
 #include <gtest/gtest.h>
 
 #include "framework/context.h"
@@ -28,6 +30,63 @@ TEST(MakePlant, BuildsEitherPlantAtTheSameInitialState) {
     EXPECT_LT((a->Eval(simbody->output(port)) - b->Eval(mujoco->output(port))).norm(), 1e-12)
         << port;
   }
+}
+
+// The port contract of plant/free_floating_plant.h, kept by both engines: the same inputs
+// and outputs in the same order, with the same sizes and feedthrough, on a free base with two
+// payloads (one released later) and on the planar robot.
+TEST(MakePlant, BothEnginesKeepThePortContract) {
+  RobotParameters parameters = RobotParameters::Paper();
+  parameters.payload_mass = 200.0;
+  const RobotSetup planar = PlanarSetup(parameters, 0.5);
+  const char* contract[] = {"q",
+                            "v",
+                            "q_m",
+                            "qd_m",
+                            "qdd_m",
+                            "x_s",
+                            "xd_s",
+                            "xdd_s",
+                            "momentum",
+                            "kinetic_energy",
+                            "ee_pose",
+                            "ee_velocity",
+                            "ee_acceleration",
+                            "H",
+                            "V",
+                            "J",
+                            "J_bias",
+                            "H_m",
+                            "V_m",
+                            "x_true",
+                            "payload_poses",
+                            "payload_velocities"};
+  const auto simbody = MakePlant(PlantEngine::kSimbody, "plant", planar);
+  const auto mujoco = MakePlant(PlantEngine::kMujoco, "plant", planar);
+  ASSERT_EQ(simbody->num_outputs(), static_cast<int>(std::size(contract)));
+  ASSERT_EQ(mujoco->num_outputs(), simbody->num_outputs());
+  ASSERT_EQ(simbody->num_inputs(), 1);
+  ASSERT_EQ(mujoco->num_inputs(), 1);
+  EXPECT_EQ(simbody->input(0).name(), "u");
+  EXPECT_EQ(mujoco->input(0).name(), "u");
+  for (int k = 0; k < simbody->num_outputs(); ++k) {
+    const OutputPort& a = simbody->output(k);
+    const OutputPort& b = mujoco->output(k);
+    EXPECT_EQ(a.name(), contract[k]);
+    EXPECT_EQ(b.name(), contract[k]);
+    EXPECT_EQ(a.rows(), b.rows()) << contract[k];
+    EXPECT_EQ(a.cols(), b.cols()) << contract[k];
+    EXPECT_EQ(simbody->HasDirectFeedthrough(0, k), mujoco->HasDirectFeedthrough(0, k))
+        << contract[k];
+  }
+  // Only the accelerations read "u".
+  for (const char* name : {"qdd_m", "xdd_s", "ee_acceleration"}) {
+    EXPECT_TRUE(simbody->HasDirectFeedthrough(0, simbody->output(name).index())) << name;
+  }
+  EXPECT_FALSE(simbody->HasDirectFeedthrough(0, simbody->output("H").index()));
+  EXPECT_EQ(simbody->output("x_true").rows(), 3);
+  EXPECT_EQ(simbody->output("x_true").cols(), 2);
+  EXPECT_EQ(simbody->output("payload_poses").size(), 7);
 }
 
 }  // namespace
