@@ -12,6 +12,7 @@
 #include "diagrams/animation/animation_index.h"
 #include "diagrams/animation/animation_still.h"
 #include "diagrams/animation/run_animation.h"
+#include "diagrams/run/log_table.h"
 
 namespace iac::cli {
 namespace {
@@ -51,9 +52,18 @@ AnimationPage MakeAnimationPage() {
   return AnimationPage(options);
 }
 
-void WriteRunAnimation(const AnimationPage& page, const std::string& csv_path,
-                       const std::string& html_path, const PathPolicy& policy) {
-  page.Write(LoadRunAnimation(csv_path, policy), html_path);
+void WriteRunAnimation(const AnimationPage& page, const Scenario& scenario,
+                       const std::string& csv_path, const std::string& html_path,
+                       const PathPolicy& policy) {
+  const AnimationScene scene = ReadInput([&] {
+    try {
+      return RunAnimation::FromLog(scenario, *ScenarioRobot(scenario, policy),
+                                   LogTable::ReadCsv(csv_path), csv_path);
+    } catch (const std::runtime_error& e) {  // LogTable's, which names the file and line
+      throw std::invalid_argument(e.what());
+    }
+  });
+  page.Write(scene, html_path);
 }
 
 int AnimateRun(const std::string& csv_path, const std::string& html_path,

@@ -1,11 +1,10 @@
 #pragma once
 
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 #include "cli/subcommand.h"
-
-#include <string>
-
 #include "diagrams/animation/animation_page.h"
 #include "diagrams/animation/animation_scene.h"
 #include "diagrams/scenario/scenario_setup.h"
@@ -19,11 +18,13 @@ std::string AnimationPathFor(const std::string& csv_path);
 /// Debian's libjs-three); throws std::runtime_error naming a missing file.
 AnimationPage MakeAnimationPage();
 
-/// Writes the animation of the run `csv_path` (RunAnimation::Read: its scenario beside it)
-/// to `html_path` with `page`. Throws UsageError naming the file and what is wrong with the
-/// run's files; std::runtime_error if the page cannot be written.
-void WriteRunAnimation(const AnimationPage& page, const std::string& csv_path,
-                       const std::string& html_path, const PathPolicy& policy);
+/// Writes the animation of the run of `scenario` just written to `csv_path`
+/// (RunAnimation::FromLog with the scenario's robot, ScenarioRobot: nothing is read but the
+/// CSV) to `html_path` with `page`. Throws UsageError naming the file and what is wrong with
+/// the run's CSV; std::runtime_error if the page cannot be written.
+void WriteRunAnimation(const AnimationPage& page, const Scenario& scenario,
+                       const std::string& csv_path, const std::string& html_path,
+                       const PathPolicy& policy);
 
 /// `iac animate DIR/NAME.csv [-o HTML]`: writes the run's animation, one self-contained HTML
 /// file (default AnimationPathFor(csv_path)), and prints its path and size on stdout.

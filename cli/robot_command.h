@@ -1,10 +1,10 @@
 #pragma once
 
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 #include "cli/subcommand.h"
-
-#include <string>
 
 namespace iac::cli {
 

@@ -109,7 +109,7 @@ int RunScenarios(const std::vector<Scenario>& scenarios, const RunCommandOptions
         std::string line = SummaryLine(run);
         if (page) {
           const std::string html = AnimationPathFor(run.csv_path);
-          WriteRunAnimation(*page, run.csv_path, html, options.paths);
+          WriteRunAnimation(*page, scenario, run.csv_path, html, options.paths);
           line += "\n  animation: " + html;
         }
         printer.Set(i, line, false);

@@ -1,12 +1,11 @@
 #pragma once
 
-#include <CLI/CLI.hpp>
-
-#include "cli/subcommand.h"
-
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
+#include "cli/subcommand.h"
 #include "diagrams/scenario/scenario.h"
 #include "diagrams/scenario/scenario_setup.h"
 

@@ -1,11 +1,10 @@
 #pragma once
 
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 #include "cli/subcommand.h"
-
-#include <string>
-
 #include "diagrams/scenario/scenario_setup.h"
 
 namespace iac::cli {

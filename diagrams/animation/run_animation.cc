@@ -124,9 +124,9 @@ AnimationScene RunAnimation::Read(const std::string& csv_path, const PathPolicy&
   RequireFile(csv_path, "`iac run NAME --out DIR` writes DIR/NAME.csv");
   RequireFile(scenario_path, "`iac run` writes it beside the run's CSV " + csv_path);
   const Scenario scenario = ScenarioReader::ReadFile(scenario_path, YamlOverrides(), policy);
-  const RobotModel robot = LoadScenarioRobot(scenario, policy);
   try {
-    return FromLog(scenario, robot, LogTable::ReadCsv(csv_path), csv_path);
+    return FromLog(scenario, *ScenarioRobot(scenario, policy), LogTable::ReadCsv(csv_path),
+                   csv_path);
   } catch (const std::runtime_error& e) {  // LogTable's, which names the file and line
     throw std::invalid_argument(e.what());
   }

@@ -67,7 +67,7 @@ const std::map<std::string, std::string>& ExperimentDiagram::SignalSymbols() {
 
 ExperimentDiagram::ExperimentDiagram(const Scenario& scenario, const PathPolicy& policy)
     : scenario_(scenario),
-      robot_(std::make_unique<RobotModel>(LoadScenarioRobot(scenario, policy))) {
+      robot_(ScenarioRobot(scenario, policy)) {
   const RobotSetup truth = TrueSetup(scenario_, *robot_);
   const RobotSetup nominal = NominalSetup(scenario_, *robot_);
   const Eigen::VectorXd q0 = InitialQ(scenario_, *robot_), v0 = InitialV(scenario_, *robot_);

@@ -27,8 +27,9 @@ namespace iac {
 /// controller's samples and the payloads' grasps and releases are events of their blocks.
 class ExperimentDiagram {
  public:
-  /// Builds the diagram of a scenario read by ScenarioReader (so valid and resolved); the
-  /// robot's URDF is loaded under `policy`.
+  /// Builds the diagram of a scenario read by ScenarioReader (so valid and resolved), with
+  /// the robot the reader loaded (ScenarioRobot: loaded here under `policy` if the
+  /// scenario's robot was changed since).
   explicit ExperimentDiagram(const Scenario& scenario, const PathPolicy& policy = {});
 
   const Scenario& scenario() const { return scenario_; }
@@ -49,7 +50,7 @@ class ExperimentDiagram {
 
  private:
   Scenario scenario_;
-  std::unique_ptr<RobotModel> robot_;
+  std::shared_ptr<const RobotModel> robot_;
   std::unique_ptr<Diagram> diagram_;
   const SignalLogger* logger_ = nullptr;
   std::vector<std::string> column_names_;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,8 @@
 #include "plant/plant_engine.h"
 
 namespace iac {
+
+class RobotModel;
 
 /// Which operational-space computed-torque law closes the loop.
 enum class ControlLaw {
@@ -154,6 +157,17 @@ struct Scenario {
   double duration = 10.0;  ///< s
   Logging logging;
   Divergence divergence;
+  /// The robot the reader loaded (its URDF with the base overrides) and what it was loaded
+  /// from, carried to the diagram and the animation so that a run loads it once; not in the
+  /// file. ScenarioRobot (scenario_setup.h) uses it while `robot` and `directory` still say
+  /// what it was loaded from, and loads the robot again otherwise (a scenario built or
+  /// changed in code).
+  struct LoadedRobot {
+    Robot from;
+    std::string directory;
+    std::shared_ptr<const RobotModel> model;
+  };
+  LoadedRobot loaded_robot;
 };
 
 }  // namespace iac

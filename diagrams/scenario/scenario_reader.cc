@@ -115,25 +115,30 @@ const std::map<std::string, std::string>& ScenarioReader::Aliases() {
   return aliases;
 }
 
-YAML::Node ScenarioReader::ResolvedTree(const YAML::Node& tree, const std::string& source,
-                                        const std::string& directory,
-                                        const YamlOverrides& overrides, const PathPolicy& policy) {
-  if (overrides.empty()) return YAML::Node(YAML::NodeType::Undefined);
-  try {
-    ScenarioReader reader(policy);
-    return YAML::Load(WriteScenarioYaml(reader.Read(YamlNode(tree, source), directory)));
-  } catch (const std::exception&) {
-    return YAML::Node(YAML::NodeType::Undefined);  // valid only with the overrides, perhaps
-  }
+void ScenarioReader::ApplyOverrides(YAML::Node& tree, const std::string& source,
+                                    const std::string& directory, const YamlOverrides& overrides,
+                                    const PathPolicy& policy, RobotCache& robots) {
+  if (overrides.empty()) return;
+  const YAML::Node file = YAML::Clone(tree);
+  overrides.ApplyTo(tree, [&] {
+    try {
+      ScenarioReader reader(policy, robots);
+      return YAML::Load(WriteScenarioYaml(reader.Read(YamlNode(file, source), directory)));
+    } catch (const std::exception&) {
+      return YAML::Node(YAML::NodeType::Undefined);  // valid only with the overrides, perhaps
+    }
+  });
 }
 
 Scenario ScenarioReader::ReadFile(const std::string& path, const YamlOverrides& overrides,
-                                  const PathPolicy& policy) {
+                                  const PathPolicy& policy, RobotCache* robots) {
   YAML::Node tree = YamlNode::ParseFile(path);
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   const std::string directory = folder.empty() ? "." : folder.string();
-  overrides.ApplyTo(tree, ResolvedTree(tree, path, directory, overrides, policy));
-  ScenarioReader reader(policy);
+  RobotCache own;
+  RobotCache& cache = robots != nullptr ? *robots : own;
+  ApplyOverrides(tree, path, directory, overrides, policy, cache);
+  ScenarioReader reader(policy, cache);
   Scenario scenario = reader.Read(YamlNode(tree, path), directory);
   const YAML::Node& root = tree;  // const: operator[] does not insert
   if (!root.IsMap() || !root["name"]) scenario.name = std::filesystem::path(path).stem().string();
@@ -142,10 +147,12 @@ Scenario ScenarioReader::ReadFile(const std::string& path, const YamlOverrides& 
 
 Scenario ScenarioReader::ReadText(const std::string& text, const std::string& source,
                                   const std::string& directory, const YamlOverrides& overrides,
-                                  const PathPolicy& policy) {
+                                  const PathPolicy& policy, RobotCache* robots) {
   YAML::Node tree = YamlNode::ParseText(text, source);
-  overrides.ApplyTo(tree, ResolvedTree(tree, source, directory, overrides, policy));
-  ScenarioReader reader(policy);
+  RobotCache own;
+  RobotCache& cache = robots != nullptr ? *robots : own;
+  ApplyOverrides(tree, source, directory, overrides, policy, cache);
+  ScenarioReader reader(policy, cache);
   return reader.Read(YamlNode(tree, source), directory);
 }
 
@@ -177,6 +184,7 @@ Scenario ScenarioReader::Read(const YamlNode& root, const std::string& directory
     if (const auto t = d.Optional("torque")) scenario_.divergence.torque = t->Number(kPositive);
   }
   Resolve(map);
+  scenario_.loaded_robot = {scenario_.robot, scenario_.directory, robot_};
   return scenario_;
 }
 
@@ -191,7 +199,7 @@ void ScenarioReader::ReadRobot(const YamlNode& node) {
     if (const auto m = base.Optional("mass")) robot.base_mass = m->Number(kPositive);
     if (const auto i = base.Optional("inertia")) robot.base_inertia = ReadInertia(*i);
   }
-  AtNode(urdf, [&] { robot_.emplace(LoadScenarioRobot(scenario_, policy_)); });
+  AtNode(urdf, [&] { robot_ = robots_->Load(scenario_, policy_); });
   if (const auto v = map.Optional("initial")) ReadInitial(*v);
 }
 

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "diagrams/scenario/robot_cache.h"
 #include "diagrams/scenario/scenario.h"
 #include "diagrams/scenario/scenario_setup.h"
 #include "diagrams/yaml/yaml_node.h"
@@ -27,22 +28,28 @@ class ScenarioReader {
   /// t_end -> duration, k0 -> adaptation.k0, payload_mass -> payloads[0].mass.
   static const std::map<std::string, std::string>& Aliases();
 
+  /// One read: the file parsed once, the overrides applied on its tree, the robot loaded
+  /// once (through `robots`, or a cache of this read's own) and carried in the result
+  /// (Scenario::robot_model). Only an override that indexes into a list the file leaves at
+  /// its default makes the reader resolve the file without the overrides first, to find
+  /// that default (the robot is not loaded again).
   static Scenario ReadFile(const std::string& path,
                            const YamlOverrides& overrides = YamlOverrides(),
-                           const PathPolicy& policy = {});
+                           const PathPolicy& policy = {}, RobotCache* robots = nullptr);
   /// The same for `text`, read as the file `source` in folder `directory`.
   static Scenario ReadText(const std::string& text, const std::string& source,
                            const std::string& directory,
                            const YamlOverrides& overrides = YamlOverrides(),
-                           const PathPolicy& policy = {});
+                           const PathPolicy& policy = {}, RobotCache* robots = nullptr);
 
  private:
-  explicit ScenarioReader(const PathPolicy& policy) : policy_(policy) {}
-  /// The resolved tree of `tree` (the defaults `--set` indices start from), or an undefined
-  /// node if there are no overrides or `tree` is not valid without them.
-  static YAML::Node ResolvedTree(const YAML::Node& tree, const std::string& source,
-                                 const std::string& directory, const YamlOverrides& overrides,
-                                 const PathPolicy& policy);
+  ScenarioReader(const PathPolicy& policy, RobotCache& robots)
+      : policy_(policy), robots_(&robots) {}
+  /// `tree` with `overrides` applied, its defaults (for an index into a list the tree lacks)
+  /// read from the tree resolved without them, only when one is needed.
+  static void ApplyOverrides(YAML::Node& tree, const std::string& source,
+                             const std::string& directory, const YamlOverrides& overrides,
+                             const PathPolicy& policy, RobotCache& robots);
   Scenario Read(const YamlNode& root, const std::string& directory);
   void ReadRobot(const YamlNode& node);
   void ReadInitial(const YamlNode& node);
@@ -64,8 +71,9 @@ class ScenarioReader {
   int k() const { return TaskDimension(scenario_.task.kind); }
 
   PathPolicy policy_;
+  RobotCache* robots_;
   Scenario scenario_;
-  std::optional<RobotModel> robot_;
+  std::shared_ptr<const RobotModel> robot_;
 };
 
 }  // namespace iac

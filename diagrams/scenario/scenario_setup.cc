@@ -75,6 +75,26 @@ RobotModel LoadScenarioRobot(const Scenario& scenario, const PathPolicy& policy)
   return robot;
 }
 
+namespace {
+
+bool SameSource(const Scenario::Robot& a, const Scenario::Robot& b) {
+  return a.urdf == b.urdf && a.end_effector == b.end_effector && a.base_mass == b.base_mass &&
+         a.base_inertia.has_value() == b.base_inertia.has_value() &&
+         (!a.base_inertia || *a.base_inertia == *b.base_inertia);
+}
+
+}  // namespace
+
+std::shared_ptr<const RobotModel> ScenarioRobot(const Scenario& scenario,
+                                                const PathPolicy& policy) {
+  const Scenario::LoadedRobot& loaded = scenario.loaded_robot;
+  if (loaded.model != nullptr && loaded.directory == scenario.directory &&
+      SameSource(loaded.from, scenario.robot)) {
+    return loaded.model;
+  }
+  return std::make_shared<const RobotModel>(LoadScenarioRobot(scenario, policy));
+}
+
 Payload ToPayload(const Scenario::PayloadSpec& spec) {
   Payload p;
   p.name = spec.name;

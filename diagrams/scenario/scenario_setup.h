@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include <Eigen/Core>
@@ -36,6 +37,12 @@ std::string ScenarioRobotFile(const Scenario& scenario, const PathPolicy& policy
 /// The scenario's robot: its URDF with the base overrides (mass, inertia) applied. Throws
 /// RobotModelError (from the URDF or the overrides) or std::invalid_argument (the path).
 RobotModel LoadScenarioRobot(const Scenario& scenario, const PathPolicy& policy = {});
+
+/// The scenario's robot: the one its reader loaded (Scenario::loaded_robot) while the
+/// scenario's robot file, end effector, base overrides and folder are still those it was
+/// loaded from; otherwise LoadScenarioRobot's, loaded now. Throws as LoadScenarioRobot.
+std::shared_ptr<const RobotModel> ScenarioRobot(const Scenario& scenario,
+                                                const PathPolicy& policy = {});
 
 /// A payload of a scenario as the plant's Payload (plant/model/payload.h).
 Payload ToPayload(const Scenario::PayloadSpec& spec);

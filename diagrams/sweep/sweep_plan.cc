@@ -79,7 +79,8 @@ Scenario SweepPlan::Read(const std::vector<std::pair<std::string, std::string>>&
   for (const SweepSpec::Assignment& set : spec_.sets) overrides.Add(set.path + "=" + set.yaml);
   for (const auto& [path, yaml] : values) overrides.Add(path + "=" + yaml);
   Scenario scenario = ScenarioReader::ReadText(spec_.base_text, spec_.base_file,
-                                               spec_.base_directory, overrides, policy_);
+                                               spec_.base_directory, overrides, policy_,
+                                               robots_.get());
   if (!unnamed_base_name_.empty()) scenario.name = unnamed_base_name_;
   return scenario;
 }

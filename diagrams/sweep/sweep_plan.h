@@ -1,10 +1,12 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "diagrams/scenario/robot_cache.h"
 #include "diagrams/scenario/scenario.h"
 #include "diagrams/scenario/scenario_setup.h"
 #include "diagrams/sweep/sweep_spec.h"
@@ -42,7 +44,12 @@ class SweepPlan {
   /// named as the base. Throws InputError if a value does not fit the scenario.
   Scenario ScenarioOf(const SweepPoint& point) const;
   /// The base scenario with `values` (key path, YAML text) applied after the `set` values.
+  /// The base's text is in memory and its robots are loaded once for the whole sweep (in
+  /// robots()), so a run reads no file.
   Scenario Read(const std::vector<std::pair<std::string, std::string>>& values) const;
+
+  /// The robots of the sweep's runs, shared by every copy of the plan.
+  RobotCache& robots() const { return *robots_; }
 
   /// A 64-bit FNV-1a hash of what decides the runs' results: the resolved base scenario,
   /// the dispersed keys, the grid's values, the distributions, samples and seed. A resumed
@@ -54,6 +61,7 @@ class SweepPlan {
 
   SweepSpec spec_;
   PathPolicy policy_;
+  std::shared_ptr<RobotCache> robots_ = std::make_shared<RobotCache>();
   std::vector<std::string> keys_;
   int size_ = 0;
   std::string unnamed_base_name_;  // the base file's stem if it has no `name`

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <optional>
 #include <utility>
 
 #include "diagrams/yaml/input_error.h"
@@ -104,17 +105,25 @@ std::vector<YamlOverrides::Step> YamlOverrides::ParsePath(const std::string& pat
 }
 
 void YamlOverrides::ApplyTo(YAML::Node& root, const YAML::Node& defaults) const {
+  ApplyTo(root, [&defaults] { return defaults; });
+}
+
+void YamlOverrides::ApplyTo(YAML::Node& root,
+                            const std::function<YAML::Node()>& defaults) const {
   if (!overrides_.empty() && root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  std::optional<YAML::Node> resolved;  // made at the first index into a missing sequence
   for (const Override& entry : overrides_) {
     YAML::Node node = root;
-    YAML::Node fallback = defaults;
     std::string parent;
-    for (const Step& step : entry.steps) {
-      if (step.index >= 0 && (!node.IsDefined() || node.IsNull()) && fallback.IsSequence()) {
-        node = Unmarked(fallback);  // assigns in place: the tree now holds the default
+    for (std::size_t k = 0; k < entry.steps.size(); ++k) {
+      const Step& step = entry.steps[k];
+      if (step.index >= 0 && (!node.IsDefined() || node.IsNull())) {
+        if (!resolved) resolved = defaults();
+        YAML::Node fallback = *resolved;
+        for (std::size_t j = 0; j < k; ++j) fallback.reset(Lookup(fallback, entry.steps[j]));
+        if (fallback.IsSequence()) node = Unmarked(fallback);  // the tree now holds the default
       }
       node.reset(Descend(node, step, parent, entry.path));  // reset rebinds; = would assign
-      fallback.reset(Lookup(fallback, step));
       parent = step.path;
     }
     node = Unmarked(entry.value);  // assigns in place, so the tree holds the value

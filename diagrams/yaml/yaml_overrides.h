@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -34,6 +35,9 @@ class YamlOverrides {
   /// a sequence.
   void ApplyTo(YAML::Node& root,
                const YAML::Node& defaults = YAML::Node(YAML::NodeType::Undefined)) const;
+  /// The same, with the resolved tree made by `defaults` only if an override needs it (an
+  /// index into a sequence `root` lacks), and then once.
+  void ApplyTo(YAML::Node& root, const std::function<YAML::Node()>& defaults) const;
 
   bool empty() const { return overrides_.empty(); }
 

@@ -150,5 +150,34 @@ TEST(YamlOverridesTest, EachTreeGetsItsOwnCopyOfTheValue) {
   EXPECT_EQ(a["x"].Scalar(), "1");
 }
 
+TEST(YamlOverridesTest, TheDefaultsAreMadeOnlyWhenAnOverrideNeedsThemAndThenOnce) {
+  int made = 0;
+  const auto defaults = [&made] {
+    ++made;
+    return YAML::Load("gains: {kp: [4, 4], kv: [4, 4]}");
+  };
+  YamlOverrides plain;
+  plain.Add("gains.kp=[1, 2]");
+  plain.Add("k0=100");
+  YAML::Node tree = YAML::Load("k0: 50");
+  plain.ApplyTo(tree, defaults);
+  EXPECT_EQ(made, 0);
+  EXPECT_EQ(tree["gains"]["kp"][1].as<double>(), 2.0);
+  YamlOverrides indexed;
+  indexed.Add("gains.kp[1]=5");
+  indexed.Add("gains.kv[0]=6");
+  tree = YAML::Load("k0: 50");
+  indexed.ApplyTo(tree, defaults);
+  EXPECT_EQ(made, 1);
+  EXPECT_EQ(tree["gains"]["kp"][0].as<double>(), 4.0);
+  EXPECT_EQ(tree["gains"]["kp"][1].as<double>(), 5.0);
+  EXPECT_EQ(tree["gains"]["kv"][0].as<double>(), 6.0);
+  EXPECT_EQ(tree["gains"]["kv"][1].as<double>(), 4.0);
+  tree = YAML::Load("gains: {kp: [1, 1], kv: [1, 1]}");  // the lists are there: no defaults
+  indexed.ApplyTo(tree, defaults);
+  EXPECT_EQ(made, 1);
+  EXPECT_EQ(tree["gains"]["kp"][1].as<double>(), 5.0);
+}
+
 }  // namespace
 }  // namespace iac
