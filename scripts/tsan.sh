@@ -4,7 +4,10 @@
 #  - the framework's tests (framework_tests: the LogObserverThread that every run's summary
 #    and CSV go through, its RowBatchQueue, the CSV writer behind it, the simulator);
 #  - the sweep's tests that start threads (diagrams_tests: LocalSweepExecutor, and
-#    SweepSession's sweep of real runs on two threads, each run with its LogObserverThread);
+#    SweepSession's sweep of real runs on two threads, each run with its LogObserverThread;
+#    RobotCache, a sweep's scenarios read on two threads sharing its robots);
+#  - the model/data split (plant_tests: one SimbodyModel and one MujocoModel queried from
+#    two threads at once, each with its own data);
 #  - `iac run` of four experiments with --jobs 2 --animate (cli/run_command.cc's workers,
 #    sharing one animation page), 1 s each.
 # Any data race or lock-order report fails the stage. Run without address-space
@@ -26,8 +29,9 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=cl
   -DCMAKE_CXX_FLAGS="-fsanitize=thread" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" \
   -DIAC_BUILD_BENCHMARKS=OFF -DCMAKE_DISABLE_FIND_PACKAGE_MPI=ON -DCMAKE_UNITY_BUILD=ON >/dev/null
-cmake --build "$build" -j "$(nproc)" --target framework_tests diagrams_tests iac
-echo "tsan: built framework_tests, diagrams_tests and iac in $build in $(($(date +%s) - start)) s"
+cmake --build "$build" -j "$(nproc)" --target framework_tests plant_tests diagrams_tests iac
+echo "tsan: built framework_tests, plant_tests, diagrams_tests and iac in $build in" \
+  "$(($(date +%s) - start)) s"
 export TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 ${TSAN_OPTIONS:-}"
 log=$build/tsan.log
 : >"$log"
@@ -47,7 +51,9 @@ if [ $# -gt 0 ]; then
   under_tsan "$build/tests/framework_tests" "$@"
 else
   under_tsan "$build/tests/framework_tests"
-  under_tsan "$build/tests/diagrams_tests" --gtest_filter='LocalSweepExecutor*:SweepSession*'
+  under_tsan "$build/tests/plant_tests" --gtest_filter='*TwoThreadsQueryOneModel*'
+  under_tsan "$build/tests/diagrams_tests" \
+    --gtest_filter='LocalSweepExecutor*:SweepSession*:RobotCache*'
   rm -rf "$build/tsan-run"
   under_tsan "$build/cli/iac" run fig2 fig3 fig4-ext fig8 --jobs 2 --set t_end=1 --animate \
     --out "$build/tsan-run"
