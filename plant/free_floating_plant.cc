@@ -1,9 +1,13 @@
 #include "plant/free_floating_plant.h"
 
+#include <stdexcept>
+
 namespace iac {
 
-FreeFloatingPlant::FreeFloatingPlant(std::string name, const RobotSetup& setup)
+FreeFloatingPlant::FreeFloatingPlant(std::string name, const char* class_name,
+                                     const RobotSetup& setup)
     : LeafBlock(std::move(name)),
+      class_name_(class_name),
       n_(setup.robot.num_joints()),
       nq_(setup.robot.num_q()),
       nv_(setup.robot.num_v()),
@@ -13,6 +17,35 @@ FreeFloatingPlant::FreeFloatingPlant(std::string name, const RobotSetup& setup)
       pose_size_(setup.task.pose_size()),
       payloads_(static_cast<int>(setup.payloads.size())),
       planar_(setup.robot.base_kind() == BaseKind::kPlanar) {}
+
+void FreeFloatingPlant::CheckInitialState(const Eigen::VectorXd& q0,
+                                          const Eigen::VectorXd& v0) const {
+  const auto check = [this](const Eigen::VectorXd& value, int size, const char* what) {
+    if (value.size() != 0 && (value.size() != size || !value.allFinite())) {
+      throw std::invalid_argument(std::string(class_name_) + " '" + path() + "': the initial " +
+                                  what + " must be finite of size " + std::to_string(size) +
+                                  ", got " + std::to_string(value.size()) + " entries");
+    }
+  };
+  check(q0, nq_, "q");
+  check(v0, nv_, "v");
+}
+
+void FreeFloatingPlant::DeclarePayloadEvents(const std::vector<Payload>& payloads) {
+  for (int k = 0; k < static_cast<int>(payloads.size()); ++k) {
+    const Payload& p = payloads[k];
+    if (p.grasp_time) {
+      DeclareEventTimes(
+          "grasp_" + p.name, {*p.grasp_time},
+          [this, k](const BlockContext& pre, StateUpdate& next) { Grasp(k, pre, next); });
+    }
+    if (p.release_time) {
+      DeclareEventTimes(
+          "release_" + p.name, {*p.release_time},
+          [this, k](const BlockContext& pre, StateUpdate& next) { Release(k, pre, next); });
+    }
+  }
+}
 
 void FreeFloatingPlant::DeclareOutputs(const StateGroup& q, const StateGroup& v) {
   const auto none = Feedthrough::None();

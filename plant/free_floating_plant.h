@@ -1,10 +1,12 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
 #include "framework/leaf_block.h"
+#include "framework/state_update.h"
 #include "plant/model/robot_setup.h"
 
 namespace iac {
@@ -55,12 +57,25 @@ class FreeFloatingPlant : public LeafBlock {
   using VectorRef = Eigen::Ref<Eigen::VectorXd>;
   using MatrixMap = Eigen::Map<Eigen::MatrixXd>;
 
-  /// The sizes of the ports, from `setup` (which the engine validates).
-  FreeFloatingPlant(std::string name, const RobotSetup& setup);
+  /// The sizes of the ports, from `setup` (which the engine validates); `class_name` names
+  /// the engine's class in messages.
+  FreeFloatingPlant(std::string name, const char* class_name, const RobotSetup& setup);
+
+  /// Throws std::invalid_argument naming the block if an initial q0 or v0 that is given
+  /// (not empty) is not finite of the robot's nq or nv.
+  void CheckInitialState(const Eigen::VectorXd& q0, const Eigen::VectorXd& v0) const;
 
   /// Declares every output of the contract, in its order. The robot's q and v are the heads
   /// of the continuous state groups `q` and `v` (an engine may keep more after them).
   void DeclareOutputs(const StateGroup& q, const StateGroup& v);
+
+  /// Declares the events "grasp_<payload>" and "release_<payload>" of `payloads` (the
+  /// setup's, in order) at their times, carried out by Grasp and Release.
+  void DeclarePayloadEvents(const std::vector<Payload>& payloads);
+  /// Payload k caught by its frame (the rigid-capture impulse), or let go (no impulse); each
+  /// does nothing to a payload already in that state.
+  virtual void Grasp(int k, const BlockContext& pre, StateUpdate& next) const = 0;
+  virtual void Release(int k, const BlockContext& pre, StateUpdate& next) const = 0;
 
   virtual void CalcQddM(const BlockContext& context, VectorRef y) const = 0;
   virtual void CalcXddS(const BlockContext& context, VectorRef y) const = 0;
@@ -80,6 +95,7 @@ class FreeFloatingPlant : public LeafBlock {
   virtual void CalcPayloadVelocities(const BlockContext& context, VectorRef y) const = 0;
 
  private:
+  const char* class_name_;
   int n_, nq_, nv_, nbq_, nbv_, k_, pose_size_, payloads_;
   bool planar_;
 };

@@ -24,6 +24,8 @@ function(iac_test_folder name folder cost)
   # batch is one concern's tests, whose helpers in anonymous namespaces are named apart.
   foreach(source IN LISTS sources)
     get_filename_component(group ${source} DIRECTORY)
+    file(RELATIVE_PATH group ${CMAKE_CURRENT_SOURCE_DIR} ${group})
+    string(REPLACE "/" "_" group ${group})
     set_source_files_properties(${source} PROPERTIES UNITY_GROUP ${group})
   endforeach()
   set_target_properties(${name} PROPERTIES UNITY_BUILD_MODE GROUP)

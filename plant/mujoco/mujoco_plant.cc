@@ -231,7 +231,7 @@ class MujocoPlant::Scratch : public BlockScratch {
 
 MujocoPlant::MujocoPlant(std::string name, const RobotSetup& setup, Eigen::VectorXd q0,
                          Eigen::VectorXd v0)
-    : FreeFloatingPlant(std::move(name), setup) {
+    : FreeFloatingPlant(std::move(name), "MujocoPlant", setup) {
   impl_ = std::make_unique<Impl>(setup);
   if (const std::string problem = PlanarPayloadProblem(impl_->setup); !problem.empty()) {
     throw std::invalid_argument("MujocoPlant '" + path() + "': on a planar base, " + problem +
@@ -240,7 +240,7 @@ MujocoPlant::MujocoPlant(std::string name, const RobotSetup& setup, Eigen::Vecto
   u_ = &DeclareInput("u", impl_->n);
   DeclareState(q0, v0);
   DeclareOutputs(*q_, *v_);
-  DeclarePayloadEvents();
+  DeclarePayloadEvents(impl_->setup.payloads);
 }
 
 MujocoPlant::~MujocoPlant() = default;
@@ -253,15 +253,7 @@ std::unique_ptr<BlockScratch> MujocoPlant::AllocateScratch() const {
 
 void MujocoPlant::DeclareState(const Eigen::VectorXd& q0, const Eigen::VectorXd& v0) {
   const Impl& m = *impl_;
-  const auto check = [this](const Eigen::VectorXd& value, int size, const char* what) {
-    if (value.size() != 0 && (value.size() != size || !value.allFinite())) {
-      throw std::invalid_argument("MujocoPlant '" + path() + "': the initial " + what +
-                                  " must be finite of size " + std::to_string(size) + ", got " +
-                                  std::to_string(value.size()) + " entries");
-    }
-  };
-  check(q0, m.nq, "q");
-  check(v0, m.nv, "v");
+  CheckInitialState(q0, v0);
   const Eigen::VectorXd q = q0.size() != 0 ? q0 : m.setup.robot.DefaultQ();
   const Eigen::VectorXd v = v0.size() != 0 ? v0 : Eigen::VectorXd::Zero(m.nv);
   if (const std::string problem = m.coordinates.QProblem(q); !problem.empty()) {
@@ -304,22 +296,6 @@ Eigen::VectorXd MujocoPlant::MakeContinuousState(const Eigen::VectorXd& q,
     HeldPayloadState(s, k, pose_[k]->Derivative(x), twist_[k]->Derivative(x));
   }
   return x;
-}
-
-void MujocoPlant::DeclarePayloadEvents() {
-  for (int k = 0; k < num_payloads(); ++k) {
-    const Payload& p = impl_->setup.payloads[k];
-    if (p.grasp_time) {
-      DeclareEventTimes(
-          "grasp_" + p.name, {*p.grasp_time},
-          [this, k](const BlockContext& pre, StateUpdate& next) { Grasp(k, pre, next); });
-    }
-    if (p.release_time) {
-      DeclareEventTimes(
-          "release_" + p.name, {*p.release_time},
-          [this, k](const BlockContext& pre, StateUpdate& next) { Release(k, pre, next); });
-    }
-  }
 }
 
 // ---------------------------------------------------------------- realizing MuJoCo

@@ -68,7 +68,6 @@ class MujocoPlant : public FreeFloatingPlant {
   struct Impl;
   class Scratch;
   void DeclareState(const Eigen::VectorXd& q0, const Eigen::VectorXd& v0);
-  void DeclarePayloadEvents();
 
   // The outputs of the contract that are not parts of the state (FreeFloatingPlant).
   void CalcQddM(const BlockContext& context, VectorRef y) const override;
@@ -88,8 +87,8 @@ class MujocoPlant : public FreeFloatingPlant {
   void CalcVm(const BlockContext& context, VectorRef y) const override;
   void CalcXTrue(const BlockContext& context, MatrixMap y) const override;
 
-  void Grasp(int k, const BlockContext& pre, StateUpdate& next) const;
-  void Release(int k, const BlockContext& pre, StateUpdate& next) const;
+  void Grasp(int k, const BlockContext& pre, StateUpdate& next) const override;
+  void Release(int k, const BlockContext& pre, StateUpdate& next) const override;
 
   // The context's scratch realized, once per context epoch: positions and velocities; then
   // the mass matrix, its factorization and MuJoCo's bias; then the accelerations under "u";

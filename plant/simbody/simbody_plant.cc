@@ -91,12 +91,12 @@ class SimbodyPlant::Scratch : public BlockScratch {
 
 SimbodyPlant::SimbodyPlant(std::string name, const RobotSetup& setup, Eigen::VectorXd q0,
                            Eigen::VectorXd v0)
-    : FreeFloatingPlant(std::move(name), setup) {
+    : FreeFloatingPlant(std::move(name), "SimbodyPlant", setup) {
   impl_ = std::make_unique<Impl>(setup);
   u_ = &DeclareInput("u", impl_->n);
   DeclareState(q0, v0);
   DeclareOutputs(*q_, *v_);
-  DeclarePayloadEvents();
+  DeclarePayloadEvents(impl_->setup.payloads);
 }
 
 SimbodyPlant::~SimbodyPlant() = default;
@@ -110,15 +110,7 @@ void SimbodyPlant::DeclareState(const Eigen::VectorXd& q0, const Eigen::VectorXd
   Eigen::VectorXd q(impl_->nq_all), u(impl_->nu_all);
   for (int i = 0; i < impl_->nq_all; ++i) q[i] = s.getQ()[i];
   for (int i = 0; i < impl_->nu_all; ++i) u[i] = s.getU()[i];
-  const auto check = [this](const Eigen::VectorXd& value, int size, const char* what) {
-    if (value.size() != 0 && (value.size() != size || !value.allFinite())) {
-      throw std::invalid_argument("SimbodyPlant '" + path() + "': the initial " + what +
-                                  " must be finite of size " + std::to_string(size) + ", got " +
-                                  std::to_string(value.size()) + " entries");
-    }
-  };
-  check(q0, impl_->nq, "q");
-  check(v0, impl_->nv, "v");
+  CheckInitialState(q0, v0);
   if (q0.size() != 0) q.head(impl_->nq) = q0;
   if (v0.size() != 0) u.head(impl_->nv) = v0;
   q_ = &DeclareContinuousState("q", q);
@@ -128,20 +120,8 @@ void SimbodyPlant::DeclareState(const Eigen::VectorXd& q0, const Eigen::VectorXd
   }
 }
 
-void SimbodyPlant::DeclarePayloadEvents() {
-  for (int k = 0; k < num_payloads(); ++k) {
-    const Payload& p = impl_->setup.payloads[k];
-    if (p.grasp_time) {
-      DeclareEventTimes(
-          "grasp_" + p.name, {*p.grasp_time},
-          [this, k](const BlockContext& pre, StateUpdate& next) { Grasp(k, pre, next); });
-    }
-    if (p.release_time) {
-      DeclareEventTimes(
-          "release_" + p.name, {*p.release_time},
-          [this, k](const BlockContext&, StateUpdate& next) { held_[k]->Set(next, false); });
-    }
-  }
+void SimbodyPlant::Release(int k, const BlockContext&, StateUpdate& next) const {
+  held_[k]->Set(next, false);
 }
 
 void SimbodyPlant::CalcQddM(const BlockContext& c, VectorRef y) const {

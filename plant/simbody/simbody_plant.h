@@ -55,7 +55,6 @@ class SimbodyPlant : public FreeFloatingPlant {
   struct Impl;
   class Scratch;
   void DeclareState(const Eigen::VectorXd& q0, const Eigen::VectorXd& v0);
-  void DeclarePayloadEvents();
 
   // The outputs of the contract that are not parts of the state (FreeFloatingPlant).
   void CalcQddM(const BlockContext& context, VectorRef y) const override;
@@ -75,7 +74,9 @@ class SimbodyPlant : public FreeFloatingPlant {
   void CalcPayloadPoses(const BlockContext& context, VectorRef y) const override;
   void CalcPayloadVelocities(const BlockContext& context, VectorRef y) const override;
   /// The grasp of payload k: lock where it is, with the rigid-capture impulse.
-  void Grasp(int k, const BlockContext& pre, StateUpdate& next) const;
+  void Grasp(int k, const BlockContext& pre, StateUpdate& next) const override;
+  /// Frees payload k (its mobilizer unlocked) with no impulse.
+  void Release(int k, const BlockContext& pre, StateUpdate& next) const override;
   // The scratch State with q, u (and the payload locks) from `context`, realized to Velocity
   // (state-only outputs) or Acceleration (torques from "u"), once per context epoch.
   const SimTK::State& RealizeVelocity(const BlockContext& context) const;
