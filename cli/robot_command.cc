@@ -36,6 +36,16 @@ Eigen::VectorXd ParseNumbers(const std::string& option, const std::string& text)
   return Eigen::Map<const Eigen::VectorXd>(values.data(), static_cast<Eigen::Index>(values.size()));
 }
 
+/// IAC flies an arm: a robot without a moving joint on its chain is a UsageError saying so.
+void RequireMovingJoint(const RobotModel& robot, const std::string& file) {
+  if (robot.num_joints() > 0) return;
+  throw UsageError(file + ": the robot has no revolute, continuous or prismatic joint between " +
+                   "its base '" + robot.bodies()[0].name + "' and its end effector '" +
+                   robot.end_effector_frame().name +
+                   "' (the links are one rigid body): IAC flies an arm, which needs at least "
+                   "one moving joint");
+}
+
 TaskKind ParseTaskKind(const std::string& text) {
   for (TaskKind kind : {TaskKind::kPlanarPosition, TaskKind::kPosition, TaskKind::kPose}) {
     if (text == TaskKindName(kind)) return kind;
@@ -50,6 +60,7 @@ int DescribeRobot(const RobotCommandOptions& options) {
     UrdfOptions urdf;
     urdf.end_effector = options.end_effector;
     RobotSetup setup{LoadUrdfFile(RobotFile(options.robot), urdf), {}, {}};
+    RequireMovingJoint(setup.robot, RobotFile(options.robot));
     const bool planar = setup.robot.base_kind() == BaseKind::kPlanar;
     setup.task.kind = options.task.empty() ? (planar ? TaskKind::kPlanarPosition : TaskKind::kPose)
                                            : ParseTaskKind(options.task);

@@ -91,6 +91,7 @@ UrdfDocument::UrdfDocument(const std::string& xml, std::string source)
     const std::string& tag = e->ValueStr();
     if (tag == "link" || tag == "material") Add(tag, *e);
     if (tag == "link") link_order_.push_back(Attribute(*e, "name"));
+    if (tag != "link" && tag != "material" && tag != "joint") ++ignored_[tag];
   }
   if (link_order_.empty()) Fail(Prefix(robot->Row()), "robot: a link is required, none found");
   std::vector<JointInfo> joints;
@@ -197,10 +198,6 @@ UrdfDocument::JointInfo UrdfDocument::ReadJoint(const TiXmlElement& element) con
                     "' is supported only from link 'world' to the base, got parent link '" +
                     joint.parent + "'");
   }
-  if (element.FirstChildElement("mimic")) {
-    Fail(Where("joint", joint.name, "mimic"),
-         "mimic is not supported: every arm joint is a coordinate of its own");
-  }
   const TiXmlElement* limit = element.FirstChildElement("limit");
   if (!limit && (joint.type == "revolute" || joint.type == "prismatic")) {
     Fail(where, "limit is required for a " + joint.type + " joint, none found");
@@ -301,6 +298,14 @@ std::string UrdfDocument::Where(const std::string& kind, const std::string& name
     p = slash == std::string::npos ? "" : p.substr(0, slash);
   }
   return Prefix(line) + kind + " '" + name + "': ";
+}
+
+std::string UrdfDocument::IgnoredElements() const {
+  std::string text;
+  for (const auto& [tag, count] : ignored_) {
+    text += (text.empty() ? "" : ", ") + tag + " (" + std::to_string(count) + ")";
+  }
+  return text;
 }
 
 int UrdfDocument::line(const std::string& kind, const std::string& name) const {

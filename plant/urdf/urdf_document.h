@@ -23,8 +23,8 @@ class UrdfDocument {
   ///  - every numeric attribute (origin xyz, inertia ixx, limit effort, box size, ...) the
   ///    right count of finite numbers;
   ///  - joints: type revolute, continuous, prismatic or fixed (floating and planar only
-  ///    from link 'world' to the base), no mimic, a limit with effort and velocity where
-  ///    URDF requires one, parent and child links that exist;
+  ///    from link 'world' to the base), a limit with effort and velocity where URDF requires
+  ///    one, parent and child links that exist (a mimic joint is the loader's to judge);
   ///  - the tree: one parent joint per link (no kinematic loops), one root; a 'world' link
   ///    is that root with exactly one child joint, floating, planar or fixed.
   UrdfDocument(const std::string& xml, std::string source);
@@ -34,6 +34,10 @@ class UrdfDocument {
   /// element found: the link or joint itself when `path` is empty.
   std::string Where(const std::string& kind, const std::string& name,
                     const std::string& path = "") const;
+  /// The elements of <robot> that IAC does not read (gazebo, transmission, frame, a
+  /// namespaced extension such as drake:...), each with how often it appears, e.g.
+  /// "gazebo (3), transmission (2)"; empty if there are none.
+  std::string IgnoredElements() const;
   /// The line of link or joint `name` (`kind` "link" or "joint"); 0 if there is none.
   int line(const std::string& kind, const std::string& name) const;
   /// Where() for the first link or joint named in `message` as [name] or 'name' (urdfdom's
@@ -66,7 +70,8 @@ class UrdfDocument {
                  const std::vector<JointInfo>& joints) const;
 
   std::string source_;
-  std::vector<std::string> link_order_;                          // document order
+  std::vector<std::string> link_order_;  // document order
+  std::map<std::string, int> ignored_;   // elements of <robot> not read, by tag
   std::map<std::string, std::map<std::string, Entry>> entries_;  // kind -> name -> Entry
 };
 

@@ -83,6 +83,14 @@ bool IsMoving(const urdf::Joint& joint) {
 
 std::string Quoted(const std::string& name) { return "'" + name + "'"; }
 
+std::string JointCount(int count) {
+  return std::to_string(count) + (count == 1 ? " joint" : " joints");
+}
+
+// How a user names the end effector: the command line's option, a scenario's key.
+constexpr const char* kEndEffectorOption =
+    "the end effector (--end-effector, or robot.end_effector in a scenario)";
+
 // Turns the urdfdom tree into the serial chain of a RobotModel, checking what needs a line.
 class ChainBuilder {
  public:
@@ -95,7 +103,14 @@ class ChainBuilder {
  private:
   const urdf::Link& Link(const std::string& name) const { return *urdf_.getLink(name); }
   std::string ChooseEndEffector(const std::string& requested) const;
+  /// The revolute, continuous and prismatic joints between the base and `link`.
+  int MovingJointsTo(const std::string& link) const;
   void MarkChain(const std::string& end_effector);
+  /// A joint off the chain, held: at 0, or a mimic joint at its mimicked value.
+  double HeldPosition(const urdf::Joint& joint) const;
+  Eigen::Isometry3d HeldMotion(const urdf::Joint& joint) const;
+  /// Every body must have mass once its fixed links are merged in.
+  void RequireMassiveBodies() const;
   void SetBase();
   void Visit(const urdf::Link& link, int body, const Eigen::Isometry3d& X_BL);
   void AddInertial(const urdf::Link& link, int body, const Eigen::Isometry3d& X_BL);
@@ -125,6 +140,7 @@ RobotModel ChainBuilder::Build(const UrdfOptions& options, std::vector<std::stri
   MarkChain(end_effector_);
   bodies_.push_back(RobotBody{base_link_, {}, {}});
   Visit(Link(base_link_), 0, X_B_base_link_);
+  RequireMassiveBodies();
   try {
     return RobotModel(base_kind_, base_pose_, std::move(bodies_), std::move(joints_),
                       std::move(frames_), end_effector_, std::move(warnings_));
@@ -158,9 +174,9 @@ void ChainBuilder::SetBase() {
 
 std::string ChainBuilder::ChooseEndEffector(const std::string& requested) const {
   if (requested == "world") {
-    throw RobotModelError(document_.Where("link", "world") +
-                          "UrdfOptions::end_effector must be a link reachable from the base '" +
-                          base_link_ + "', got 'world' (the inertial frame)");
+    throw RobotModelError(document_.Where("link", "world") + kEndEffectorOption +
+                          " must be a link reachable from the base '" + base_link_ +
+                          "', got 'world' (the inertial frame)");
   }
   if (!requested.empty() && urdf_.getLink(requested)) return requested;
   std::vector<std::string> names;  // every link if `requested` is unknown, else the leaves
@@ -172,18 +188,29 @@ std::string ChainBuilder::ChooseEndEffector(const std::string& requested) const 
   std::string listed;
   for (const std::string& name : names) {
     listed += (listed.empty() ? "" : ", ") + Quoted(name) + " (line " +
-              std::to_string(document_.line("link", name)) + ")";
+              std::to_string(document_.line("link", name)) +
+              (requested.empty() ? ", " + JointCount(MovingJointsTo(name)) : "") + ")";
   }
   if (!requested.empty()) {
-    throw RobotModelError(source_ + ": UrdfOptions::end_effector must name a link of the file (" +
+    throw RobotModelError(source_ + ": " + kEndEffectorOption + " must name a link of the file (" +
                           listed + "), got " + Quoted(requested));
   }
   if (names.size() > 1) {
     throw RobotModelError(source_ + ": the end effector is ambiguous: the tree has " +
                           std::to_string(names.size()) + " leaf links, " + listed +
-                          "; name one in UrdfOptions::end_effector");
+                          " (the moving joints from the base to each); name one with " +
+                          kEndEffectorOption);
   }
   return names.at(0);  // UrdfDocument: at least one link; a tree has a leaf
+}
+
+int ChainBuilder::MovingJointsTo(const std::string& link_name) const {
+  int count = 0;
+  for (const urdf::Link* link = &Link(link_name); link->name != base_link_;
+       link = link->getParent().get()) {
+    if (IsMoving(*link->parent_joint)) ++count;
+  }
+  return count;
 }
 
 void ChainBuilder::MarkChain(const std::string& end_effector) {
@@ -201,38 +228,90 @@ void ChainBuilder::Visit(const urdf::Link& link, int body, const Eigen::Isometry
     const Eigen::Isometry3d X_BJ = X_BL * ToIsometry(joint->parent_to_joint_origin_transform);
     const urdf::Link& child = Link(joint->child_link_name);
     if (IsMoving(*joint) && chain_.count(joint->name) > 0) {
+      if (joint->mimic) {
+        throw RobotModelError(document_.Where("joint", joint->name, "mimic") + "mimics joint " +
+                              Quoted(joint->mimic->joint_name) +
+                              " but is on the chain from the base to the end effector " +
+                              Quoted(end_effector_) +
+                              ": every joint of the arm's chain is a coordinate of its own (a "
+                              "mimic joint may only be off the chain, held at its mimicked "
+                              "value)");
+      }
       joints_.push_back(ToJoint(*joint, X_BJ));
       bodies_.push_back(RobotBody{child.name, {}, {}});
       Visit(child, static_cast<int>(bodies_.size()) - 1, Eigen::Isometry3d::Identity());
       continue;
     }
-    if (IsMoving(*joint)) {
-      UnitAxis(*joint);  // a zero axis is an error even where the joint is held
-      warnings_.push_back("joint " + Quoted(joint->name) +
-                          " is not on the chain from the base to " + Quoted(end_effector_) +
-                          "; held at 0 and merged into " + Quoted(bodies_[body].name));
+    if (!IsMoving(*joint)) {
+      Visit(child, body, X_BJ);  // a fixed joint: the child frame is the joint frame
+      continue;
     }
-    Visit(child, body, X_BJ);  // the child frame is the joint frame at q = 0
+    const double held = HeldPosition(*joint);
+    warnings_.push_back(
+        "joint " + Quoted(joint->name) + " is not on the chain from the base to " +
+        Quoted(end_effector_) + "; held at " + NumberText(held) +
+        (joint->mimic ? " (it mimics " + Quoted(joint->mimic->joint_name) + ")" : "") +
+        " and merged into " + Quoted(bodies_[body].name));
+    Visit(child, body, X_BJ * HeldMotion(*joint));
+  }
+}
+
+double ChainBuilder::HeldPosition(const urdf::Joint& joint) const {
+  if (!joint.mimic) return 0.0;
+  const urdf::JointConstSharedPtr mimicked = urdf_.getJoint(joint.mimic->joint_name);
+  const std::string where = document_.Where("joint", joint.name, "mimic");
+  if (!mimicked) {
+    throw RobotModelError(where + "mimic/joint must name a joint of the file, got " +
+                          Quoted(joint.mimic->joint_name));
+  }
+  if (chain_.count(mimicked->name) > 0 && IsMoving(*mimicked)) {
+    throw RobotModelError(where + "mimics " + Quoted(mimicked->name) +
+                          ", a joint of the arm's chain: a joint held off the chain cannot "
+                          "follow a coordinate (make the end effector a link beyond it, or "
+                          "remove the mimic)");
+  }
+  if (mimicked->mimic) {
+    throw RobotModelError(where + "mimics " + Quoted(mimicked->name) +
+                          ", which mimics a joint itself: a mimic joint must mimic a joint "
+                          "of its own coordinate");
+  }
+  return joint.mimic->offset;  // the mimicked joint is held at 0
+}
+
+Eigen::Isometry3d ChainBuilder::HeldMotion(const urdf::Joint& joint) const {
+  const Eigen::Vector3d axis = UnitAxis(joint);  // a zero axis is an error even where held
+  const double q = HeldPosition(joint);
+  Eigen::Isometry3d X_JC = Eigen::Isometry3d::Identity();
+  if (joint.type == urdf::Joint::PRISMATIC) {
+    X_JC.translation() = q * axis;
+  } else {
+    X_JC.linear() = Eigen::AngleAxisd(q, axis).toRotationMatrix();
+  }
+  return X_JC;
+}
+
+void ChainBuilder::RequireMassiveBodies() const {
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    if (bodies_[i].mass_properties.mass > 0.0) continue;
+    const std::string& link = bodies_[i].name;
+    throw RobotModelError(
+        document_.Where("link", link) + "the body it roots (" +
+        (i == 0 ? std::string("the base") : "moved by joint " + Quoted(joints_[i - 1].name)) +
+        ") has no mass: " + Quoted(link) +
+        " and the links fixed to it have no <inertial> with a mass > 0; give one of them one");
   }
 }
 
 void ChainBuilder::AddInertial(const urdf::Link& link, int body, const Eigen::Isometry3d& X_BL) {
-  const bool roots_body = bodies_[body].name == link.name;
-  if (!link.inertial) {
-    if (!roots_body) return;  // a massless frame, merged
-    throw RobotModelError(document_.Where("link", link.name) +
-                          "inertial is required for a link that moves on its own (it roots "
-                          "body " +
-                          std::to_string(body) + "), none found");
-  }
+  if (!link.inertial) return;  // a massless frame, merged (its body needs mass from others)
   const urdf::Inertial& in = *link.inertial;
   Eigen::Matrix3d inertia;
   inertia << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   const MassProperties in_link =
       MassProperties{in.mass, ToVector(in.origin.position), inertia}.Transformed(
           Eigen::Isometry3d(ToRotation(in.origin.rotation)));  // inertial frame -> link frame
-  if (roots_body || !in_link.IsMassless()) {
-    const std::string massless = roots_body ? "" : " (or 0 with a zero inertia: a massless frame)";
+  if (!in_link.IsMassless()) {
+    const std::string massless = " (or 0 with a zero inertia: a massless frame)";
     if (const std::string problem = MassProperties::MassProblem(in.mass); !problem.empty()) {
       throw RobotModelError(document_.Where("link", link.name, "inertial/mass") + "inertial/mass " +
                             problem + massless);
@@ -333,6 +412,9 @@ RobotModel LoadUrdfString(const std::string& xml, const std::string& source_name
   const UrdfDocument document(xml, source_name);
   std::vector<std::string> warnings;
   const urdf::ModelInterfaceSharedPtr urdf = Parse(xml, document, warnings);
+  if (const std::string ignored = document.IgnoredElements(); !ignored.empty()) {
+    warnings.push_back("ignored elements of <robot> that IAC does not read: " + ignored);
+  }
   return ChainBuilder(*urdf, document, source_name).Build(options, std::move(warnings));
 }
 

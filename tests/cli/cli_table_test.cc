@@ -212,7 +212,7 @@ const std::vector<BadFile> kMalformedFiles = {
     {"inertial_missing",
      "<inertial>\n      <mass value=\"2\"/>\n      <inertia ixx=\"0.1\" ixy=\"0\" ixz=\"0\" "
      "iyy=\"0.1\" iyz=\"0\" izz=\"0.1\"/>\n    </inertial>",
-     "", "47", forearm, "inertial", {"is required", "none found"}},
+     "", "47", forearm, "inertial", {"has no mass", "give one of them one"}},
     {"inertial_origin_two_numbers", R"(<origin xyz="0.5 0 0"/>
       <mass value="5"/>)", R"(<origin xyz="0.5 0"/>
       <mass value="5"/>)", "31", arm, "inertial/origin/xyz",
@@ -262,7 +262,7 @@ const std::vector<BadFile> kMalformedFiles = {
     {"child_link_unknown", R"(<child link="hand"/>)", R"(<child link="palm"/>)", "55", wrist,
      "child/link", {"must name a link of this file", "got 'palm'"}},
     {"mimic_joint", R"(<axis xyz="0 1 0"/>)", R"(<axis xyz="0 1 0"/><mimic joint="elbow"/>)",
-     "56", wrist, "mimic", {"is not supported"}},
+     "56", wrist, "mimic", {"is on the chain from the base", "a coordinate of its own"}},
     // The tree.
     {"link_name_twice", R"(<link name="hand">)", R"(<link name="forearm">)", "58", forearm,
      "name must be unique", {"(the first at line 47)"}},
@@ -302,6 +302,25 @@ const std::vector<BadFile> kMalformedFiles = {
 // clang-format on
 
 }  // namespace urdf
+
+TEST(CliTable, ARobotWithoutAMovingJointExitsTwoSayingWhy) {
+  const std::string rigid = R"(<robot name="quadrotor">
+  <link name="body"><inertial><mass value="2"/>
+    <inertia ixx="0.1" ixy="0" ixz="0" iyy="0.1" iyz="0" izz="0.2"/></inertial></link>
+  <link name="camera"/>
+  <joint name="mount" type="fixed"><parent link="body"/><child link="camera"/></joint>
+</robot>
+)";
+  const std::string path = WriteFile("rigid.urdf", rigid);
+  const IacOutput output = RunIac({"robot", path});
+  EXPECT_EQ(output.status, 2) << output.err;
+  EXPECT_EQ(output.err, "error: " + path +
+                            ": the robot has no revolute, continuous or prismatic joint between "
+                            "its base 'body' and its end effector 'camera' (the links are one "
+                            "rigid body): IAC flies an arm, which needs at least one moving "
+                            "joint\n");
+  EXPECT_EQ(output.out, "");
+}
 
 TEST(CliTable, MalformedUrdfFilesExitTwoNamingFileLineAndField) {
   const std::vector<BadFile>& cases = urdf::kMalformedFiles;

@@ -350,6 +350,58 @@ TEST(UrdfLoader, SideBranchesAreHeldAtZeroAndMergedWithAWarning) {
   EXPECT_EQ(other.warnings().size(), 1u);
 }
 
+// The patterns of real robot descriptions: a massless root fixed to the first massive link
+// (base -> fixed -> link0), links with a zero-mass <inertial>, a gripper whose second finger
+// mimics the first, and extension elements that IAC does not read.
+TEST(UrdfLoader, MasslessFramesMimicFingersAndExtensionsOfRealFiles) {
+  const std::string prismatic =
+      R"(<axis xyz="0 1 0"/><limit lower="0" upper="0.04" effort="10" velocity="1"/>)";
+  const std::string xml = Robot({
+      R"(<link name="base"/>)",
+      Link("link0", "5"),
+      Joint("mount", "fixed", "base", "link0"),
+      Link("link1", "0", "0 0 0"),  // a frame written as an inertial of mass 0
+      Joint("j1", "continuous", "link0", "link1", R"(<axis xyz="0 0 1"/>)"),
+      Link("hand", "1"),
+      Joint("wrist", "fixed", "link1", "hand", R"(<origin xyz="0.5 0 0"/>)"),
+      Link("left", "0.1"),
+      Joint("finger_l", "prismatic", "hand", "left", prismatic),
+      Link("right", "0.1"),
+      Joint("finger_r", "prismatic", "hand", "right",
+            prismatic + R"(<mimic joint="finger_l" multiplier="2" offset="0.01"/>)"),
+      R"(<link name="tool"/>)",
+      Joint("tcp", "fixed", "hand", "tool", R"(<origin xyz="0.2 0 0"/>)"),
+      R"(<gazebo reference="hand"><material>Gazebo/Grey</material></gazebo>)",
+      R"(<transmission name="t"><type>SimpleTransmission</type></transmission>)",
+      R"(<gazebo/>)",
+  });
+  const RobotModel model = LoadUrdfString(xml, "real.urdf", UrdfOptions{"tool"});
+  EXPECT_EQ(model.joint_names(), std::vector<std::string>{"j1"});
+  EXPECT_EQ(model.bodies()[0].mass_properties.mass, 5.0);         // the massless root took link0's
+  EXPECT_DOUBLE_EQ(model.bodies()[1].mass_properties.mass, 1.2);  // hand and both fingers
+  // The mimic finger is held at its mimicked value: offset + multiplier * 0 along its axis.
+  EXPECT_TRUE(model.frame("right").pose.translation().isApprox(Eigen::Vector3d(0.5, 0.01, 0)))
+      << model.frame("right").pose.translation().transpose();
+  EXPECT_EQ(model.frame("left").pose.translation(), Eigen::Vector3d(0.5, 0, 0));
+  EXPECT_THAT(model.warnings(),
+              ElementsAre("ignored elements of <robot> that IAC does not read: gazebo (2), "
+                          "transmission (1)",
+                          "joint 'finger_l' is not on the chain from the base to 'tool'; held at "
+                          "0 and merged into 'link1'",
+                          "joint 'finger_r' is not on the chain from the base to 'tool'; held at "
+                          "0.01 (it mimics 'finger_l') and merged into 'link1'"));
+  // With a finger as the end effector, the other finger's mimic follows a coordinate: refused.
+  EXPECT_THAT([&] { LoadUrdfString(xml, "real.urdf", UrdfOptions{"left"}); },
+              ThrowsMessage<RobotModelError>(StrEq(
+                  "real.urdf:12: joint 'finger_r': mimics 'finger_l', a joint of the arm's "
+                  "chain: a joint held off the chain cannot follow a coordinate (make the end "
+                  "effector a link beyond it, or remove the mimic)")));
+  EXPECT_THAT([&] { LoadUrdfString(xml, "real.urdf"); },
+              ThrowsMessage<RobotModelError>(HasSubstr(
+                  "the end effector is ambiguous: the tree has 3 leaf links, 'left' (line 9, 2 "
+                  "joints), 'right' (line 11, 2 joints), 'tool' (line 13, 1 joint)")));
+}
+
 TEST(UrdfLoader, WorldJointSetsTheBaseKindAndPose) {
   const std::string base = Link("base");
   const auto with_world = [&](const std::string& joint) {
@@ -457,9 +509,11 @@ TEST(UrdfErrors, InertialEditsNameFileLineLinkAndField) {
   const std::string ixx1 = R"(ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1")";
   ExpectArmEditsRejected({
       {R"(<mass value="2"/>)", R"(<mass value="-3"/>)",
-       "arm.urdf:12: link 'link1': inertial/mass must be > 0, got -3"},
+       "arm.urdf:12: link 'link1': inertial/mass must be > 0, got -3 (or 0 with a zero inertia: "
+       "a massless frame)"},
       {R"(<mass value="10"/>)", R"(<mass value="0"/>)",
-       "arm.urdf:3: link 'base': inertial/mass must be > 0, got 0"},
+       "arm.urdf:3: link 'base': inertial/mass must be > 0, got 0 (or 0 with a zero inertia: a "
+       "massless frame)"},
       {R"(<mass value="2"/>)", R"(<mass value="nan"/>)",
        "arm.urdf:12: link 'link1': inertial/mass/value must be 1 finite number, got 'nan'"},
       {R"(<mass value="2"/>)", R"(<mass value="1e400"/>)",
@@ -474,13 +528,13 @@ TEST(UrdfErrors, InertialEditsNameFileLineLinkAndField) {
       {ixx1, R"(ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="-inf")",
        "arm.urdf:13: link 'link1': inertial/inertia/izz must be 1 finite number, got '-inf'"},
       {"<inertial>\n      <mass value=\"2\"/>\n      <inertia " + ixx1 + "/>\n    </inertial>", "",
-       "arm.urdf:10: link 'link1': inertial is required for a link that moves on its own (it "
-       "roots body 1), none found"},
+       "arm.urdf:10: link 'link1': the body it roots (moved by joint 'j1') has no mass: 'link1' "
+       "and the links fixed to it have no <inertial> with a mass > 0; give one of them one"},
       {R"(<inertial><mass value="10"/>)"
        R"(<inertia ixx="2" ixy="0" ixz="0" iyy="2" iyz="0" izz="2"/></inertial>)",
        "",
-       "arm.urdf:2: link 'base': inertial is required for a link that moves on its own (it "
-       "roots body 0), none found"},
+       "arm.urdf:2: link 'base': the body it roots (the base) has no mass: 'base' and the links "
+       "fixed to it have no <inertial> with a mass > 0; give one of them one"},
       {R"(ixy="0" ixz="0" iyy="1" iyz="0" izz="1")", R"(ixz="0" iyy="1" iyz="0" izz="1")",
        "arm.urdf:10: link 'link1': urdfdom could not read it: Inertial: inertia element missing "
        "ixy attribute; Could not parse inertial element for Link [link1]"},
@@ -518,8 +572,9 @@ TEST(UrdfErrors, JointEditsNameFileLineJointAndField) {
       {R"(<link name="link1">)", R"(<link name="base">)",
        "arm.urdf:10: link 'base': name must be unique, got a second 'base' (the first at line 2)"},
       {R"(velocity="1"/>)", R"(velocity="1"/><mimic joint="j0"/>)",
-       "arm.urdf:8: joint 'j1': mimic is not supported: every arm joint is a coordinate of its "
-       "own"},
+       "arm.urdf:8: joint 'j1': mimics joint 'j0' but is on the chain from the base to the end "
+       "effector 'link1': every joint of the arm's chain is a coordinate of its own (a mimic "
+       "joint may only be off the chain, held at its mimicked value)"},
   });
 }
 
@@ -635,18 +690,19 @@ TEST(UrdfErrors, EndEffectorAndWorldProblemsNameFileLineAndLinks) {
       {"two leaves",
        Robot({a, b, c, Joint("ab", "continuous", "a", "b"), Joint("ac", "continuous", "a", "c")}),
        {},
-       "t.urdf: the end effector is ambiguous: the tree has 2 leaf links, 'b' (line 3), 'c' (line "
-       "4); name one in UrdfOptions::end_effector"},
+       "t.urdf: the end effector is ambiguous: the tree has 2 leaf links, 'b' (line 3, 1 joint), "
+       "'c' (line 4, 1 joint) (the moving joints from the base to each); name one with the end "
+       "effector (--end-effector, or robot.end_effector in a scenario)"},
       {"unknown end effector",
        Robot({a, b, Joint("ab", "continuous", "a", "b")}),
        {"hand"},
-       "t.urdf: UrdfOptions::end_effector must name a link of the file ('a' (line 2), 'b' (line "
-       "3)), got 'hand'"},
+       "t.urdf: the end effector (--end-effector, or robot.end_effector in a scenario) must name a "
+       "link of the file ('a' (line 2), 'b' (line 3)), got 'hand'"},
       {"world as end effector",
        Robot({world, a, Joint("w", "floating", "world", "a")}),
        {"world"},
-       "t.urdf:2: link 'world': UrdfOptions::end_effector must be a link reachable from the base "
-       "'a', got 'world' (the inertial frame)"},
+       "t.urdf:2: link 'world': the end effector (--end-effector, or robot.end_effector in a "
+       "scenario) must be a link reachable from the base 'a', got 'world' (the inertial frame)"},
       {"world joint revolute",
        Robot({world, a, Joint("w", "continuous", "world", "a")}),
        {},
