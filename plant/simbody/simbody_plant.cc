@@ -338,10 +338,13 @@ const SimbodyPlant::Scratch& SimbodyPlant::TrueModel(const BlockContext& context
   s.H = s.M_all.topLeftCorner(m.nv, m.nv);
   s.V = s.C_all.head(m.nv);
   if (!free.empty()) {
-    const Eigen::MatrixXd M_rf = s.M_all(Eigen::seqN(0, m.nv), free);
-    const Eigen::LLT<Eigen::MatrixXd> M_ff(s.M_all(free, free));
+    // Indexed through an Eigen map (an index vector copied into the view trips GCC 12's
+    // -Wstringop-overflow, a false positive, in the file-by-file build).
+    const Eigen::Map<const Eigen::VectorXi> f(free.data(), static_cast<Eigen::Index>(free.size()));
+    const Eigen::MatrixXd M_rf = s.M_all(Eigen::seqN(0, m.nv), f);
+    const Eigen::LLT<Eigen::MatrixXd> M_ff(s.M_all(f, f));
     s.H.noalias() -= M_rf * M_ff.solve(M_rf.transpose());
-    s.V.noalias() -= M_rf * M_ff.solve(s.C_all(free));
+    s.V.noalias() -= M_rf * M_ff.solve(s.C_all(f));
   }
   m.task.CalcJacobian(state, s.task, s.J);
   m.task.CalcBias(state, s.task, s.bias);
