@@ -16,6 +16,17 @@ std::string Key(const Scenario& scenario, const PathPolicy& policy) {
   if (robot.base_inertia) {
     for (int i = 0; i < 9; ++i) key += NumberText(robot.base_inertia->data()[i]) + ' ';
   }
+  key += '\n';
+  const auto append = [&key](const double* values, int count) {
+    for (int i = 0; i < count; ++i) key += NumberText(values[i]) + ' ';
+  };
+  if (const auto& m = robot.mount) {  // every number of the mount, and its base
+    key += NumberText(m->mass) + (m->base == BaseKind::kPlanar ? " planar " : " free ");
+    append(m->inertia.data(), 9);
+    for (const Eigen::Vector3d* v : {&m->size, &m->position, &m->rpy, &m->plane_normal}) {
+      append(v->data(), 3);
+    }
+  }
   return key;
 }
 

@@ -62,11 +62,26 @@ struct Scenario {
     std::optional<double> release_time;                  ///< s; none: never released
   };
 
+  /// A spacecraft the arm's root link is bolted to (plant/urdf/urdf_loader.h, UrdfMount):
+  /// any arm's URDF flown on a base of the scenario's.
+  struct Mount {
+    double mass = 500.0;  ///< kg
+    /// kg m^2 about its centre of mass (at the spacecraft frame's origin); a uniform 1 m
+    /// cube of 500 kg by default.
+    Eigen::Matrix3d inertia = Eigen::Matrix3d::Identity() * (500.0 / 6.0);
+    Eigen::Vector3d size = Eigen::Vector3d::Ones();      ///< m, the box the animation draws
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< m, the arm's root in its frame
+    Eigen::Vector3d rpy = Eigen::Vector3d::Zero();       ///< rad, the root's attitude (URDF rpy)
+    BaseKind base = BaseKind::kFree;                     ///< kFree or kPlanar
+    Eigen::Vector3d plane_normal = Eigen::Vector3d::UnitZ();  ///< planar only, in W
+  };
+
   struct Robot {
     std::string urdf = "paper";       ///< a shipped robot or a URDF path relative to the file
     std::string end_effector;         ///< the task link; empty: the URDF's one leaf
     std::optional<double> base_mass;  ///< kg, replaces the URDF's
     std::optional<Eigen::Matrix3d> base_inertia;  ///< kg m^2 about the base's centre of mass
+    std::optional<Mount> mount;                   ///< none: the URDF's own base
     Eigen::VectorXd initial_joints;               ///< rad (or m), n; empty: zeros
     Eigen::VectorXd initial_base;                 ///< the base's q; empty: the URDF's pose
     Eigen::VectorXd initial_velocity;             ///< v, nv; empty: at rest

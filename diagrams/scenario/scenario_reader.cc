@@ -67,9 +67,9 @@ std::optional<double> ReadOptionalTime(const YamlNode& node) {
 /// Runs `check` and turns a RobotModelError or std::invalid_argument it throws into an
 /// InputError at `node`.
 template <class Check>
-void AtNode(const YamlNode& node, Check check) {
+auto AtNode(const YamlNode& node, Check check) -> decltype(check()) {
   try {
-    check();
+    return check();
   } catch (const InputError&) {
     throw;
   } catch (const std::invalid_argument& e) {
@@ -189,7 +189,7 @@ Scenario ScenarioReader::Read(const YamlNode& root, const std::string& directory
 }
 
 void ScenarioReader::ReadRobot(const YamlNode& node) {
-  const YamlNode map = node.Map({"urdf", "end_effector", "base", "initial"});
+  const YamlNode map = node.Map({"urdf", "end_effector", "base", "mount", "initial"});
   Scenario::Robot& robot = scenario_.robot;
   const YamlNode urdf = map.Required("urdf");
   robot.urdf = urdf.String();
@@ -199,8 +199,30 @@ void ScenarioReader::ReadRobot(const YamlNode& node) {
     if (const auto m = base.Optional("mass")) robot.base_mass = m->Number(kPositive);
     if (const auto i = base.Optional("inertia")) robot.base_inertia = ReadInertia(*i);
   }
+  if (const auto v = map.Optional("mount")) robot.mount = ReadMount(*v);
   AtNode(urdf, [&] { robot_ = robots_->Load(scenario_, policy_); });
   if (const auto v = map.Optional("initial")) ReadInitial(*v);
+}
+
+Scenario::Mount ScenarioReader::ReadMount(const YamlNode& node) {
+  const YamlNode map = node.Map({"spacecraft", "position", "rpy", "base", "plane_normal"});
+  Scenario::Mount mount;
+  const YamlNode spacecraft = map.Required("spacecraft").Map({"mass", "inertia", "size"});
+  mount.mass = spacecraft.Required("mass").Number(kPositive);
+  mount.inertia = Eigen::Matrix3d::Identity() * (mount.mass / 6.0);  // a uniform 1 m cube
+  if (const auto v = spacecraft.Optional("inertia")) mount.inertia = ReadInertia(*v);
+  if (const auto v = spacecraft.Optional("size")) mount.size = v->Vector(3, kPositive);
+  if (const auto v = map.Optional("position")) mount.position = v->Vector(3);
+  if (const auto v = map.Optional("rpy")) mount.rpy = v->Vector(3);
+  if (const auto v = map.Optional("base")) {
+    mount.base = v->Choice<BaseKind>({{"free", BaseKind::kFree}, {"planar", BaseKind::kPlanar}});
+  }
+  if (const auto v = map.Optional("plane_normal")) {
+    if (mount.base != BaseKind::kPlanar) throw v->Error("plane_normal needs base: planar");
+    mount.plane_normal = v->Vector(3);
+    if (!(mount.plane_normal.norm() > 0.0)) throw v->Error("must be a non-zero vector");
+  }
+  return mount;
 }
 
 void ScenarioReader::ReadInitial(const YamlNode& node) {
@@ -288,11 +310,27 @@ Eigen::Vector4d ScenarioReader::UnitQuaternion(const YamlNode& node) const {
 void ScenarioReader::ReadPath(const YamlNode& node) {
   const YamlNode map = node.Map({"start", "start_attitude", "segments", "obstacles"});
   Scenario::Path& path = scenario_.path;
-  path.start = TaskPoint(map.Required("start"));
-  if (const auto v = map.Optional("start_attitude")) path.start_attitude = UnitQuaternion(*v);
+  const bool pose = scenario_.task.kind == TaskKind::kPose;
+  const auto start = map.Optional("start"), start_attitude = map.Optional("start_attitude");
+  Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();  // where the task frame is at t = 0
+  if (!start || (pose && !start_attitude)) X_WT = AtNode(map, [&] { return InitialTaskPose(); });
+  if (start) {
+    path.start = TaskPoint(*start);
+  } else {
+    path.start = scenario_.task.kind == TaskKind::kPlanarPosition
+                     ? Eigen::VectorXd(X_WT.translation().head<2>())
+                     : Eigen::VectorXd(X_WT.translation());
+  }
+  if (start_attitude) {
+    path.start_attitude = UnitQuaternion(*start_attitude);
+  } else if (pose) {
+    const Eigen::Quaterniond q(X_WT.linear());
+    const double sign = q.w() < 0.0 ? -1.0 : 1.0;
+    path.start_attitude = sign * Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
+  }
   Eigen::VectorXd at = path.start;
   for (const YamlNode& item : map.Required("segments").Items(1)) {
-    path.segments.push_back(ReadSegment(item));
+    path.segments.push_back(ReadSegment(item, at));
     // Its geometry where the path is (a line's `from`, an arc's start off its centre).
     AtNode(item, [&] {
       at = MakeScenarioSegment(path.segments.back(), at, scenario_.task.kind)->end_point();
@@ -307,20 +345,44 @@ void ScenarioReader::ReadPath(const YamlNode& node) {
   }
 }
 
-Scenario::Segment ScenarioReader::ReadSegment(const YamlNode& node) const {
+Eigen::Isometry3d ScenarioReader::InitialTaskPose() const {
+  const Scenario::Robot& r = scenario_.robot;
+  const int nbq = robot_->num_q() - n();
+  Eigen::VectorXd q = robot_->DefaultQ();
+  if (r.initial_base.size() == nbq) q.head(nbq) = r.initial_base;
+  if (r.initial_joints.size() == n()) q.tail(n()) = r.initial_joints;
+  const Scenario::Task& task = scenario_.task;
+  Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
+  offset.linear() = (Eigen::AngleAxisd(task.offset_rpy.z(), Eigen::Vector3d::UnitZ()) *
+                     Eigen::AngleAxisd(task.offset_rpy.y(), Eigen::Vector3d::UnitY()) *
+                     Eigen::AngleAxisd(task.offset_rpy.x(), Eigen::Vector3d::UnitX()))
+                        .toRotationMatrix();
+  offset.translation() = task.offset_position;
+  const std::string& frame = task.frame.empty() ? robot_->end_effector_frame().name : task.frame;
+  const Eigen::Isometry3d X_WT = robot_->FramePose(frame, q) * offset;
+  // A planar task's coordinates are in the plane frame P of a planar base.
+  return robot_->base_kind() == BaseKind::kPlanar ? robot_->base_pose().inverse() * X_WT : X_WT;
+}
+
+Scenario::Segment ScenarioReader::ReadSegment(const YamlNode& node,
+                                              const Eigen::VectorXd& at) const {
   const YamlNode one = node.Map({"line", "arc", "hold"});
   const auto entries = one.Entries();
   if (entries.size() != 1) throw node.Error("expected exactly one of line, arc or hold");
   const auto& [kind, body] = entries.front();
   Scenario::Segment s;
   const YamlNode map =
-      kind == "line"  ? body.Map({"from", "to", "duration", "accel", "decel", "attitude"})
+      kind == "line"  ? body.Map({"from", "to", "by", "duration", "accel", "decel", "attitude"})
       : kind == "arc" ? body.Map({"center", "sweep", "normal", "duration", "attitude"})
                       : body.Map({"duration", "attitude"});
   if (kind == "line") {
     s.kind = Scenario::Segment::Kind::kLine;
-    s.to = TaskPoint(map.Required("to"));
     if (const auto v = map.Optional("from")) s.from = TaskPoint(*v);
+    const auto to = map.Optional("to"), by = map.Optional("by");
+    if (to.has_value() == by.has_value()) {
+      throw map.Error("a line needs exactly one of to (where it ends) or by (how far it goes)");
+    }
+    s.to = to ? TaskPoint(*to) : Eigen::VectorXd(s.from.value_or(at) + TaskPoint(*by));
     const Bounds fraction = Bounds::AtLeast(0).AndAtMost(1);
     if (const auto v = map.Optional("accel")) s.accel = v->Number(fraction);
     if (const auto v = map.Optional("decel")) s.decel = v->Number(fraction);

@@ -52,12 +52,17 @@ class ScenarioReader {
                              const PathPolicy& policy, RobotCache& robots);
   Scenario Read(const YamlNode& root, const std::string& directory);
   void ReadRobot(const YamlNode& node);
+  static Scenario::Mount ReadMount(const YamlNode& node);
   void ReadInitial(const YamlNode& node);
   std::vector<Scenario::PayloadSpec> ReadPayloads(const YamlNode& node) const;
   Scenario::PayloadSpec ReadPayload(const YamlNode& node) const;
   void ReadTask(const YamlNode& node);
   void ReadPath(const YamlNode& node);
-  Scenario::Segment ReadSegment(const YamlNode& node) const;
+  /// A segment of the path, which is at `at` (task coordinates) where it starts.
+  Scenario::Segment ReadSegment(const YamlNode& node, const Eigen::VectorXd& at) const;
+  /// The task frame's pose at t = 0 (the robot's initial state as read so far), in W, or in
+  /// the plane frame for a planar base: where a path without `start` starts.
+  Eigen::Isometry3d InitialTaskPose() const;
   void ReadController(const YamlNode& node);
   void ReadControllerLaw(const YamlNode& map);
   void ReadAdaptation(const YamlNode& node);

@@ -65,6 +65,15 @@ std::string ScenarioRobotFile(const Scenario& scenario, const PathPolicy& policy
 RobotModel LoadScenarioRobot(const Scenario& scenario, const PathPolicy& policy) {
   UrdfOptions options;
   options.end_effector = scenario.robot.end_effector;
+  if (const auto& mount = scenario.robot.mount) {
+    options.mount.emplace();
+    options.mount->spacecraft =
+        MassProperties{mount->mass, Eigen::Vector3d::Zero(), mount->inertia};
+    options.mount->size = mount->size;
+    options.mount->pose = Pose(mount->position, mount->rpy);
+    options.mount->base = mount->base;
+    options.mount->plane_normal = mount->plane_normal;
+  }
   RobotModel robot = LoadUrdfFile(ScenarioRobotFile(scenario, policy), options);
   if (scenario.robot.base_mass || scenario.robot.base_inertia) {
     MassProperties base = robot.bodies()[0].mass_properties;
@@ -77,10 +86,17 @@ RobotModel LoadScenarioRobot(const Scenario& scenario, const PathPolicy& policy)
 
 namespace {
 
+bool SameMount(const std::optional<Scenario::Mount>& a, const std::optional<Scenario::Mount>& b) {
+  if (a.has_value() != b.has_value()) return false;
+  return !a || (a->mass == b->mass && a->inertia == b->inertia && a->size == b->size &&
+                a->position == b->position && a->rpy == b->rpy && a->base == b->base &&
+                a->plane_normal == b->plane_normal);
+}
+
 bool SameSource(const Scenario::Robot& a, const Scenario::Robot& b) {
   return a.urdf == b.urdf && a.end_effector == b.end_effector && a.base_mass == b.base_mass &&
          a.base_inertia.has_value() == b.base_inertia.has_value() &&
-         (!a.base_inertia || *a.base_inertia == *b.base_inertia);
+         (!a.base_inertia || *a.base_inertia == *b.base_inertia) && SameMount(a.mount, b.mount);
 }
 
 }  // namespace

@@ -34,6 +34,20 @@ void WritePayloads(YamlWriter& out, const std::vector<Scenario::PayloadSpec>& pa
   out.EndSequence();
 }
 
+void WriteMount(YamlWriter& out, const Scenario::Mount& mount) {
+  out.Key("mount").BeginMap();
+  out.Key("spacecraft").BeginMap();
+  out.Key("mass").Value(mount.mass);
+  out.Key("inertia").Matrix3(mount.inertia);
+  out.Key("size").Vector(mount.size);
+  out.EndMap();
+  out.Key("position").Vector(mount.position);
+  out.Key("rpy").Vector(mount.rpy);
+  out.Key("base").Value(mount.base == BaseKind::kPlanar ? "planar" : "free");
+  if (mount.base == BaseKind::kPlanar) out.Key("plane_normal").Vector(mount.plane_normal);
+  out.EndMap();
+}
+
 void WriteRobot(YamlWriter& out, const Scenario::Robot& robot) {
   out.Key("robot").BeginMap();
   out.Key("urdf").Value(robot.urdf);
@@ -44,6 +58,7 @@ void WriteRobot(YamlWriter& out, const Scenario::Robot& robot) {
     if (robot.base_inertia) out.Key("inertia").Matrix3(*robot.base_inertia);
     out.EndMap();
   }
+  if (robot.mount) WriteMount(out, *robot.mount);
   out.Key("initial").BeginMap();
   out.Key("joints").Vector(robot.initial_joints);
   out.Key("base").Vector(robot.initial_base);

@@ -112,6 +112,8 @@ class ChainBuilder {
   /// Every body must have mass once its fixed links are merged in.
   void RequireMassiveBodies() const;
   void SetBase();
+  /// The arm's root link bolted to `mount`'s spacecraft, body 0.
+  void Mount(const UrdfMount& mount);
   void Visit(const urdf::Link& link, int body, const Eigen::Isometry3d& X_BL);
   void AddInertial(const urdf::Link& link, int body, const Eigen::Isometry3d& X_BL);
   void AddVisuals(const urdf::Link& link, int body, const Eigen::Isometry3d& X_BL);
@@ -138,7 +140,11 @@ RobotModel ChainBuilder::Build(const UrdfOptions& options, std::vector<std::stri
   SetBase();
   end_effector_ = ChooseEndEffector(options.end_effector);
   MarkChain(end_effector_);
-  bodies_.push_back(RobotBody{base_link_, {}, {}});
+  if (options.mount) {
+    Mount(*options.mount);
+  } else {
+    bodies_.push_back(RobotBody{base_link_, {}, {}});
+  }
   Visit(Link(base_link_), 0, X_B_base_link_);
   RequireMassiveBodies();
   try {
@@ -170,6 +176,38 @@ void ChainBuilder::SetBase() {
     base_pose_.linear() = base_pose_.linear() * R_JP;
     X_B_base_link_.linear() = R_JP.transpose();
   }
+}
+
+void ChainBuilder::Mount(const UrdfMount& mount) {
+  const std::string where = source_ + ": mount: ";
+  if (const std::string problem = mount.spacecraft.Problem(); !problem.empty()) {
+    throw RobotModelError(where + "spacecraft " + problem);
+  }
+  if (!(mount.size.minCoeff() > 0.0) || !mount.size.allFinite()) {
+    throw RobotModelError(where + "spacecraft size must be 3 finite lengths > 0, got " +
+                          VectorText(mount.size));
+  }
+  if (mount.base != BaseKind::kFree && mount.base != BaseKind::kPlanar) {
+    throw RobotModelError(where + "base must be free or planar");
+  }
+  base_kind_ = mount.base;
+  base_pose_ = Eigen::Isometry3d::Identity();
+  if (mount.base == BaseKind::kPlanar) {
+    if (!(mount.plane_normal.norm() > 0.0) || !mount.plane_normal.allFinite()) {
+      throw RobotModelError(where + "plane_normal must be a finite non-zero vector, got " +
+                            VectorText(mount.plane_normal));
+    }
+    base_pose_.linear() =
+        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), mount.plane_normal)
+            .toRotationMatrix();
+  }
+  X_B_base_link_ = mount.pose;  // the root link R in the spacecraft frame S = B
+  const std::string name = urdf_.getLink("spacecraft") ? "spacecraft_mount" : "spacecraft";
+  VisualShape box;
+  box.size = mount.size;
+  box.rgba = Eigen::Vector4d(0.85, 0.75, 0.35, 1.0);
+  bodies_.push_back(RobotBody{name, mount.spacecraft, {box}});
+  frames_.push_back(RobotFrame{name, 0, Eigen::Isometry3d::Identity()});
 }
 
 std::string ChainBuilder::ChooseEndEffector(const std::string& requested) const {

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "blocks/control/damped_least_squares.h"
+#include "diagrams/scenario/scenario_setup.h"
 #include "diagrams/scenario/scenario_writer.h"
 #include "diagrams/scenario/shipped_scenarios.h"
 #include "diagrams/scenario/signal_groups.h"
@@ -147,6 +148,96 @@ TEST(ScenarioReaderTest, EveryShippedScenarioRoundTripsExactly) {
     EXPECT_EQ(again.controller.kp, s.controller.kp) << name;
     EXPECT_EQ(again.adaptation.reset_period, s.adaptation.reset_period) << name;
   }
+}
+
+TEST(ScenarioReaderTest, APathWithoutStartStartsWhereTheTaskFrameIs) {
+  const Scenario planar = ReadScenario(R"(robot:
+  urdf: paper
+  initial: {joints: [0.3, 2.0]}
+path:
+  segments:
+    - line: {by: [0.1, -0.05], duration: 1}
+    - line: {by: [0, 0.1], duration: 1}
+)");
+  const RobotModel paper = LoadScenarioRobot(planar);
+  Eigen::VectorXd q = paper.DefaultQ();
+  q.tail(2) << 0.3, 2.0;
+  const Eigen::Vector3d tool =
+      paper.base_pose().inverse() * paper.FramePose("tool", q).translation();
+  EXPECT_EQ(planar.path.start, Eigen::Vector2d(tool.head<2>()));
+  // `by` goes from where the path is.
+  EXPECT_EQ(planar.path.segments[0].to, planar.path.start + Eigen::Vector2d(0.1, -0.05));
+  EXPECT_EQ(planar.path.segments[1].to, planar.path.segments[0].to + Eigen::Vector2d(0, 0.1));
+  // A pose task also starts at the task frame's attitude.
+  const Scenario pose =
+      ReadScenario(R"(robot: {urdf: ets7, initial: {joints: [0.1, 0.2, 0.3, 0, 0, 0]}}
+task: {kind: pose}
+path:
+  segments:
+    - hold: {duration: 1}
+)");
+  const RobotModel ets7 = LoadScenarioRobot(pose);
+  Eigen::VectorXd q7 = ets7.DefaultQ();
+  q7.tail(6) << 0.1, 0.2, 0.3, 0, 0, 0;
+  const Eigen::Isometry3d X_WT = ets7.FramePose(ets7.end_effector_frame().name, q7);
+  EXPECT_EQ(pose.path.start, Eigen::Vector3d(X_WT.translation()));
+  const Eigen::Quaterniond attitude(pose.path.start_attitude[0], pose.path.start_attitude[1],
+                                    pose.path.start_attitude[2], pose.path.start_attitude[3]);
+  EXPECT_TRUE(attitude.toRotationMatrix().isApprox(X_WT.linear(), 1e-15));
+  EXPECT_GE(pose.path.start_attitude[0], 0.0);
+  // The resolved file states the start, and reads back to the same numbers.
+  const std::string shown = WriteScenarioYaml(planar);
+  EXPECT_EQ(WriteScenarioYaml(ScenarioReader::ReadText(shown, "shown.yaml", planar.directory)),
+            shown);
+  EXPECT_THAT(
+      [] {
+        ReadScenario(
+            "robot: {urdf: paper}\npath:\n  segments:\n"
+            "    - line: {to: [1, 1], by: [0, 1], duration: 1}\n");
+      },
+      ::testing::ThrowsMessage<InputError>(
+          HasSubstr("test.yaml:4:13: path.segments[0].line: a line needs exactly one of to (where "
+                    "it ends) or by (how far it goes)")));
+}
+
+TEST(ScenarioReaderTest, AMountBoltsTheArmOfAnyUrdfToASpacecraftOfTheScenario) {
+  const std::string text = R"(robot:
+  urdf: ../tests/data/world_fixed_arm.urdf
+  mount:
+    spacecraft: {mass: 500, inertia: [83.3, 83.3, 83.3], size: [1, 1.2, 0.8]}
+    position: [0, 0, 0.5]
+task: {kind: position}
+path:
+  segments:
+    - hold: {duration: 1}
+)";
+  const PathPolicy any{true};
+  const Scenario s = ScenarioReader::ReadText(text, "test.yaml", IAC_SOURCE_DIR "/scenarios",
+                                              YamlOverrides(), any);
+  ASSERT_TRUE(s.robot.mount.has_value());
+  EXPECT_EQ(s.robot.mount->mass, 500.0);
+  EXPECT_EQ(s.robot.mount->inertia, Eigen::Matrix3d(Eigen::Vector3d::Constant(83.3).asDiagonal()));
+  EXPECT_EQ(s.robot.mount->size, Eigen::Vector3d(1, 1.2, 0.8));
+  const RobotModel& robot = *s.loaded_robot.model;
+  EXPECT_EQ(robot.base_kind(), BaseKind::kFree);
+  EXPECT_EQ(robot.bodies()[0].name, "spacecraft");
+  EXPECT_EQ(robot.bodies()[0].mass_properties.mass, 504.0);
+  EXPECT_EQ(s.robot.initial_base.size(), 7);
+  const std::string shown = WriteScenarioYaml(s);
+  EXPECT_THAT(shown, HasSubstr("  mount:\n    spacecraft:\n      mass: 500\n"));
+  EXPECT_EQ(WriteScenarioYaml(
+                ScenarioReader::ReadText(shown, "shown.yaml", s.directory, YamlOverrides(), any)),
+            shown);
+  std::string planar_normal = text;
+  planar_normal.replace(planar_normal.find("position: [0, 0, 0.5]"), 21,
+                        "position: [0, 0, 0.5]\n    plane_normal: [0, 0, 1]");
+  EXPECT_THAT(
+      [&] {
+        ScenarioReader::ReadText(planar_normal, "test.yaml", IAC_SOURCE_DIR "/scenarios",
+                                 YamlOverrides(), any);
+      },
+      ::testing::ThrowsMessage<InputError>(
+          HasSubstr("test.yaml:6:19: robot.mount.plane_normal: plane_normal needs base: planar")));
 }
 
 TEST(ScenarioReaderTest, AFileWithoutANameIsNamedAfterItself) {

@@ -136,6 +136,12 @@ Payload Box(bool planar) {
 /// A shipped robot by name; "ets7-fixed", "ets7-planar": ETS-VII's arm on a welded or a
 /// planar base at a turned pose instead.
 RobotModel LoadRobot(const std::string& name) {
+  if (name == "mounted") {  // tests/data/world_fixed_arm.urdf on a 500 kg spacecraft
+    UrdfOptions options;
+    options.mount.emplace();
+    options.mount->pose = AxisAnglePose(Eigen::Vector3d(0.1, 0.2, 0), Eigen::Vector3d(0.2, 0, 0.5));
+    return LoadUrdfFile(std::string(IAC_SOURCE_DIR) + "/tests/data/world_fixed_arm.urdf", options);
+  }
   const std::size_t dash = name.find('-');
   const RobotModel shipped = LoadUrdfFile(ShippedRobotPath(name.substr(0, dash)));
   if (dash == std::string::npos) return shipped;
@@ -294,7 +300,9 @@ INSTANTIATE_TEST_SUITE_P(ShippedRobots, MujocoPlantCases,
                                            Case{"ets7-fixed", TaskKind::kPose, Load::kHeld},
                                            Case{"ets7-fixed", TaskKind::kPosition, Load::kFree},
                                            Case{"ets7-planar", TaskKind::kPlanarPosition,
-                                                Load::kHeld}));
+                                                Load::kHeld},
+                                           Case{"mounted", TaskKind::kPosition, Load::kHeld},
+                                           Case{"mounted", TaskKind::kPose, Load::kFree}));
 
 // ---------------------------------------------------------------- simulated with both engines
 
@@ -414,6 +422,22 @@ TEST(MujocoPlant, Ets7ReleasingGraspingAndReleasingFollowsTheSimbodyTrajectory) 
   const Comparison c = Compare(simbody, mujoco);
   EXPECT_LT(c.q, 1e-9);
   EXPECT_LT(c.payload_pose, 1e-9);
+  EXPECT_LT(c.mujoco_drift, 1e-9);
+}
+
+// An arm whose URDF bolts it to world, flown on a spacecraft of the caller's: both engines
+// follow the same trajectory with a held box, and conserve the momentum.
+TEST(MujocoPlant, AMountedArmFollowsTheSimbodyTrajectoryAndConservesMomentum) {
+  RobotSetup setup = MakeSetup(Case{"mounted", TaskKind::kPosition, Load::kHeld});
+  Eigen::VectorXd q0 = setup.robot.DefaultQ(), v0(9);
+  q0.tail(3) << 0.3, -0.6, 0.9;
+  v0 << 0.01, -0.02, 0.015, 0.02, 0.01, -0.01, 0.2, -0.3, 0.1;
+  const Trajectory simbody = Simulate(PlantEngine::kSimbody, setup, q0, v0, 0.05, 5.0);
+  const Trajectory mujoco = Simulate(PlantEngine::kMujoco, setup, q0, v0, 0.05, 5.0);
+  ASSERT_GE(mujoco.t.size(), 5000u);
+  const Comparison c = Compare(simbody, mujoco);
+  EXPECT_LT(c.q, 1e-9);
+  EXPECT_LT(c.simbody_drift, 1e-9);
   EXPECT_LT(c.mujoco_drift, 1e-9);
 }
 

@@ -328,7 +328,7 @@ std::string Branched() {
 }
 
 TEST(UrdfLoader, SideBranchesAreHeldAtZeroAndMergedWithAWarning) {
-  const RobotModel model = LoadUrdfString(Branched(), "branched.urdf", UrdfOptions{"link2"});
+  const RobotModel model = LoadUrdfString(Branched(), "branched.urdf", UrdfOptions{"link2", {}});
   EXPECT_EQ(model.num_joints(), 2);
   EXPECT_EQ(model.joint_names(), (std::vector<std::string>{"j1", "j2"}));
   EXPECT_EQ(model.joints()[1].type, JointType::kPrismatic);
@@ -345,7 +345,7 @@ TEST(UrdfLoader, SideBranchesAreHeldAtZeroAndMergedWithAWarning) {
   EXPECT_EQ(model.frame("tip").body, 1);
   EXPECT_EQ(model.frame("tip").pose.translation(), Eigen::Vector3d(0, 3, 0));
   // The same file with the side branch's tip as the end effector: j2 becomes the branch.
-  const RobotModel other = LoadUrdfString(Branched(), "branched.urdf", UrdfOptions{"tip"});
+  const RobotModel other = LoadUrdfString(Branched(), "branched.urdf", UrdfOptions{"tip", {}});
   EXPECT_EQ(other.joint_names(), (std::vector<std::string>{"j1", "side_joint", "tip_joint"}));
   EXPECT_EQ(other.warnings().size(), 1u);
 }
@@ -375,7 +375,7 @@ TEST(UrdfLoader, MasslessFramesMimicFingersAndExtensionsOfRealFiles) {
       R"(<transmission name="t"><type>SimpleTransmission</type></transmission>)",
       R"(<gazebo/>)",
   });
-  const RobotModel model = LoadUrdfString(xml, "real.urdf", UrdfOptions{"tool"});
+  const RobotModel model = LoadUrdfString(xml, "real.urdf", UrdfOptions{"tool", {}});
   EXPECT_EQ(model.joint_names(), std::vector<std::string>{"j1"});
   EXPECT_EQ(model.bodies()[0].mass_properties.mass, 5.0);         // the massless root took link0's
   EXPECT_DOUBLE_EQ(model.bodies()[1].mass_properties.mass, 1.2);  // hand and both fingers
@@ -391,15 +391,55 @@ TEST(UrdfLoader, MasslessFramesMimicFingersAndExtensionsOfRealFiles) {
                           "joint 'finger_r' is not on the chain from the base to 'tool'; held at "
                           "0.01 (it mimics 'finger_l') and merged into 'link1'"));
   // With a finger as the end effector, the other finger's mimic follows a coordinate: refused.
-  EXPECT_THAT([&] { LoadUrdfString(xml, "real.urdf", UrdfOptions{"left"}); },
-              ThrowsMessage<RobotModelError>(StrEq(
-                  "real.urdf:12: joint 'finger_r': mimics 'finger_l', a joint of the arm's "
-                  "chain: a joint held off the chain cannot follow a coordinate (make the end "
-                  "effector a link beyond it, or remove the mimic)")));
+  EXPECT_THAT(
+      [&] {
+        LoadUrdfString(xml, "real.urdf", UrdfOptions{"left", {}});
+      },
+      ThrowsMessage<RobotModelError>(
+          StrEq("real.urdf:12: joint 'finger_r': mimics 'finger_l', a joint of the arm's "
+                "chain: a joint held off the chain cannot follow a coordinate (make the end "
+                "effector a link beyond it, or remove the mimic)")));
   EXPECT_THAT([&] { LoadUrdfString(xml, "real.urdf"); },
               ThrowsMessage<RobotModelError>(HasSubstr(
                   "the end effector is ambiguous: the tree has 3 leaf links, 'left' (line 9, 2 "
                   "joints), 'right' (line 11, 2 joints), 'tool' (line 13, 1 joint)")));
+}
+
+TEST(UrdfLoader, AnArmFixedToWorldMountsOnASpacecraft) {
+  const std::string file = std::string(IAC_SOURCE_DIR) + "/tests/data/world_fixed_arm.urdf";
+  const RobotModel fixed = LoadUrdfFile(file);
+  EXPECT_EQ(fixed.base_kind(), BaseKind::kFixed);
+  UrdfOptions options;
+  options.mount.emplace();
+  options.mount->spacecraft =
+      MassProperties{500.0, Eigen::Vector3d::Zero(), Eigen::Vector3d(80, 90, 100).asDiagonal()};
+  options.mount->pose.translation() = Eigen::Vector3d(0, 0, 0.5);
+  const RobotModel mounted = LoadUrdfFile(file, options);
+  EXPECT_EQ(mounted.base_kind(), BaseKind::kFree);
+  EXPECT_EQ(mounted.joint_names(), (std::vector<std::string>{"shoulder", "elbow", "wrist"}));
+  EXPECT_EQ(mounted.bodies()[0].name, "spacecraft");
+  // The spacecraft and the arm's root link (4 kg at 0.5 m up) are one body.
+  const MassProperties& base = mounted.bodies()[0].mass_properties;
+  EXPECT_EQ(base.mass, 504.0);
+  EXPECT_TRUE(base.center_of_mass.isApprox(Eigen::Vector3d(0, 0, 4 * 0.5 / 504), 1e-15));
+  EXPECT_EQ(mounted.frame("base_link").body, 0);
+  EXPECT_EQ(mounted.frame("base_link").pose.translation(), Eigen::Vector3d(0, 0, 0.5));
+  EXPECT_EQ(mounted.bodies()[0].visuals.size(), 1u);  // the spacecraft's box
+  // The tool at q = 0: the mount's 0.5 m, then the arm's own 0.1 + 0.1 + 0.4 + 0.4 + 0.1 m
+  // (the world joint's 0.1 m is the fixed base's, not the mounted arm's).
+  EXPECT_TRUE(mounted.FramePose("tool", mounted.DefaultQ())
+                  .translation()
+                  .isApprox(Eigen::Vector3d(0, 0, 0.5 + 1.0), 1e-15));
+  options.mount->base = BaseKind::kPlanar;
+  options.mount->plane_normal = Eigen::Vector3d(0, 1, 0);
+  const RobotModel planar = LoadUrdfFile(file, options);
+  EXPECT_EQ(planar.base_kind(), BaseKind::kPlanar);
+  EXPECT_TRUE((planar.base_pose().linear() * Eigen::Vector3d::UnitZ())
+                  .isApprox(Eigen::Vector3d::UnitY(), 1e-15));
+  options.mount->spacecraft.mass = -1.0;
+  EXPECT_THAT([&] { LoadUrdfFile(file, options); },
+              ThrowsMessage<RobotModelError>(HasSubstr("world_fixed_arm.urdf: mount: spacecraft "
+                                                       "mass must be > 0, got -1")));
 }
 
 TEST(UrdfLoader, WorldJointSetsTheBaseKindAndPose) {
@@ -695,12 +735,12 @@ TEST(UrdfErrors, EndEffectorAndWorldProblemsNameFileLineAndLinks) {
        "effector (--end-effector, or robot.end_effector in a scenario)"},
       {"unknown end effector",
        Robot({a, b, Joint("ab", "continuous", "a", "b")}),
-       {"hand"},
+       {"hand", {}},
        "t.urdf: the end effector (--end-effector, or robot.end_effector in a scenario) must name a "
        "link of the file ('a' (line 2), 'b' (line 3)), got 'hand'"},
       {"world as end effector",
        Robot({world, a, Joint("w", "floating", "world", "a")}),
-       {"world"},
+       {"world", {}},
        "t.urdf:2: link 'world': the end effector (--end-effector, or robot.end_effector in a "
        "scenario) must be a link reachable from the base 'a', got 'world' (the inertial frame)"},
       {"world joint revolute",
