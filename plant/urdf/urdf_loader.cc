@@ -354,7 +354,11 @@ void ChainBuilder::AddInertial(const urdf::Link& link, int body, const Eigen::Is
       throw RobotModelError(document_.Where("link", link.name, "inertial/mass") + "inertial/mass " +
                             problem + massless);
     }
-    if (const std::string problem = MassProperties::InertiaProblem(inertia); !problem.empty()) {
+    // A zero inertia with a mass is a point mass (common for sensor frames): only the
+    // body's combined inertia must be positive definite (RobotModel checks it).
+    const std::string problem =
+        inertia.isZero(0.0) ? std::string() : MassProperties::InertiaProblem(inertia);
+    if (!problem.empty()) {
       throw RobotModelError(document_.Where("link", link.name, "inertial/inertia") +
                             "inertial/inertia " + problem);
     }

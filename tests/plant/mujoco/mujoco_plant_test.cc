@@ -133,14 +133,27 @@ Payload Box(bool planar) {
   return box;
 }
 
+/// The arms of other people's URDF files (tests/data/robots/) and the test arm fixed to
+/// world, by name: the file below tests/data/ and the end effector.
+const std::map<std::string, std::pair<std::string, std::string>>& MountedArms() {
+  static const std::map<std::string, std::pair<std::string, std::string>> arms = {
+      {"mounted", {"world_fixed_arm.urdf", "tool"}},
+      {"ur5", {"robots/ur5_robot.urdf", "tool0"}},
+      {"panda", {"robots/panda.urdf", "panda_hand_tcp"}},
+      {"kinova", {"robots/kinova.urdf", "j2s6s200_end_effector"}},
+  };
+  return arms;
+}
+
 /// A shipped robot by name; "ets7-fixed", "ets7-planar": ETS-VII's arm on a welded or a
-/// planar base at a turned pose instead.
+/// planar base at a turned pose instead; a mounted arm of MountedArms().
 RobotModel LoadRobot(const std::string& name) {
-  if (name == "mounted") {  // tests/data/world_fixed_arm.urdf on a 500 kg spacecraft
-    UrdfOptions options;
+  if (const auto arm = MountedArms().find(name); arm != MountedArms().end()) {
+    UrdfOptions options;  // on a 500 kg spacecraft, the root 0.5 m off its centre, turned
+    options.end_effector = arm->second.second;
     options.mount.emplace();
     options.mount->pose = AxisAnglePose(Eigen::Vector3d(0.1, 0.2, 0), Eigen::Vector3d(0.2, 0, 0.5));
-    return LoadUrdfFile(std::string(IAC_SOURCE_DIR) + "/tests/data/world_fixed_arm.urdf", options);
+    return LoadUrdfFile(std::string(IAC_SOURCE_DIR) + "/tests/data/" + arm->second.first, options);
   }
   const std::size_t dash = name.find('-');
   const RobotModel shipped = LoadUrdfFile(ShippedRobotPath(name.substr(0, dash)));
@@ -302,7 +315,10 @@ INSTANTIATE_TEST_SUITE_P(ShippedRobots, MujocoPlantCases,
                                            Case{"ets7-planar", TaskKind::kPlanarPosition,
                                                 Load::kHeld},
                                            Case{"mounted", TaskKind::kPosition, Load::kHeld},
-                                           Case{"mounted", TaskKind::kPose, Load::kFree}));
+                                           Case{"mounted", TaskKind::kPose, Load::kFree},
+                                           Case{"ur5", TaskKind::kPose, Load::kNone},
+                                           Case{"panda", TaskKind::kPose, Load::kNone},
+                                           Case{"kinova", TaskKind::kPosition, Load::kNone}));
 
 // ---------------------------------------------------------------- simulated with both engines
 
@@ -425,20 +441,32 @@ TEST(MujocoPlant, Ets7ReleasingGraspingAndReleasingFollowsTheSimbodyTrajectory) 
   EXPECT_LT(c.mujoco_drift, 1e-9);
 }
 
-// An arm whose URDF bolts it to world, flown on a spacecraft of the caller's: both engines
-// follow the same trajectory with a held box, and conserve the momentum.
-TEST(MujocoPlant, AMountedArmFollowsTheSimbodyTrajectoryAndConservesMomentum) {
-  RobotSetup setup = MakeSetup(Case{"mounted", TaskKind::kPosition, Load::kHeld});
-  Eigen::VectorXd q0 = setup.robot.DefaultQ(), v0(9);
-  q0.tail(3) << 0.3, -0.6, 0.9;
-  v0 << 0.01, -0.02, 0.015, 0.02, 0.01, -0.01, 0.2, -0.3, 0.1;
-  const Trajectory simbody = Simulate(PlantEngine::kSimbody, setup, q0, v0, 0.05, 5.0);
-  const Trajectory mujoco = Simulate(PlantEngine::kMujoco, setup, q0, v0, 0.05, 5.0);
-  ASSERT_GE(mujoco.t.size(), 5000u);
-  const Comparison c = Compare(simbody, mujoco);
-  EXPECT_LT(c.q, 1e-9);
-  EXPECT_LT(c.simbody_drift, 1e-9);
-  EXPECT_LT(c.mujoco_drift, 1e-9);
+// Arms whose URDFs bolt them to world (the test arm with a held box, and other people's
+// files), flown on a spacecraft of the caller's: both engines follow the same trajectory and
+// conserve the momentum.
+TEST(MujocoPlant, MountedArmsFollowTheSimbodyTrajectoryAndConserveMomentum) {
+  for (const auto& [name, file] : MountedArms()) {
+    SCOPED_TRACE(name);
+    const RobotSetup setup =
+        MakeSetup(Case{name, TaskKind::kPosition, name == "mounted" ? Load::kHeld : Load::kNone});
+    const int n = setup.robot.num_joints();
+    Eigen::VectorXd q0 = setup.robot.DefaultQ(), v0 = Eigen::VectorXd::Zero(6 + n);
+    for (int i = 0; i < n; ++i) {
+      q0[7 + i] = 0.3 * std::sin(1.0 + i);
+      v0[6 + i] = 0.2 * std::cos(2.0 + i);
+    }
+    v0.head<6>() << 0.01, -0.02, 0.015, 0.02, 0.01, -0.01;
+    // Torques scaled to each arm (the test torques are the paper robot's, N m): a light
+    // wrist spins up fast, and the Kinova's links weigh 0.1-0.7 kg.
+    const double scale = name == "mounted" ? 0.05 : name == "kinova" ? 0.0002 : 0.002;
+    const Trajectory simbody = Simulate(PlantEngine::kSimbody, setup, q0, v0, scale, 2.0);
+    const Trajectory mujoco = Simulate(PlantEngine::kMujoco, setup, q0, v0, scale, 2.0);
+    ASSERT_GE(mujoco.t.size(), 2000u);
+    const Comparison c = Compare(simbody, mujoco);
+    EXPECT_LT(c.q, 1e-9);
+    EXPECT_LT(c.simbody_drift, 1e-9);
+    EXPECT_LT(c.mujoco_drift, 1e-9);
+  }
 }
 
 TEST(MujocoPlant, AGraspWhileAnotherPayloadIsHeldFollowsTheSimbodyTrajectory) {
