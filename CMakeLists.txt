@@ -181,7 +181,7 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenarios/ DESTINATION ${CMAKE_INSTALL_D
         FILES_MATCHING PATTERN "*.yaml")
 # plant/urdf/shipped_robots.h's RobotFile looks in <prefix>/share/iac/robots.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/iac/robots
-        FILES_MATCHING PATTERN "*.urdf")
+        FILES_MATCHING PATTERN "*.urdf" PATTERN "LICENSE*")
 
 set(IAC_INSTALL_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/iac)
 install(EXPORT iacTargets NAMESPACE iac:: DESTINATION ${IAC_INSTALL_CMAKE_DIR})

@@ -9,7 +9,7 @@ namespace iac {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> ShippedRobotNames() { return {"paper", "planar3", "ets7"}; }
+std::vector<std::string> ShippedRobotNames() { return {"paper", "planar3", "ets7", "ur5"}; }
 
 namespace {
 

@@ -1,7 +1,7 @@
-// The spatial experiments' claims (scenarios/ets7-*.yaml, planar3-*.yaml) as measured on
-// Release builds (README "Spatial results"): each bound sits at the measured figure plus a
-// margin, so that a regression in the spatial laws, the estimator or the pose PD law fails
-// here. Runs that fail are asserted as failing, with why, rather than left out.
+// The spatial experiments' claims (scenarios/ets7-*.yaml, planar3-*.yaml, ur5-servicer-*.yaml)
+// as measured on Release builds (docs/results.md, "Spatial results"): each bound sits at the
+// measured figure plus a margin, so that a regression in the spatial laws, the estimator or the
+// pose PD law fails here. Runs that fail are asserted as failing, with why, rather than left out.
 
 #include <map>
 #include <string>
@@ -104,6 +104,30 @@ TEST(SpatialExperiments, Planar3ComposedIacFliesWhereTheDirectFormDiverges) {
   EXPECT_LT(composed.rms_error_m, 2.0 * Summary("planar3-ideal").rms_error_m);
   EXPECT_TRUE(Summary("planar3-iac-ext").diverged);
   EXPECT_TRUE(Summary("planar3-iac-ext-posture").diverged);
+}
+
+// An arm that no one here wrote (robots/ur5.urdf, bolted to world in its file) mounted on
+// a 500 kg servicer by the scenario (scenarios/ur5-servicer-*.yaml).
+TEST(SpatialExperiments, Ur5MountedOnAServicerFliesAndIacRecoversAnUnknownBox) {
+  const RunSummary& ideal = Summary("ur5-servicer-ideal");  // measured: 4.47 mm rms, 11.4 max
+  EXPECT_FALSE(ideal.diverged);
+  EXPECT_LT(ideal.rms_error_m, 0.005);
+  EXPECT_LT(ideal.final_error_m, 1e-4);
+  EXPECT_GT(ideal.obstacle_clearance_m, 0.02);
+  EXPECT_LT(ideal.momentum_drift_rel, 1e-9);       // the mounted arm conserves momentum
+  EXPECT_LT(ideal.base_attitude_change_deg, 1.0);  // 0.88 deg
+  const RunSummary& payload = Summary("ur5-servicer-payload");  // 21.7 mm rms, 4.1 deg
+  EXPECT_GT(payload.rms_error_m, 4.0 * ideal.rms_error_m);
+  EXPECT_GT(payload.orientation_rms_deg, 3.0);
+  // IAC, direct and composed: 1.27x and 1.26x the ideal's rms, attitude 0.5 deg rms.
+  for (const char* name : {"ur5-servicer-iac", "ur5-servicer-iac-composed"}) {
+    const RunSummary& iac = Summary(name);
+    EXPECT_FALSE(iac.diverged) << name;
+    EXPECT_LT(iac.rms_error_m, 1.4 * ideal.rms_error_m) << name;
+    EXPECT_LT(iac.orientation_rms_deg, 0.7) << name;
+    EXPECT_LT(iac.final_error_m, 1e-3) << name;
+    EXPECT_LT(iac.momentum_drift_rel, 1e-9) << name;
+  }
 }
 
 }  // namespace

@@ -397,7 +397,9 @@ TEST(MujocoModel, EveryShippedRobotLoadsWithASymmetricPositiveDefiniteMassMatrix
   for (const auto& entry : std::filesystem::directory_iterator(RobotPath(""))) {
     if (entry.path().extension() != ".urdf") continue;
     ++robots;
-    const RobotModel robot = LoadUrdfFile(entry.path().string());
+    UrdfOptions options;  // the UR5's file has three leaves: its flange is the tool
+    if (entry.path().filename() == "ur5.urdf") options.end_effector = "tool0";
+    const RobotModel robot = LoadUrdfFile(entry.path().string(), options);
     const MujocoModel model(robot);
     MujocoModelData model_data = model.MakeData();
     const std::string name = entry.path().filename().string();
