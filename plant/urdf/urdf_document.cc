@@ -200,7 +200,9 @@ UrdfDocument::JointInfo UrdfDocument::ReadJoint(const TiXmlElement& element) con
   }
   const TiXmlElement* limit = element.FirstChildElement("limit");
   if (!limit && (joint.type == "revolute" || joint.type == "prismatic")) {
-    Fail(where, "limit is required for a " + joint.type + " joint, none found");
+    Fail(where, "limit is required for a " + joint.type + " joint, none found (add <limit " +
+                    "lower=\"...\" upper=\"...\" effort=\"...\" velocity=\"...\"/>" +
+                    (joint.type == "revolute" ? ", or make it a continuous joint)" : ")"));
   }
   for (const char* field : {"effort", "velocity"}) {
     if (limit && !limit->Attribute(field)) {

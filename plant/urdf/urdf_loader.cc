@@ -42,6 +42,16 @@ std::mutex& Mutex() {
   return mutex;
 }
 
+/// What to add or change for urdfdom's errors that need it said (none for the others).
+std::string Hint(const std::string& errors) {
+  if (errors.find("geometry") != std::string::npos ||
+      errors.find("Geometry") != std::string::npos) {
+    return " (a <geometry> holds exactly one of <box size=\"X Y Z\"/>, <cylinder radius=\"R\" "
+           "length=\"L\"/>, <sphere radius=\"R\"/> or <mesh filename=\"...\"/>)";
+  }
+  return "";
+}
+
 urdf::ModelInterfaceSharedPtr Parse(const std::string& xml, const UrdfDocument& document,
                                     std::vector<std::string>& warnings) {
   const std::lock_guard<std::mutex> lock(Mutex());
@@ -52,7 +62,8 @@ urdf::ModelInterfaceSharedPtr Parse(const std::string& xml, const UrdfDocument& 
   if (!model || !log.errors.empty()) {
     std::string errors;
     for (const std::string& e : log.errors) errors += (errors.empty() ? "" : "; ") + e;
-    throw RobotModelError(document.WhereMentioned(errors) + "urdfdom could not read it: " + errors);
+    throw RobotModelError(document.WhereMentioned(errors) + "urdfdom could not read it: " + errors +
+                          Hint(errors));
   }
   for (const std::string& w :
        log.warnings) {  // urdfdom repeats some (link.visual and visual_array)

@@ -599,7 +599,9 @@ TEST(UrdfErrors, JointEditsNameFileLineJointAndField) {
       {R"(<origin xyz="1 0 0"/>)", R"(<origin xyz="1 0 0" rpy="0 0"/>)",
        "arm.urdf:7: joint 'j1': origin/rpy must be 3 finite numbers, got '0 0'"},
       {R"(<limit lower="-1" upper="1" effort="10" velocity="1"/>)", "",
-       "arm.urdf:5: joint 'j1': limit is required for a revolute joint, none found"},
+       "arm.urdf:5: joint 'j1': limit is required for a revolute joint, none found (add <limit "
+       "lower=\"...\" upper=\"...\" effort=\"...\" velocity=\"...\"/>, or make it a continuous "
+       "joint)"},
       {R"(effort="10" )", "", "arm.urdf:8: joint 'j1': limit/effort is required, none found"},
       {R"(lower="-1")", R"(lower="2")",
        "arm.urdf:8: joint 'j1': limit/lower must be <= limit/upper, got lower 2, upper 1"},
@@ -625,7 +627,9 @@ TEST(UrdfErrors, DocumentEditsNameFileAndLine) {
       {"</joint>", "", "arm.urdf:16: XML syntax error: Error reading end tag."},
       {R"(<link name="link1">)", R"(<link name="link1"><visual><geometry/></visual>)",
        "arm.urdf:10: link 'link1': urdfdom could not read it: Geometry tag contains no child "
-       "element.; Could not parse visual element for Link [link1]"},
+       "element.; Could not parse visual element for Link [link1] (a <geometry> holds exactly "
+       "one of <box size=\"X Y Z\"/>, <cylinder radius=\"R\" length=\"L\"/>, <sphere "
+       "radius=\"R\"/> or <mesh filename=\"...\"/>)"},
   });
 }
 
