@@ -341,13 +341,22 @@ Eigen::Isometry3d ChainBuilder::HeldMotion(const urdf::Joint& joint) const {
 
 void ChainBuilder::RequireMassiveBodies() const {
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
-    if (bodies_[i].mass_properties.mass > 0.0) continue;
+    const MassProperties& body = bodies_[i].mass_properties;
     const std::string& link = bodies_[i].name;
-    throw RobotModelError(
+    const std::string where =
         document_.Where("link", link) + "the body it roots (" +
-        (i == 0 ? std::string("the base") : "moved by joint " + Quoted(joints_[i - 1].name)) +
-        ") has no mass: " + Quoted(link) +
-        " and the links fixed to it have no <inertial> with a mass > 0; give one of them one");
+        (i == 0 ? std::string("the base") : "moved by joint " + Quoted(joints_[i - 1].name)) + ")";
+    if (!(body.mass > 0.0)) {
+      throw RobotModelError(where + " has no mass: " + Quoted(link) +
+                            " and the links fixed to it have no <inertial> with a mass > 0; "
+                            "give one of them one");
+    }
+    if (const std::string problem = MassProperties::InertiaProblem(body.inertia);
+        !problem.empty()) {
+      throw RobotModelError(where + ": its inertia " + problem + ": " + Quoted(link) +
+                            " and the links fixed to it are point masses (an <inertial> with a "
+                            "zero inertia); give one of them an inertia");
+    }
   }
 }
 

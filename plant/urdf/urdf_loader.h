@@ -59,9 +59,10 @@ RobotModel LoadUrdfFile(const std::string& path, const UrdfOptions& options = {}
 /// branches, whose moving joints are held at q = 0 with one warning each.
 ///
 /// Per link: an <inertial> has mass > 0 and an inertia positive definite and satisfying the
-/// triangle inequality, or is massless (mass 0, inertia 0); a link without one is massless
-/// too. Massless links are frames, merged like fixed links; each body needs mass from some
-/// link merged into it (an error names the link that roots a body without). The inertia is turned
+/// triangle inequality, or a zero inertia (a point mass), or is massless (mass 0, inertia 0);
+/// a link without one is massless too. Massless links are frames, merged like fixed links;
+/// each body needs mass, and a positive definite inertia, from the links merged into it (an
+/// error names the link that roots a body without). The inertia is turned
 /// into the link frame by the inertial origin's rpy: I = R I_urdf R^T, R = Rz(yaw) Ry(pitch)
 /// Rx(roll). Joint axes must be non-zero (they are normalized); limits are kept (continuous joints
 /// unbounded). Frames: every link but "world", by its name, in the body it was merged into. Visual

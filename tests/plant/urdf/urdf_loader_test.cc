@@ -405,6 +405,35 @@ TEST(UrdfLoader, MasslessFramesMimicFingersAndExtensionsOfRealFiles) {
                   "joints), 'right' (line 11, 2 joints), 'tool' (line 13, 1 joint)")));
 }
 
+// A sensor frame written as a mass with a zero inertia is a point mass, merged; a body made
+// of point masses alone has no inertia, and its link is named.
+TEST(UrdfLoader, PointMassesMergeAndABodyOfPointMassesAloneIsNamed) {
+  const std::string point = R"(<link name="NAME"><inertial><origin xyz="0 0.1 0"/>)"
+                            R"(<mass value="0.5"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" )"
+                            R"(iyz="0" izz="0"/></inertial></link>)";
+  const auto named = [&](const std::string& name) {
+    std::string link = point;
+    return link.replace(link.find("NAME"), 4, name);
+  };
+  const std::string axis = R"(<axis xyz="0 0 1"/>)";
+  const RobotModel merged =
+      LoadUrdfString(Robot({Link("base", "10"), Link("link1", "2"),
+                            Joint("j1", "continuous", "base", "link1", axis), named("sensor"),
+                            Joint("fs", "fixed", "base", "sensor")}),
+                     "pm.urdf", UrdfOptions{"link1", {}});
+  EXPECT_EQ(merged.bodies()[0].mass_properties.mass, 10.5);
+  EXPECT_THAT(
+      [&] {
+        LoadUrdfString(Robot({Link("base", "10"), named("link1"),
+                              Joint("j1", "continuous", "base", "link1", axis)}),
+                       "pm.urdf");
+      },
+      ThrowsMessage<RobotModelError>(StrEq(
+          "pm.urdf:3: link 'link1': the body it roots (moved by joint 'j1'): its inertia must be "
+          "positive definite, got principal moments (0, 0, 0): 'link1' and the links fixed to it "
+          "are point masses (an <inertial> with a zero inertia); give one of them an inertia")));
+}
+
 TEST(UrdfLoader, AnArmFixedToWorldMountsOnASpacecraft) {
   const std::string file = std::string(IAC_SOURCE_DIR) + "/tests/data/world_fixed_arm.urdf";
   const RobotModel fixed = LoadUrdfFile(file);
