@@ -19,8 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-AnimationScene LoadRunAnimation(const std::string& csv_path, const PathPolicy& policy) {
-  return ReadInput([&] { return RunAnimation::Read(csv_path, policy); });
+AnimationScene LoadRunAnimation(const std::string& csv_path, const PathPolicy& policy,
+                                const PackagePaths& packages) {
+  return ReadInput([&] { return RunAnimation::Read(csv_path, policy, packages); });
 }
 
 /// The runs of `dir` that have a CSV and a scenario beside it, sorted by name.
@@ -52,24 +53,43 @@ AnimationPage MakeAnimationPage() {
   return AnimationPage(options);
 }
 
+PackagePaths ParsePackagePaths(const std::vector<std::string>& values) {
+  PackagePaths packages;
+  for (const std::string& value : values) {
+    const std::size_t equals = value.find('=');
+    if (equals == 0 || equals == std::string::npos || equals + 1 == value.size()) {
+      throw UsageError("--package-path: expected NAME=DIR, got '" + value + "'");
+    }
+    packages[value.substr(0, equals)] = value.substr(equals + 1);
+  }
+  return packages;
+}
+
+void PrintSceneWarnings(const AnimationScene& scene, const std::string& who) {
+  for (const std::string& warning : scene.warnings) std::cerr << who << ": " << warning << "\n";
+}
+
 void WriteRunAnimation(const AnimationPage& page, const Scenario& scenario,
                        const std::string& csv_path, const std::string& html_path,
-                       const PathPolicy& policy) {
+                       const PathPolicy& policy, const PackagePaths& packages) {
   const AnimationScene scene = ReadInput([&] {
     try {
+      const MeshFolders meshes = RunAnimation::MeshFoldersOf(scenario, policy, packages);
       return RunAnimation::FromLog(scenario, *ScenarioRobot(scenario, policy),
-                                   LogTable::ReadCsv(csv_path), csv_path);
+                                   LogTable::ReadCsv(csv_path), csv_path, &meshes);
     } catch (const std::runtime_error& e) {  // LogTable's, which names the file and line
       throw std::invalid_argument(e.what());
     }
   });
+  PrintSceneWarnings(scene, scenario.name);
   page.Write(scene, html_path);
 }
 
-int AnimateRun(const std::string& csv_path, const std::string& html_path,
-               const PathPolicy& policy) {
+int AnimateRun(const std::string& csv_path, const std::string& html_path, const PathPolicy& policy,
+               const PackagePaths& packages) {
   const std::string output = html_path.empty() ? AnimationPathFor(csv_path) : html_path;
-  const AnimationScene scene = LoadRunAnimation(csv_path, policy);
+  const AnimationScene scene = LoadRunAnimation(csv_path, policy, packages);
+  PrintSceneWarnings(scene, "iac animate");
   MakeAnimationPage().Write(scene, output);
   std::cout << output << ": " << scene.frames.size() << " frames of " << scene.frames.back().t
             << " s, " << fs::file_size(output) << " bytes\n";
@@ -86,7 +106,7 @@ size_t StillFrame(const AnimationScene& scene) {
   return scene.frames.size() - 1;
 }
 
-WrittenFiles AnimateDirectory(const std::string& dir) {
+WrittenFiles AnimateDirectory(const std::string& dir, const PackagePaths& packages) {
   std::optional<AnimationPage> page;
   try {
     page.emplace(MakeAnimationPage());
@@ -102,7 +122,8 @@ WrittenFiles AnimateDirectory(const std::string& dir) {
   for (const fs::path& csv : RunsIn(dir)) {
     const std::string name = csv.stem().string();
     try {
-      const AnimationScene scene = LoadRunAnimation(csv.string(), PathPolicy{});
+      const AnimationScene scene = LoadRunAnimation(csv.string(), PathPolicy{}, packages);
+      PrintSceneWarnings(scene, "iac plot");
       page->Write(scene, AnimationPathFor(csv.string()));
       still.Write(scene, StillFrame(scene), (stills / (name + ".svg")).string());
       entries.push_back({scene.title, name + ".html", "stills/" + name + ".svg"});
@@ -123,6 +144,7 @@ namespace {
 struct AnimateArguments {
   std::string csv, output;
   bool allow_any_path = false;
+  std::vector<std::string> package_paths;
 };
 
 }  // namespace
@@ -136,9 +158,12 @@ Subcommand AddAnimateCommand(CLI::App& iac) {
   animate->add_option("-o,--output", arguments->output, "the HTML file (default: DIR/NAME.html)");
   animate->add_flag("--allow-any-path", arguments->allow_any_path,
                     "let the scenario's robot.urdf point outside its folder");
+  animate->add_option("--package-path", arguments->package_paths,
+                      "NAME=DIR: the folder of the URDF's package://NAME/ meshes (repeatable)");
   return {animate, [arguments] {
             return AnimateRun(arguments->csv, arguments->output,
-                              PathPolicy{arguments->allow_any_path});
+                              PathPolicy{arguments->allow_any_path},
+                              ParsePackagePaths(arguments->package_paths));
           }};
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <map>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -10,6 +12,15 @@
 #include "diagrams/scenario/scenario_setup.h"
 
 namespace iac::cli {
+
+/// Mesh package folders by name, from repeated `--package-path NAME=DIR`.
+using PackagePaths = std::map<std::string, std::string>;
+
+/// Reads `--package-path` values (NAME=DIR); throws UsageError naming a malformed one.
+PackagePaths ParsePackagePaths(const std::vector<std::string>& values);
+
+/// Prints the scene's warnings (a mesh not drawn, ...) on stderr, each after `who: `.
+void PrintSceneWarnings(const AnimationScene& scene, const std::string& who);
 
 /// DIR/NAME.html, where an animation of the run DIR/NAME.csv goes by default.
 std::string AnimationPathFor(const std::string& csv_path);
@@ -24,12 +35,13 @@ AnimationPage MakeAnimationPage();
 /// the run's CSV; std::runtime_error if the page cannot be written.
 void WriteRunAnimation(const AnimationPage& page, const Scenario& scenario,
                        const std::string& csv_path, const std::string& html_path,
-                       const PathPolicy& policy);
+                       const PathPolicy& policy, const PackagePaths& packages = {});
 
 /// `iac animate DIR/NAME.csv [-o HTML]`: writes the run's animation, one self-contained HTML
 /// file (default AnimationPathFor(csv_path)), and prints its path and size on stdout.
 /// Returns the exit code 0; throws as WriteRunAnimation and MakeAnimationPage.
-int AnimateRun(const std::string& csv_path, const std::string& html_path, const PathPolicy& policy);
+int AnimateRun(const std::string& csv_path, const std::string& html_path, const PathPolicy& policy,
+               const PackagePaths& packages = {});
 
 /// How many files a command wrote, and how many it failed to write.
 struct WrittenFiles {
@@ -42,7 +54,7 @@ struct WrittenFiles {
 /// its NAME.scenario.yaml, and DIR/index.html linking them. Notes every run it skips, and
 /// why, on stderr; without the player's files (libjs-three) it notes that and writes
 /// nothing. Counts the animations written and the runs that failed.
-WrittenFiles AnimateDirectory(const std::string& dir);
+WrittenFiles AnimateDirectory(const std::string& dir, const PackagePaths& packages = {});
 
 /// The frame of `scene` an index shows: the last at or before the first marker whose name
 /// starts with "release", else the last frame.

@@ -260,7 +260,7 @@ WrittenFiles PlotFigures(const fs::path& dir, const fs::path& scripts) {
 
 }  // namespace
 
-int PlotDirectory(const std::string& dir_text) {
+int PlotDirectory(const std::string& dir_text, const std::map<std::string, std::string>& packages) {
   const fs::path dir(dir_text);
   if (!fs::is_directory(dir)) {
     throw UsageError("iac plot: '" + dir_text +
@@ -270,7 +270,7 @@ int PlotDirectory(const std::string& dir_text) {
   const fs::path scripts = PlotScriptDir();
   RequireGnuplot(scripts);
   const WrittenFiles figures = PlotFigures(dir, scripts);
-  const WrittenFiles animations = AnimateDirectory(dir_text);
+  const WrittenFiles animations = AnimateDirectory(dir_text, packages);
   if (figures.written + animations.written == 0) {
     std::cerr << "iac plot: nothing written: no experiment CSV in '" << dir_text << "'\n";
     return kExitFailure;
@@ -282,9 +282,13 @@ Subcommand AddPlotCommand(CLI::App& iac) {
   auto* plot = iac.add_subcommand(
       "plot", "render Figs. 2-9 and animations from DIR/*.csv, or a sweep's figures, into DIR/");
   auto dir = std::make_shared<std::string>();
+  auto package_paths = std::make_shared<std::vector<std::string>>();
   plot->add_option("DIR", *dir, "directory written by `iac run --out DIR` or `iac sweep`")
       ->required();
-  return {plot, [dir] { return PlotDirectory(*dir); }};
+  plot->add_option("--package-path", *package_paths,
+                   "NAME=DIR: the folder of the URDF's package://NAME/ meshes (repeatable)");
+  return {plot,
+          [dir, package_paths] { return PlotDirectory(*dir, ParsePackagePaths(*package_paths)); }};
 }
 
 }  // namespace iac::cli

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -15,7 +16,8 @@ namespace iac::cli {
 /// every run with its stills and DIR/index.html (AnimateDirectory). A folder written by
 /// `iac sweep` (it holds sweep.csv) gets the sweep's figures instead (cli/sweep_plot.h).
 /// Returns the exit code: 1 if nothing was written or anything failed.
-int PlotDirectory(const std::string& dir);
+/// `packages`: the folders of the URDF meshes' packages, by name (--package-path).
+int PlotDirectory(const std::string& dir, const std::map<std::string, std::string>& packages = {});
 
 /// `iac plot DIR`: PlotDirectory.
 Subcommand AddPlotCommand(CLI::App& iac);

@@ -109,7 +109,7 @@ int RunScenarios(const std::vector<Scenario>& scenarios, const RunCommandOptions
         std::string line = SummaryLine(run);
         if (page) {
           const std::string html = AnimationPathFor(run.csv_path);
-          WriteRunAnimation(*page, scenario, run.csv_path, html, options.paths);
+          WriteRunAnimation(*page, scenario, run.csv_path, html, options.paths, options.packages);
           line += "\n  animation: " + html;
         }
         printer.Set(i, line, false);
@@ -140,6 +140,7 @@ namespace {
 
 struct RunArguments {
   std::vector<std::string> names;
+  std::vector<std::string> package_paths;
   ScenarioOptions scenario;
   RunCommandOptions run;
   bool help_keys = false;
@@ -151,6 +152,7 @@ int Run(RunArguments& arguments) {
     throw UsageError("iac run: name at least one scenario, or all (see `iac list`)");
   }
   arguments.run.paths = arguments.scenario.policy();
+  arguments.run.packages = ParsePackagePaths(arguments.package_paths);
   return RunScenarios(LoadScenarios(arguments.names, arguments.scenario.sets, arguments.run.paths),
                       arguments.run);
 }
@@ -169,6 +171,8 @@ Subcommand AddRunCommand(CLI::App& iac) {
   run->add_flag("--help-keys", arguments->help_keys, "list the old flat --set keys");
   run->add_flag("--animate", arguments->run.animate,
                 "also write each run's animation, DIR/NAME.html (see `iac animate`)");
+  run->add_option("--package-path", arguments->package_paths,
+                  "NAME=DIR: the folder of the URDF's package://NAME/ meshes (repeatable)");
   AddScenarioOptions(run, &arguments->scenario);
   return {run, [arguments] { return Run(*arguments); }};
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ struct RunCommandOptions {
   int jobs = 0;                 ///< parallel runs; 0: one per core
   PathPolicy paths;
   bool animate = false;  ///< also write each run's animation, DIR/NAME.html (iac animate)
+  /// Mesh package folders for the animations (--package-path NAME=DIR).
+  std::map<std::string, std::string> packages;
 };
 
 /// `iac run`: runs `scenarios` on up to `jobs` threads (each run its own diagram and

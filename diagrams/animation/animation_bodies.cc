@@ -27,8 +27,8 @@ std::string Colour(const Eigen::Vector4d& rgba) {
   return text;
 }
 
-/// The animation shape of a URDF visual; none for a mesh.
-std::optional<Scene::Shape> ShapeOf(const VisualShape& visual) {
+/// The animation shape of a URDF visual; a mesh only if `meshes` reads it.
+std::optional<Scene::Shape> ShapeOf(const VisualShape& visual, MeshLibrary* meshes) {
   Scene::Shape shape;
   const Eigen::Vector3d& s = visual.size;
   switch (visual.kind) {
@@ -44,8 +44,16 @@ std::optional<Scene::Shape> ShapeOf(const VisualShape& visual) {
       shape.kind = Scene::ShapeKind::kSphere;
       shape.size = {s[0], 0, 0};
       break;
-    case VisualShape::Kind::kMesh:
-      return std::nullopt;
+    case VisualShape::Kind::kMesh: {
+      const std::optional<MeshData> mesh =
+          meshes != nullptr ? meshes->Read(visual.mesh_file) : std::nullopt;
+      if (!mesh) return std::nullopt;
+      shape.kind = Scene::ShapeKind::kMesh;
+      shape.size = Scene::Point(s);
+      shape.mesh_format = mesh->format;
+      shape.mesh_base64 = mesh->base64;
+      break;
+    }
   }
   shape.offset = Scene::Pose::Of(visual.pose);
   shape.colour = Colour(visual.rgba);
@@ -79,6 +87,7 @@ Scene::Shape BaseWithoutVisuals(const RobotModel& robot) {
 
 /// The smallest dimension of a shape across it (m).
 double Thickness(const Scene::Shape& shape) {
+  if (shape.kind == Scene::ShapeKind::kMesh) return 0.0;  // unknown: not counted
   if (shape.kind == Scene::ShapeKind::kBox)
     return std::min({shape.size[0], shape.size[1], shape.size[2]});
   return 2 * shape.size[0];
@@ -86,12 +95,15 @@ double Thickness(const Scene::Shape& shape) {
 
 }  // namespace
 
-std::vector<AnimationScene::Body> AnimationBodies::OfRobot(const RobotModel& robot) {
+std::vector<AnimationScene::Body> AnimationBodies::OfRobot(const RobotModel& robot,
+                                                           MeshLibrary* meshes) {
   std::vector<Scene::Body> bodies;
   for (int i = 0; i < static_cast<int>(robot.bodies().size()); ++i) {
     Scene::Body body{robot.bodies()[i].name, {}};
     for (const VisualShape& visual : robot.bodies()[i].visuals) {
-      if (std::optional<Scene::Shape> shape = ShapeOf(visual)) body.shapes.push_back(*shape);
+      if (std::optional<Scene::Shape> shape = ShapeOf(visual, meshes)) {
+        body.shapes.push_back(*shape);
+      }
     }
     if (body.shapes.empty())
       body.shapes.push_back(i == 0 ? BaseWithoutVisuals(robot) : LinkWithoutVisuals(robot, i));

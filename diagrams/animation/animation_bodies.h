@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "diagrams/animation/animation_scene.h"
+#include "diagrams/animation/mesh_library.h"
 #include "plant/model/payload.h"
 #include "plant/model/robot_model.h"
 
@@ -13,12 +14,13 @@ namespace iac {
 class AnimationBodies {
  public:
   /// One body per RobotModel body, in its order. A body with URDF visuals (box, cylinder,
-  /// sphere) is drawn by them, in their colours; one without (or with meshes only, which are
-  /// not read) by a capsule from its joint (B's origin) to the next joint, or on the last
-  /// link to the end effector when it is on that link, of radius 3% of that length (at least
-  /// 1 cm); a base without visuals by a cube twice as wide as its farthest joint mount (at
-  /// least 0.2 m).
-  static std::vector<AnimationScene::Body> OfRobot(const RobotModel& robot);
+  /// sphere, and meshes that `meshes` can read; none without it) is drawn by them, in their
+  /// colours (a mesh at its scale); one without by a capsule from its joint (B's origin) to the
+  /// next joint, or on the last link to the end effector when it is on that link, of radius 3% of
+  /// that length (at least 1 cm); a base without visuals by a cube twice as wide as its farthest
+  /// joint mount (at least 0.2 m).
+  static std::vector<AnimationScene::Body> OfRobot(const RobotModel& robot,
+                                                   MeshLibrary* meshes = nullptr);
 
   /// The payload as the uniform box with its mass and principal moments of inertia, centred
   /// on its centre of mass along its principal axes, every edge at least `min_edge` (m): the

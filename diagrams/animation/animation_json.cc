@@ -46,6 +46,8 @@ const char* KindName(Scene::ShapeKind kind) {
       return "cylinder";
     case Scene::ShapeKind::kSphere:
       return "sphere";
+    case Scene::ShapeKind::kMesh:
+      return "mesh";
     default:
       return "capsule";
   }
@@ -56,6 +58,9 @@ void AppendShape(std::string& out, const Scene::Shape& shape) {
   out += KindName(shape.kind);
   out += "\",\"size\":";
   AppendArray(out, shape.size.data(), 3);
+  if (shape.kind == Scene::ShapeKind::kMesh) {  // base64 and a format name: no escaping
+    out += ",\"format\":\"" + shape.mesh_format + "\",\"data\":\"" + shape.mesh_base64 + "\"";
+  }
   out += ",\"p\":";
   AppendArray(out, shape.offset.position.data(), 3);
   out += ",\"q\":";

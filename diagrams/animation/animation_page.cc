@@ -89,16 +89,31 @@ AnimationPage::AnimationPage(Options options) : options_(std::move(options)) {
   three_js_ = ReadInlined(three / "three.min.js", "three.js (Debian's libjs-three)", "</script");
   orbit_controls_js_ = ReadInlined(three / "examples/js/controls/OrbitControls.js",
                                    "three.js's OrbitControls (Debian's libjs-three)", "</script");
+  for (const char* loader : {"STLLoader.js", "OBJLoader.js", "ColladaLoader.js"}) {
+    mesh_loaders_js_ +=
+        ReadInlined(three / "examples/js/loaders" / loader,
+                    std::string("three.js's ") + loader + " (Debian's libjs-three)", "</script") +
+        "\n";
+  }
 }
 
 std::string AnimationPage::Html(const AnimationScene& scene) const {
   const std::string json = AnimationJson::Write(scene, options_.max_frame_rate_hz);
   const std::string title = MarkupText(scene.title);
+  // The mesh loaders only where a mesh is drawn: a page without stays as small as before.
+  bool meshes = false;
+  for (const AnimationScene::Body& body : scene.bodies) {
+    for (const AnimationScene::Shape& shape : body.shapes) {
+      meshes = meshes || shape.kind == AnimationScene::ShapeKind::kMesh;
+    }
+  }
+  const std::string none;
   return Fill(template_, {{"title", &title},
                           {"error_guard.js", &error_guard_js_},
                           {"player.css", &player_css_},
                           {"three.min.js", &three_js_},
                           {"OrbitControls.js", &orbit_controls_js_},
+                          {"mesh_loaders.js", meshes ? &mesh_loaders_js_ : &none},
                           {"scene.json", &json},
                           {"player.js", &player_js_}});
 }

@@ -44,6 +44,7 @@ class AnimationPage {
  private:
   Options options_;
   std::string template_, error_guard_js_, three_js_, orbit_controls_js_, player_js_, player_css_;
+  std::string mesh_loaders_js_;  // STL, OBJ and Collada loaders, for scenes with meshes
 };
 
 }  // namespace iac

@@ -34,7 +34,7 @@ struct AnimationScene {
   /// `v` as a Vec3.
   static Vec3 Point(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-  enum class ShapeKind { kBox, kCylinder, kSphere, kCapsule };
+  enum class ShapeKind { kBox, kCylinder, kSphere, kCapsule, kMesh };
 
   /// One solid of a body, in the body frame. Its own frame S is centred on the solid;
   /// the axis of a cylinder or capsule is S's z axis.
@@ -42,8 +42,10 @@ struct AnimationScene {
     ShapeKind kind = ShapeKind::kBox;
     /// Sizes, m: box {edge x, edge y, edge z}; cylinder {radius, length, 0};
     /// capsule {radius, distance between the centres of its end spheres, 0};
-    /// sphere {radius, 0, 0}.
+    /// sphere {radius, 0, 0}; mesh: its scale factors along x, y, z.
     Vec3 size{0, 0, 0};
+    /// A mesh's format ("stl", "obj", "dae") and its file's bytes in base64 (MeshLibrary).
+    std::string mesh_format, mesh_base64;
     Pose offset;                     ///< S in the body frame
     std::string colour = "#8899aa";  ///< "#rrggbb"
 
@@ -83,6 +85,8 @@ struct AnimationScene {
     double t = 0;  ///< s
   };
 
+  /// What could not be drawn as the files say (a mesh not found, ...), for the user.
+  std::vector<std::string> warnings;
   std::string title;
   bool planar = false;
   std::vector<Body> bodies;

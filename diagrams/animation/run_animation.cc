@@ -1,6 +1,7 @@
 #include "diagrams/animation/run_animation.h"
 
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 #include "diagrams/animation/animation_bodies.h"
@@ -119,28 +120,46 @@ std::string RunAnimation::ScenarioPathFor(const std::string& csv_path) {
   return fs::path(csv_path).replace_extension(".scenario.yaml").string();
 }
 
-AnimationScene RunAnimation::Read(const std::string& csv_path, const PathPolicy& policy) {
+MeshFolders RunAnimation::MeshFoldersOf(const Scenario& scenario, const PathPolicy& policy,
+                                        const std::map<std::string, std::string>& packages) {
+  MeshFolders folders;
+  folders.allow_any_path = policy.allow_any_path;
+  folders.urdf_folder = fs::path(ScenarioRobotFile(scenario, policy)).parent_path().string();
+  for (const auto& [name, folder] : scenario.robot.packages) {
+    folders.packages[name] = (fs::path(scenario.directory) / folder).string();
+  }
+  for (const auto& [name, folder] : packages) folders.packages[name] = folder;
+  return folders;
+}
+
+AnimationScene RunAnimation::Read(const std::string& csv_path, const PathPolicy& policy,
+                                  const std::map<std::string, std::string>& packages) {
   const std::string scenario_path = ScenarioPathFor(csv_path);
   RequireFile(csv_path, "`iac run NAME --out DIR` writes DIR/NAME.csv");
   RequireFile(scenario_path, "`iac run` writes it beside the run's CSV " + csv_path);
   const Scenario scenario = ScenarioReader::ReadFile(scenario_path, YamlOverrides(), policy);
   try {
+    const MeshFolders meshes = MeshFoldersOf(scenario, policy, packages);
     return FromLog(scenario, *ScenarioRobot(scenario, policy), LogTable::ReadCsv(csv_path),
-                   csv_path);
+                   csv_path, &meshes);
   } catch (const std::runtime_error& e) {  // LogTable's, which names the file and line
     throw std::invalid_argument(e.what());
   }
 }
 
 AnimationScene RunAnimation::FromLog(const Scenario& scenario, const RobotModel& robot,
-                                     const LogTable& log, const std::string& csv_path) {
+                                     const LogTable& log, const std::string& csv_path,
+                                     const MeshFolders* meshes) {
   const RobotSetup setup = TrueSetup(scenario, robot);
   const RunLogColumns columns(log, setup, csv_path);
   const FrameBuilder builder(scenario, setup, columns, csv_path);
   Scene scene;
   scene.title = scenario.name + (scenario.description.empty() ? "" : ": " + scenario.description);
   scene.planar = robot.base_kind() == BaseKind::kPlanar;
-  scene.bodies = AnimationBodies::OfRobot(robot);
+  std::optional<MeshLibrary> library;
+  if (meshes != nullptr) library.emplace(*meshes);
+  scene.bodies = AnimationBodies::OfRobot(robot, library ? &*library : nullptr);
+  if (library) scene.warnings = library->warnings();
   const double payload_edge = 2 * AnimationBodies::ArmThickness(scene.bodies);
   for (const Payload& payload : setup.payloads)
     scene.bodies.push_back(AnimationBodies::OfPayload(payload, payload_edge));

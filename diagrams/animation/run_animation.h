@@ -1,8 +1,10 @@
 #pragma once
 
+#include <map>
 #include <string>
 
 #include "diagrams/animation/animation_scene.h"
+#include "diagrams/animation/mesh_library.h"
 #include "diagrams/run/log_table.h"
 #include "diagrams/scenario/scenario.h"
 #include "diagrams/scenario/scenario_setup.h"
@@ -36,12 +38,23 @@ class RunAnimation {
   /// Throws std::invalid_argument (an InputError or a RobotModelError among them) naming the
   /// file and what is wrong: a missing file, a bad scenario or CSV, a column the animation
   /// needs, a row whose kinematics disagree with the log (its line and time).
-  static AnimationScene Read(const std::string& csv_path, const PathPolicy& policy = {});
+  /// Its meshes are read from the folders of MeshFoldersOf(scenario, policy, packages).
+  static AnimationScene Read(const std::string& csv_path, const PathPolicy& policy = {},
+                             const std::map<std::string, std::string>& packages = {});
 
   /// The scene of `log`, read from `csv_path` (named in errors), of a run of `scenario` on
   /// `robot` (LoadScenarioRobot's). Throws as Read.
+  /// The robot's meshes are read from `meshes` (none: every mesh is drawn as a capsule);
+  /// what could not be drawn is in the scene's warnings.
   static AnimationScene FromLog(const Scenario& scenario, const RobotModel& robot,
-                                const LogTable& log, const std::string& csv_path);
+                                const LogTable& log, const std::string& csv_path,
+                                const MeshFolders* meshes = nullptr);
+
+  /// Where the meshes of `scenario`'s robot are: its URDF's folder, its robot.packages
+  /// (relative to its folder), then `packages` (the command line's --package-path, which
+  /// win); any path when the policy allows it.
+  static MeshFolders MeshFoldersOf(const Scenario& scenario, const PathPolicy& policy,
+                                   const std::map<std::string, std::string>& packages);
 };
 
 }  // namespace iac

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -82,9 +83,12 @@ struct Scenario {
     std::optional<double> base_mass;  ///< kg, replaces the URDF's
     std::optional<Eigen::Matrix3d> base_inertia;  ///< kg m^2 about the base's centre of mass
     std::optional<Mount> mount;                   ///< none: the URDF's own base
-    Eigen::VectorXd initial_joints;               ///< rad (or m), n; empty: zeros
-    Eigen::VectorXd initial_base;                 ///< the base's q; empty: the URDF's pose
-    Eigen::VectorXd initial_velocity;             ///< v, nv; empty: at rest
+    /// Folders of the URDF's `package://NAME/...` meshes, by package name, relative to the
+    /// scenario's folder and inside it (for the animation only).
+    std::map<std::string, std::string> packages;
+    Eigen::VectorXd initial_joints;    ///< rad (or m), n; empty: zeros
+    Eigen::VectorXd initial_base;      ///< the base's q; empty: the URDF's pose
+    Eigen::VectorXd initial_velocity;  ///< v, nv; empty: at rest
   };
 
   struct Task {

@@ -189,7 +189,7 @@ Scenario ScenarioReader::Read(const YamlNode& root, const std::string& directory
 }
 
 void ScenarioReader::ReadRobot(const YamlNode& node) {
-  const YamlNode map = node.Map({"urdf", "end_effector", "base", "mount", "initial"});
+  const YamlNode map = node.Map({"urdf", "end_effector", "base", "mount", "packages", "initial"});
   Scenario::Robot& robot = scenario_.robot;
   const YamlNode urdf = map.Required("urdf");
   robot.urdf = urdf.String();
@@ -200,8 +200,25 @@ void ScenarioReader::ReadRobot(const YamlNode& node) {
     if (const auto i = base.Optional("inertia")) robot.base_inertia = ReadInertia(*i);
   }
   if (const auto v = map.Optional("mount")) robot.mount = ReadMount(*v);
+  if (const auto v = map.Optional("packages")) ReadPackages(*v);
   AtNode(urdf, [&] { robot_ = robots_->Load(scenario_, policy_); });
   if (const auto v = map.Optional("initial")) ReadInitial(*v);
+}
+
+void ScenarioReader::ReadPackages(const YamlNode& node) {
+  for (const auto& [name, folder] : node.Entries()) {
+    const std::string path = folder.String();
+    AtNode(folder, [&] {
+      const std::filesystem::path directory =
+          ResolvedPath(scenario_.directory, "the scenario's folder");
+      const std::filesystem::path resolved = ResolvedPath(directory / path, path);
+      if (!policy_.allow_any_path && !IsInside(directory, resolved)) {
+        throw std::invalid_argument("'" + path + "' is outside the scenario's folder '" +
+                                    directory.string() + "' (pass --allow-any-path to allow it)");
+      }
+    });
+    scenario_.robot.packages[name] = path;
+  }
 }
 
 Scenario::Mount ScenarioReader::ReadMount(const YamlNode& node) {

@@ -53,6 +53,7 @@ class ScenarioReader {
   Scenario Read(const YamlNode& root, const std::string& directory);
   void ReadRobot(const YamlNode& node);
   static Scenario::Mount ReadMount(const YamlNode& node);
+  void ReadPackages(const YamlNode& node);
   void ReadInitial(const YamlNode& node);
   std::vector<Scenario::PayloadSpec> ReadPayloads(const YamlNode& node) const;
   Scenario::PayloadSpec ReadPayload(const YamlNode& node) const;

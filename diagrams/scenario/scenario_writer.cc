@@ -59,6 +59,11 @@ void WriteRobot(YamlWriter& out, const Scenario::Robot& robot) {
     out.EndMap();
   }
   if (robot.mount) WriteMount(out, *robot.mount);
+  if (!robot.packages.empty()) {
+    out.Key("packages").BeginMap();
+    for (const auto& [name, folder] : robot.packages) out.Key(name).Value(folder);
+    out.EndMap();
+  }
   out.Key("initial").BeginMap();
   out.Key("joints").Vector(robot.initial_joints);
   out.Key("base").Vector(robot.initial_base);

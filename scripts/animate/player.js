@@ -84,11 +84,46 @@
     return group;
   }
 
+  /// The bytes of a base64 string (a mesh file inlined in the scene).
+  function decodeBase64(text) {
+    const binary = atob(text);
+    const bytes = new Uint8Array(binary.length);
+    for (let i = 0; i < binary.length; ++i) bytes[i] = binary.charCodeAt(i);
+    return bytes;
+  }
+
+  /// A mesh file's object, parsed with three.js's own loader for its format, at its scale.
+  function meshObject(shape, material) {
+    const bytes = decodeBase64(shape.data);
+    let object;
+    if (shape.format === "stl") {
+      object = new THREE.Mesh(new THREE.STLLoader().parse(bytes.buffer), material);
+    } else {
+      const text = new TextDecoder().decode(bytes);
+      if (shape.format === "obj") {
+        object = new THREE.OBJLoader().parse(text);
+        object.traverse((child) => { if (child.isMesh) child.material = material; });
+      } else {  // dae: its own materials; its vertices in the link frame, as ROS reads them
+        object = new THREE.ColladaLoader().parse(text, "").scene;
+        // three turns a Z_UP file to its Y-up world; our world is Z-up (REP 103), where a
+        // Z_UP file is already upright and a Y_UP file is turned by +90 deg about x.
+        const zUp = Math.abs(object.rotation.x + Math.PI / 2) < 1e-9;
+        object.rotation.set(zUp ? 0 : Math.PI / 2, 0, 0);
+      }
+    }
+    const group = new THREE.Group();
+    object.scale.fromArray(shape.size);
+    group.add(object);
+    return group;
+  }
+
   function shapeObject(shape) {
     const material = new THREE.MeshPhongMaterial({ color: shape.colour, shininess: 40 });
     const [a, b, c] = shape.size;
     let object;
-    if (shape.kind === "box") {
+    if (shape.kind === "mesh") {
+      object = meshObject(shape, material);
+    } else if (shape.kind === "box") {
       object = new THREE.Mesh(new THREE.BoxBufferGeometry(a, b, c), material);
     } else if (shape.kind === "sphere") {
       object = new THREE.Mesh(new THREE.SphereBufferGeometry(a, 32, 16), material);

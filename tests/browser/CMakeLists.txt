@@ -36,7 +36,18 @@ function(iac_browser_test name page)
                                           SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
 endfunction()
 
+# A real arm with its meshes (Universal Robots' Collada files, tests/data/robots/): the page of
+# `iac run --animate --package-path` draws them, so it looks otherwise than the same run's
+# page without them (`iac animate` without the package: capsules).
+set(meshes ${CMAKE_CURRENT_BINARY_DIR}/meshes)
+add_test(NAME animation_meshes
+         COMMAND sh -c "$<TARGET_FILE:iac> run ur5-servicer-iac --out ${meshes} --animate --set duration=2 --package-path example-robot-data=${PROJECT_SOURCE_DIR}/tests/data/robots/example-robot-data && $<TARGET_FILE:iac> animate ${meshes}/ur5-servicer-iac.csv -o ${meshes}/capsules.html")
+set_tests_properties(animation_meshes PROPERTIES FIXTURES_SETUP animation_pages LABELS browser
+                                                 TIMEOUT 600)
+
 iac_browser_test(browser_animation_fig4 runs/fig4.html --times 0.25 6.5)
+iac_browser_test(browser_animation_meshes meshes/ur5-servicer-iac.html --times 1 --window 640x480
+                 --differs-from ${CMAKE_CURRENT_BINARY_DIR}/meshes/capsules.html)
 iac_browser_test(browser_animation_ets7 runs/ets7-release-iac.html --times 1 6)
 iac_browser_test(browser_animation_planar animations/planar.html --times 0.25 6.5)
 iac_browser_test(browser_animation_spatial animations/spatial.html --times 0.5 4.75)
@@ -46,3 +57,7 @@ iac_browser_test(browser_animation_fails_on_script_error runs/fig4.html --times 
                  --inject-error --expect-fail dom)
 iac_browser_test(browser_animation_fails_without_webgl runs/fig4.html --times 2
                  --no-webgl --expect-fail pixels)
+# The differs check fails when the two pages look alike (the same page twice).
+iac_browser_test(browser_animation_differs_fails_on_the_same_page meshes/capsules.html --times 1
+                 --window 640x480 --differs-from ${CMAKE_CURRENT_BINARY_DIR}/meshes/capsules.html
+                 --expect-fail differs)

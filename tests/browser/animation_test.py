@@ -9,7 +9,9 @@ Chromium's viewport) and three checks run:
   console  the browser's log (--enable-logging=stderr) has no uncaught error;
   pixels   --screenshot at #t=T and at #t=T&robot=0: the robot is what differs, so enough
            pixels differ inside the robot box and few outside it. A page that draws no
-           robot (no bodies, no WebGL, a script error) fails here.
+           robot (no bodies, no WebGL, a script error) fails here;
+  differs  with --differs-from OTHER (the same run's page drawn otherwise, e.g. without its
+           meshes): the two screenshots at #t=T differ inside the robot box by enough pixels.
 Exit status: 0 when every check passes (or, with --expect-fail CHECK, when that check
 fails), 1 otherwise, 77 when no Chromium is found (ctest's SKIP_RETURN_CODE).
 Python 3 standard library only.
@@ -27,7 +29,7 @@ import tempfile
 import zlib
 
 SKIP = 77
-CHECKS = ("dom", "console", "pixels")
+CHECKS = ("dom", "console", "pixels", "differs")
 # Robot pixels: at least this many, and this share of the robot box's area.
 MIN_ROBOT_PIXELS = 200
 MIN_ROBOT_SHARE = 0.02
@@ -224,14 +226,38 @@ def check_pixels(browser, url, t, box):
     return problems
 
 
-def check_time(browser, page, t):
-    """{check: problems} at #t=t."""
-    url = pathlib.Path(page).resolve().as_uri() + "#t=%s&slider&size=%dx%d" % (
+def page_url(browser, page, t):
+    return pathlib.Path(page).resolve().as_uri() + "#t=%s&slider&size=%dx%d" % (
         t, browser.width, browser.height)
+
+
+def check_differs(browser, url, other_url, t, box):
+    """The robot box looks different on the other page (its meshes, say, are not drawn)."""
+    shown = browser.screenshot(url, "t%s-this.png" % t)
+    other = browser.screenshot(other_url, "t%s-other.png" % t)
+    if shown[:2] != other[:2]:
+        return ["screenshots of different sizes"]
+    if box is None:
+        box = [0, 0, shown[0], shown[1]]
+    inside, total = count_changes(shown, other, box)
+    print("    differs from the other page: %d pixels in the robot box, %d in all" %
+          (inside, total))
+    if inside < MIN_ROBOT_PIXELS:
+        return ["the page looks like the other one: %d pixels differ in the robot box, need %d"
+                % (inside, MIN_ROBOT_PIXELS)]
+    return []
+
+
+def check_time(browser, page, t, other=None):
+    """{check: problems} at #t=t."""
+    url = page_url(browser, page, t)
     dom, log = browser.dump_dom(url)
     dom_problems, box = check_dom(dom, t, browser.width, browser.height)
-    return {"dom": dom_problems, "console": check_console(log),
-            "pixels": check_pixels(browser, url, t, box)}
+    checks = {"dom": dom_problems, "console": check_console(log),
+              "pixels": check_pixels(browser, url, t, box)}
+    if other:
+        checks["differs"] = check_differs(browser, url, page_url(browser, other, t), t, box)
+    return checks
 
 
 def with_script_error(page, work_dir):
@@ -255,6 +281,7 @@ def main():
                         help="check a copy of the page with a deliberate script error")
     parser.add_argument("--no-webgl", action="store_true", help="run Chromium without WebGL")
     parser.add_argument("--keep", help="a folder to keep the screenshots in")
+    parser.add_argument("--differs-from", help="a page of the same run that must look different")
     args = parser.parse_args()
     chromium = args.chromium or shutil.which("chromium") or shutil.which("chromium-browser")
     if not chromium or not os.path.exists(chromium):
@@ -270,7 +297,7 @@ def main():
         failed = set()
         for t in args.times:
             print("%s at t = %s s" % (page, t))
-            for check, problems in check_time(browser, page, t).items():
+            for check, problems in check_time(browser, page, t, args.differs_from).items():
                 print("  %-8s %s" % (check, "ok" if not problems else "FAIL"))
                 for problem in problems:
                     print("    " + problem)

@@ -240,6 +240,26 @@ path:
           HasSubstr("test.yaml:6:19: robot.mount.plane_normal: plane_normal needs base: planar")));
 }
 
+TEST(ScenarioReaderTest, PackagesNameMeshFoldersInsideTheScenariosFolder) {
+  const std::string text = R"(robot:
+  urdf: paper
+  packages: {mine: sweeps, other: ../tests}
+path:
+  segments:
+    - hold: {duration: 1}
+)";
+  EXPECT_THAT([&] { ReadScenario(text); },
+              ::testing::ThrowsMessage<InputError>(HasSubstr(
+                  "test.yaml:3:35: robot.packages.other: '../tests' is outside the scenario's "
+                  "folder")));
+  const Scenario s = ScenarioReader::ReadText(text, "test.yaml", IAC_SOURCE_DIR "/scenarios",
+                                              YamlOverrides(), PathPolicy{true});
+  EXPECT_EQ(s.robot.packages.at("mine"), "sweeps");
+  EXPECT_EQ(s.robot.packages.at("other"), "../tests");
+  const std::string shown = WriteScenarioYaml(s);
+  EXPECT_THAT(shown, HasSubstr("  packages:\n    mine: sweeps\n    other: \"../tests\"\n"));
+}
+
 TEST(ScenarioReaderTest, AFileWithoutANameIsNamedAfterItself) {
   const testing::ScratchDir dir("scenario_reader");
   const std::string path = (dir.path() / "my-run.yaml").string();
