@@ -5,10 +5,13 @@
 
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "diagrams/run/experiment_runner.h"
+#include "diagrams/scenario/scenario_reader.h"
 #include "tests/diagrams/shipped_scenario.h"
 #include "tests/scratch_dir.h"
 
@@ -127,6 +130,33 @@ TEST(SpatialExperiments, Ur5MountedOnAServicerFliesAndIacRecoversAnUnknownBox) {
     EXPECT_LT(iac.orientation_rms_deg, 0.7) << name;
     EXPECT_LT(iac.final_error_m, 1e-3) << name;
     EXPECT_LT(iac.momentum_drift_rel, 1e-9) << name;
+  }
+}
+
+// Other people's arms (tests/data/robots/), each mounted on a 500 kg servicer, hold their
+// tool's pose for 1 s with the ideal controller: the closed loop flies and conserves momentum.
+TEST(SpatialExperiments, RealArmsMountedOnAServicerHoldTheirPose) {
+  static const testing::ScratchDir dir("iac_real_arms");
+  const std::vector<std::pair<std::string, std::string>> arms = {
+      {"ur5_robot.urdf", "tool0"},
+      {"panda.urdf", "panda_hand_tcp"},
+      {"kinova.urdf", "j2s6s200_end_effector"}};
+  for (const auto& [file, tool] : arms) {
+    SCOPED_TRACE(file);
+    const std::string text =
+        "name: hold\nrobot:\n  urdf: ../tests/data/robots/" + file + "\n  end_effector: " + tool +
+        "\n  mount:\n    spacecraft: {mass: 500}\n    position: [0, 0, 0.5]\n"
+        "  initial: {velocity: " +
+        std::string(file == "panda.urdf" ? "[0, 0, 0, 0, 0, 0, 0.1, 0, 0, 0, 0, 0, 0]"
+                                         : "[0, 0, 0, 0, 0, 0, 0.1, 0, 0, 0, 0, 0]") +
+        "}\ntask: {kind: pose}\npath:\n  segments:\n    - hold: {duration: 1}\n"
+        "controller: {law: paper}\nduration: 1\nlogging: {signals: all}\n";
+    const Scenario scenario = ScenarioReader::ReadText(
+        text, "hold.yaml", IAC_SOURCE_DIR "/scenarios", YamlOverrides(), PathPolicy{true});
+    const ExperimentRun run = RunExperiment(scenario, RunOptions::WritingTo(dir.path().string()));
+    EXPECT_FALSE(run.summary.diverged);
+    EXPECT_LT(run.summary.max_error_m, 0.05);  // the arm starts moving: it is brought back
+    EXPECT_LT(run.summary.momentum_drift_rel, 1e-9);
   }
 }
 
