@@ -97,7 +97,9 @@
     const bytes = decodeBase64(shape.data);
     let object;
     if (shape.format === "stl") {
-      object = new THREE.Mesh(new THREE.STLLoader().parse(bytes.buffer), material);
+      const geometry = new THREE.STLLoader().parse(bytes.buffer);
+      geometry.computeVertexNormals();  // a file's facet normals may be zero (they often are)
+      object = new THREE.Mesh(geometry, material);
     } else {
       const text = new TextDecoder().decode(bytes);
       if (shape.format === "obj") {

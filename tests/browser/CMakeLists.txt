@@ -40,14 +40,31 @@ endfunction()
 # `iac run --animate --package-path` draws them, so it looks otherwise than the same run's
 # page without them (`iac animate` without the package: capsules).
 set(meshes ${CMAKE_CURRENT_BINARY_DIR}/meshes)
+set(packages example-robot-data=${PROJECT_SOURCE_DIR}/tests/data/robots/example-robot-data)
+# The Kinova Jaco2 of tests/data/robots/, mounted on a servicer, holding its pose for 1 s.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/kinova.yaml "name: kinova
+robot:
+  urdf: ${PROJECT_SOURCE_DIR}/tests/data/robots/kinova.urdf
+  end_effector: j2s6s200_end_effector
+  mount: {spacecraft: {mass: 500}, position: [0, 0, 0.5]}
+  initial: {joints: [0, 3.14, 3.14, 0, 0, 0]}
+task: {kind: pose}
+path: {segments: [{hold: {duration: 1}}]}
+duration: 1
+")
 add_test(NAME animation_meshes
-         COMMAND sh -c "$<TARGET_FILE:iac> run ur5-servicer-iac --out ${meshes} --animate --set duration=2 --package-path example-robot-data=${PROJECT_SOURCE_DIR}/tests/data/robots/example-robot-data && $<TARGET_FILE:iac> animate ${meshes}/ur5-servicer-iac.csv -o ${meshes}/capsules.html")
+         COMMAND sh -c "$<TARGET_FILE:iac> run ur5-servicer-iac --out ${meshes} --animate --set duration=2 --package-path ${packages} && $<TARGET_FILE:iac> animate ${meshes}/ur5-servicer-iac.csv -o ${meshes}/capsules.html && $<TARGET_FILE:iac> run ${CMAKE_CURRENT_BINARY_DIR}/kinova.yaml --allow-any-path --out ${meshes} --animate --package-path ${packages} && $<TARGET_FILE:iac> animate ${meshes}/kinova.csv --allow-any-path -o ${meshes}/kinova-capsules.html")
 set_tests_properties(animation_meshes PROPERTIES FIXTURES_SETUP animation_pages LABELS browser
                                                  TIMEOUT 600)
 
 iac_browser_test(browser_animation_fig4 runs/fig4.html --times 0.25 6.5)
 iac_browser_test(browser_animation_meshes meshes/ur5-servicer-iac.html --times 1 --window 640x480
                  --differs-from ${CMAKE_CURRENT_BINARY_DIR}/meshes/capsules.html)
+iac_browser_test(browser_animation_kinova_meshes meshes/kinova.html --times 0.5 --window 640x480
+                 --differs-from ${CMAKE_CURRENT_BINARY_DIR}/meshes/kinova-capsules.html)
+# STL and OBJ meshes (the demo's links), against the same scene drawn with capsules.
+iac_browser_test(browser_animation_stl_obj animations/meshes.html --times 0.5 4.75
+                 --differs-from ${CMAKE_CURRENT_BINARY_DIR}/animations/spatial.html)
 iac_browser_test(browser_animation_ets7 runs/ets7-release-iac.html --times 1 6)
 iac_browser_test(browser_animation_planar animations/planar.html --times 0.25 6.5)
 iac_browser_test(browser_animation_spatial animations/spatial.html --times 0.5 4.75)

@@ -5,6 +5,9 @@
 //   spatial.html/.svg  a 3-D 6-link chain on a 2 m box base, 6 s every 10 ms, a probe hidden
 //                      until it deploys at 1 s;
 //   no_bodies.html     the planar run without bodies (the robot check must fail on it);
+//   meshes.html        the spatial run with its links drawn by meshes instead: an ASCII STL
+//                      box on odd links, an OBJ box on even ones (inlined as `iac` inlines a
+//                      URDF's meshes), so the page differs from spatial.html;
 //   index.html         the index page of the two runs.
 // The motions are made-up kinematics (no dynamics): the base drifts and turns, the arm
 // follows the path with a decaying error. Usage: animation_demo_pages <out_dir>
@@ -19,6 +22,7 @@
 #include "diagrams/animation/animation_page.h"
 #include "diagrams/animation/animation_scene.h"
 #include "diagrams/animation/animation_still.h"
+#include "diagrams/animation/mesh_library.h"
 #include "diagrams/scenario/scenario_path.h"
 #include "tests/diagrams/shipped_scenario.h"
 
@@ -173,6 +177,58 @@ AnimationScene SpatialScene() {
   return scene;
 }
 
+/// The corners of a box w x w x length along z from the origin, as (x, y, z) in [0, 1]^3.
+Eigen::Vector3d Corner(int x, int y, int z, double w, double length) {
+  return {(x - 0.5) * w, (y - 0.5) * w, z * length};
+}
+
+/// The box's 12 triangles, each by three corner indices (bit 0: x, bit 1: y, bit 2: z).
+const int kBoxTriangles[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                                  {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+
+std::string BoxStl(double w, double length) {
+  std::string stl = "solid box\n";
+  for (const auto& triangle : kBoxTriangles) {
+    stl += " facet normal 0 0 0\n  outer loop\n";
+    for (int c : triangle) {
+      const Eigen::Vector3d p = Corner(c & 1, (c >> 1) & 1, (c >> 2) & 1, w, length);
+      stl += "   vertex " + std::to_string(p.x()) + " " + std::to_string(p.y()) + " " +
+             std::to_string(p.z()) + "\n";
+    }
+    stl += "  endloop\n endfacet\n";
+  }
+  return stl + "endsolid box\n";
+}
+
+std::string BoxObj(double w, double length) {
+  std::string obj;
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d p = Corner(c & 1, (c >> 1) & 1, (c >> 2) & 1, w, length);
+    obj += "v " + std::to_string(p.x()) + " " + std::to_string(p.y()) + " " +
+           std::to_string(p.z()) + "\n";
+  }
+  for (const auto& triangle : kBoxTriangles) {
+    obj += "f " + std::to_string(triangle[0] + 1) + " " + std::to_string(triangle[1] + 1) + " " +
+           std::to_string(triangle[2] + 1) + "\n";
+  }
+  return obj;
+}
+
+/// The spatial scene with each link a mesh (twice as thick as its capsule, to be seen).
+AnimationScene MeshScene(AnimationScene scene) {
+  scene.title = "Spatial demo with meshes (STL and OBJ)";
+  for (int i = 1; i <= kLinks; ++i) {
+    Shape mesh;
+    mesh.kind = Kind::kMesh;
+    mesh.size = {1, 1, 1};
+    mesh.colour = i % 2 ? "#264653" : "#e9c46a";
+    mesh.mesh_format = i % 2 ? "stl" : "obj";
+    mesh.mesh_base64 = iac::Base64(i % 2 ? BoxStl(0.28, kSpatialLink) : BoxObj(0.28, kSpatialLink));
+    scene.bodies[i].shapes = {mesh};
+  }
+  return scene;
+}
+
 AnimationScene NoBodies(AnimationScene scene) {
   scene.title += " (no bodies)";
   scene.bodies.clear();
@@ -202,11 +258,12 @@ int main(int argc, char** argv) {
   page.Write(spatial, (out / "spatial.html").string());
   still.Write(spatial, 300, (out / "spatial.svg").string());
   page.Write(NoBodies(planar), (out / "no_bodies.html").string());
+  page.Write(MeshScene(spatial), (out / "meshes.html").string());
   iac::AnimationIndex::Write(
       "IAC demo animations",
       {{planar.title, "planar.html", "planar.svg"}, {spatial.title, "spatial.html", "spatial.svg"}},
       (out / "index.html").string());
-  for (const char* name : {"planar.html", "spatial.html", "no_bodies.html"}) {
+  for (const char* name : {"planar.html", "spatial.html", "no_bodies.html", "meshes.html"}) {
     std::cout << name << ": " << std::filesystem::file_size(out / name) << " bytes\n";
   }
   return 0;
