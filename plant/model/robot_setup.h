@@ -18,6 +18,11 @@ struct RobotSetup {
 
   /// Throws RobotModelError if a payload or the task frame does not fit the robot.
   void Validate() const;
+  /// This setup after Validate() (for member initializers that copy a checked setup).
+  const RobotSetup& Validated() const {
+    Validate();
+    return *this;
+  }
   /// The task frame's parent frame name (the end effector when TaskFrame::frame is empty).
   const std::string& task_frame_name() const;
 };

@@ -118,7 +118,7 @@ using mujoco_plant_internal::PayloadSlot;
 
 struct MujocoPlant::Impl {
   explicit Impl(const RobotSetup& s)
-      : setup(Validated(s)),
+      : setup(s.Validated()),
         model(LoadMujocoMjcf(WriteMujocoMjcf(setup.robot, setup.payloads, {}))),
         coordinates(setup.robot.base_kind(), setup.robot.num_joints(), 0),
         n(setup.robot.num_joints()),
@@ -143,10 +143,6 @@ struct MujocoPlant::Impl {
           Eigen::Map<const Eigen::Vector3d>(model->body_inertia + 3 * body),
           FreeRigidBody(p.mass_properties, planar_base)});
     }
-  }
-  static const RobotSetup& Validated(const RobotSetup& s) {
-    s.Validate();
-    return s;
   }
 
   RobotSetup setup;

@@ -12,15 +12,10 @@ namespace iac {
 
 struct SimbodyModel::Impl {
   explicit Impl(const RobotSetup& s)
-      : setup(Validated(s)),
+      : setup(s.Validated()),
         system(setup.robot, setup.payloads, SimbodySystem::PayloadMode::kWelded),
         task(system, setup.task, setup.task_frame_name()),
         nb(system.num_robot_u() - system.num_joints()) {}
-
-  static const RobotSetup& Validated(const RobotSetup& s) {
-    s.Validate();
-    return s;
-  }
 
   RobotSetup setup;
   SimbodySystem system;

@@ -17,7 +17,7 @@ namespace iac {
 
 struct SimbodyPlant::Impl {
   explicit Impl(const RobotSetup& s)
-      : setup(Validated(s)),
+      : setup(s.Validated()),
         system(setup.robot, setup.payloads, SimbodySystem::PayloadMode::kLockable),
         task(system, setup.task, setup.task_frame_name()) {
     const SimTK::State& state = system.default_state();
@@ -34,10 +34,6 @@ struct SimbodyPlant::Impl {
       payload_q.push_back(system.payload(k).getFirstQIndex(state));
       payload_nq.push_back(system.payload(k).getNumQ(state));
     }
-  }
-  static const RobotSetup& Validated(const RobotSetup& s) {
-    s.Validate();
-    return s;
   }
   RobotSetup setup;
   SimbodySystem system;

@@ -30,6 +30,7 @@
 #include "plant/simbody/simbody_plant.h"
 #include "plant/urdf/urdf_loader.h"
 #include "tests/allocation_count.h"
+#include "tests/plant/arbitrary_torques.h"
 #include "tests/relative_error.h"
 
 namespace iac {
@@ -322,13 +323,7 @@ INSTANTIATE_TEST_SUITE_P(ShippedRobots, MujocoPlantCases,
 
 // ---------------------------------------------------------------- simulated with both engines
 
-// Arbitrary, smooth, non-zero-mean joint torques (N m; those of simbody_plant_test.cc).
-void Torques(double t, Eigen::Ref<Eigen::VectorXd> u) {
-  for (int i = 0; i < u.size(); ++i) {
-    u[i] = (20.0 - 7.0 * i) * std::sin((1.3 + 0.8 * i) * t + 0.4 * i) + 5.0 +
-           8.0 * std::cos(2.9 * t) * (i % 2 ? -1.0 : 1.0);
-  }
-}
+using testing::ArbitraryTorques;
 
 /// What the monitor saw after every step.
 struct Trajectory {
@@ -336,13 +331,14 @@ struct Trajectory {
   std::vector<Eigen::VectorXd> q, payload_poses, momentum;
 };
 
-/// Torques() * `torque_scale` -> the plant of `engine`, RK4 at 1 ms from (q0, v0) to t_end.
+/// ArbitraryTorques() * `torque_scale` -> the plant of `engine`, RK4 at 1 ms from (q0, v0) to
+/// t_end.
 Trajectory Simulate(PlantEngine engine, const RobotSetup& setup, const Eigen::VectorXd& q0,
                     const Eigen::VectorXd& v0, double torque_scale, double t_end) {
   DiagramBuilder builder("rig");
   auto& torque = builder.Add<TimeFunctionSource>(
       "torque", setup.robot.num_joints(), [torque_scale](double t, Eigen::Ref<Eigen::VectorXd> u) {
-        Torques(t, u);
+        ArbitraryTorques(t, u);
         u *= torque_scale;
       });
   LeafBlock& plant = builder.AddBlock(MakePlant(engine, "plant", setup, q0, v0));
@@ -564,7 +560,7 @@ TEST(MujocoPlant, ASimulationThroughAReleaseAndAGraspDoesNotAllocate) {
   DiagramBuilder builder("rig");
   auto& torque =
       builder.Add<TimeFunctionSource>("torque", 6, [](double t, Eigen::Ref<Eigen::VectorXd> u) {
-        Torques(t, u);
+        ArbitraryTorques(t, u);
         u *= 0.002;
       });
   auto& plant = builder.Add<MujocoPlant>("plant", setup);

@@ -17,6 +17,7 @@
 #include "plant/model/task_kinematics.h"
 #include "plant/simbody/simbody_model.h"
 #include "plant/urdf/urdf_loader.h"
+#include "tests/plant/arbitrary_torques.h"
 #include "tests/plant/closed_form_planar_robot.h"
 #include "tests/relative_error.h"
 
@@ -62,13 +63,7 @@ class WorkMeter : public LeafBlock {
   const StateGroup* work_;
 };
 
-// Arbitrary, smooth, non-zero-mean joint torques, N m.
-void Torques(double t, Eigen::Ref<Eigen::VectorXd> u) {
-  for (int i = 0; i < u.size(); ++i) {
-    u[i] = (20.0 - 7.0 * i) * std::sin((1.3 + 0.8 * i) * t + 0.4 * i) + 5.0 +
-           8.0 * std::cos(2.9 * t) * (i % 2 ? -1.0 : 1.0);
-  }
-}
+using testing::ArbitraryTorques;
 
 // Source -> plant, plus the work meter. Returns the built diagram.
 struct Rig {
@@ -78,8 +73,8 @@ struct Rig {
   TimeFunctionSource* torque;
 };
 
-/// `torque_scale` scales Torques() (the paper's 2 m links take tens of N m; ETS-VII's wrist,
-/// 0.03 kg m^2 about its axis once the payload is gone, spins up to tens of rad/s within a
+/// `torque_scale` scales ArbitraryTorques() (the paper's 2 m links take tens of N m; ETS-VII's
+/// wrist, 0.03 kg m^2 about its axis once the payload is gone, spins up to tens of rad/s within a
 /// second under them: 0.002 keeps its rates below 1 rad/s, where RK4 at 1 ms is accurate).
 Rig MakeRig(const RobotSetup& setup, const Eigen::VectorXd& q0, const Eigen::VectorXd& v0,
             double torque_scale = 1.0) {
@@ -88,7 +83,7 @@ Rig MakeRig(const RobotSetup& setup, const Eigen::VectorXd& q0, const Eigen::Vec
   Rig rig;
   rig.torque = &builder.Add<TimeFunctionSource>(
       "torque", n, [torque_scale](double t, Eigen::Ref<Eigen::VectorXd> u) {
-        Torques(t, u);
+        ArbitraryTorques(t, u);
         u *= torque_scale;
       });
   rig.plant = &builder.Add<SimbodyPlant>("plant", setup, q0, v0);
