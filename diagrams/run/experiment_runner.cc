@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <sstream>
 
@@ -59,6 +60,28 @@ void WriteFile(const std::string& text, const std::string& path) {
   file.Commit();
 }
 
+/// The scenario as a results folder keeps it: a robot read from a file is copied beside the
+/// run's files as NAME.urdf and named so, and the mesh folders (robot.packages, relative to
+/// the scenario's own folder) are left out, so that `iac animate DIR/NAME.csv` and `iac plot`
+/// rebuild the run from DIR alone, with the robot it flew. Shipped robots stay names.
+Scenario KeptScenario(const Scenario& scenario, const std::string& stem, const PathPolicy& policy) {
+  if (IsShippedRobotName(scenario.robot.urdf)) return scenario;
+  const std::filesystem::path source = ScenarioRobotFile(scenario, policy);
+  const std::filesystem::path copy = stem + ".urdf";
+  std::error_code same_error;
+  if (!std::filesystem::equivalent(source, copy, same_error)) {
+    std::ifstream in(source, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in) throw std::runtime_error("cannot read '" + source.string() + "' to keep a copy");
+    WriteFile(text.str(), copy.string());
+  }
+  Scenario kept = scenario;
+  kept.robot.urdf = copy.filename().string();
+  kept.robot.packages.clear();
+  return kept;
+}
+
 void Finish(const SimulationResult& simulation, const Simulator& simulator, RunSummary* s) {
   s->interrupted = simulation.outcome == SimulationOutcome::kInterrupted;
   s->diverged = !simulation.reached_end() && !s->interrupted;
@@ -110,7 +133,7 @@ ExperimentRun RunExperiment(const Scenario& scenario, const RunOptions& options)
     run.scenario_path = stem + ".scenario.yaml";
     std::filesystem::remove(run.summary_path);
     csv->Commit();
-    WriteFile(WriteScenarioYaml(scenario), run.scenario_path);
+    WriteFile(WriteScenarioYaml(KeptScenario(scenario, stem, options.paths)), run.scenario_path);
     run.csv_path = csv->path();
     std::ostringstream json;
     run.summary.WriteJson(json, scenario.name);

@@ -44,7 +44,8 @@ struct RunOptions {
 /// Builds the ExperimentDiagram of `scenario`, simulates it for its duration and, when
 /// out_dir is set, writes out_dir/NAME.csv, NAME.summary.json and NAME.scenario.yaml (the
 /// resolved scenario, what `iac show` prints: it rebuilds the run, and `iac animate` reads
-/// the robot from it). A run diverges, and stops cleanly with diverged = true and its time,
+/// the robot from it; a robot from a file is kept beside it as NAME.urdf, without its mesh
+/// folders). A run diverges, and stops cleanly with diverged = true and its time,
 /// when the task's position error passes divergence.error, a torque passes
 /// divergence.torque, any value becomes NaN or infinite, or the numerics fail (every
 /// SimulationOutcome but the end and an interrupt); its files are still written.

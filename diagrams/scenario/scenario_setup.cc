@@ -23,14 +23,14 @@ Eigen::Isometry3d Pose(const Eigen::Vector3d& position, const Eigen::Vector3d& r
   return X;
 }
 
-bool IsShippedName(const std::string& urdf) {
+}  // namespace
+
+bool IsShippedRobotName(const std::string& urdf) {
   for (const std::string& name : ShippedRobotNames()) {
     if (name == urdf) return true;
   }
   return false;
 }
-
-}  // namespace
 
 fs::path ResolvedPath(const fs::path& path, const std::string& given) {
   std::error_code error;
@@ -47,7 +47,7 @@ bool IsInside(const fs::path& directory, const fs::path& path) {
 
 std::string ScenarioRobotFile(const Scenario& scenario, const PathPolicy& policy) {
   const std::string& urdf = scenario.robot.urdf;
-  if (IsShippedName(urdf)) return RobotFile(urdf);
+  if (IsShippedRobotName(urdf)) return RobotFile(urdf);
   const fs::path given(urdf);
   const fs::path directory = ResolvedPath(scenario.directory, urdf);
   const fs::path resolved = ResolvedPath(directory / given, urdf);

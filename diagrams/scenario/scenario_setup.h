@@ -29,6 +29,9 @@ std::filesystem::path ResolvedPath(const std::filesystem::path& path, const std:
 /// Whether `path` lies in the folder `directory`, both resolved (ResolvedPath).
 bool IsInside(const std::filesystem::path& directory, const std::filesystem::path& path);
 
+/// Whether robot.urdf names a shipped robot (plant/urdf/shipped_robots.h) rather than a file.
+bool IsShippedRobotName(const std::string& urdf);
+
 /// The URDF file of a scenario's robot (plant/urdf/shipped_robots.h for a name). Throws
 /// std::invalid_argument "robot.urdf: '<path>' is outside the scenario's folder '<dir>' ..."
 /// when the policy forbids the path.

@@ -114,5 +114,27 @@ TEST(ScenarioPaths, MeshFilesAreNamesNeverOpened) {
   }
 }
 
+TEST(ScenarioPaths, ARunKeepsItsRobotSoItsResultsFolderAnimatesAlone) {
+  // The scenario names its robot by a path relative to its own folder; the results folder is
+  // elsewhere. The run keeps a copy (NAME.urdf), which `iac animate` reads from the results
+  // folder alone, even after the original is gone.
+  const fs::path root = PathsScratch().path() / "kept";
+  Write(root / "robots" / "arm.urdf", ArmWithMesh("meshes/link1.stl"));
+  const fs::path scenario = ScenarioIn(root, "robots/arm.urdf");
+  const fs::path out = PathsScratch().path() / "kept-results";
+  const IacOutput run = testing::RunIac({"run", scenario.string(), "--out", out.string()}, root);
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(testing::FileText((out / "scenario.urdf").string()),
+            testing::FileText((root / "robots" / "arm.urdf").string()));
+  EXPECT_THAT(testing::FileText((out / "scenario.scenario.yaml").string()),
+              HasSubstr("urdf: scenario.urdf\n"));
+  fs::remove_all(root);
+  const IacOutput animate =
+      testing::RunIac({"animate", (out / "scenario.csv").string()}, PathsScratch().path());
+  EXPECT_EQ(animate.status, 0) << animate.err;
+  EXPECT_TRUE(fs::exists(out / "scenario.html"));
+  EXPECT_EQ(Show(out / "scenario.scenario.yaml").status, 0);
+}
+
 }  // namespace
 }  // namespace iac
