@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <set>
 #include <string>
 
 #include <Eigen/Eigenvalues>
@@ -27,8 +28,10 @@ std::string Colour(const Eigen::Vector4d& rgba) {
   return text;
 }
 
-/// The animation shape of a URDF visual; a mesh only if `meshes` reads it.
-std::optional<Scene::Shape> ShapeOf(const VisualShape& visual, MeshLibrary* meshes) {
+/// The animation shape of a URDF visual; a mesh only if `meshes` reads it (else none, and
+/// the library's warning says that `instead` is drawn).
+std::optional<Scene::Shape> ShapeOf(const VisualShape& visual, MeshLibrary* meshes,
+                                    const std::string& instead = "a capsule") {
   Scene::Shape shape;
   const Eigen::Vector3d& s = visual.size;
   switch (visual.kind) {
@@ -46,7 +49,7 @@ std::optional<Scene::Shape> ShapeOf(const VisualShape& visual, MeshLibrary* mesh
       break;
     case VisualShape::Kind::kMesh: {
       const std::optional<MeshData> mesh =
-          meshes != nullptr ? meshes->Read(visual.mesh_file) : std::nullopt;
+          meshes != nullptr ? meshes->Read(visual.mesh_file, instead) : std::nullopt;
       if (!mesh) return std::nullopt;
       shape.kind = Scene::ShapeKind::kMesh;
       shape.size = Scene::Point(s);
@@ -93,18 +96,37 @@ double Thickness(const Scene::Shape& shape) {
   return 2 * shape.size[0];
 }
 
+/// The shapes of `body`: its visuals, and for a link whose visual mesh cannot be inlined, that
+/// link's collision geometry instead (each link's once).
+std::vector<Scene::Shape> ShapesOf(const RobotBody& body, MeshLibrary* meshes) {
+  std::vector<Scene::Shape> shapes;
+  std::set<std::string> replaced;  // links drawn with their collision geometry
+  for (const VisualShape& visual : body.visuals) {
+    const bool has_collisions = std::any_of(
+        body.collisions.begin(), body.collisions.end(),
+        [&](const VisualShape& c) { return !visual.link.empty() && c.link == visual.link; });
+    const std::string instead =
+        has_collisions ? "link '" + visual.link + "''s collision geometry" : "a capsule";
+    if (std::optional<Scene::Shape> shape = ShapeOf(visual, meshes, instead)) {
+      shapes.push_back(*shape);
+    } else if (has_collisions && replaced.insert(visual.link).second) {
+      for (const VisualShape& collision : body.collisions) {
+        if (collision.link != visual.link) continue;
+        if (std::optional<Scene::Shape> coarse = ShapeOf(collision, meshes))
+          shapes.push_back(*coarse);
+      }
+    }
+  }
+  return shapes;
+}
+
 }  // namespace
 
 std::vector<AnimationScene::Body> AnimationBodies::OfRobot(const RobotModel& robot,
                                                            MeshLibrary* meshes) {
   std::vector<Scene::Body> bodies;
   for (int i = 0; i < static_cast<int>(robot.bodies().size()); ++i) {
-    Scene::Body body{robot.bodies()[i].name, {}};
-    for (const VisualShape& visual : robot.bodies()[i].visuals) {
-      if (std::optional<Scene::Shape> shape = ShapeOf(visual, meshes)) {
-        body.shapes.push_back(*shape);
-      }
-    }
+    Scene::Body body{robot.bodies()[i].name, ShapesOf(robot.bodies()[i], meshes)};
     if (body.shapes.empty())
       body.shapes.push_back(i == 0 ? BaseWithoutVisuals(robot) : LinkWithoutVisuals(robot, i));
     bodies.push_back(std::move(body));

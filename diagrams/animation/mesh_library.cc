@@ -48,7 +48,7 @@ std::string Base64(const std::string& bytes) {
 MeshLibrary::MeshLibrary(MeshFolders folders, std::size_t budget_bytes)
     : folders_(std::move(folders)), budget_(budget_bytes) {}
 
-std::string MeshLibrary::Resolve(const std::string& uri) {
+std::string MeshLibrary::Resolve(const std::string& uri, const std::string& instead) {
   const std::string package = "package://";
   fs::path folder, file;
   if (uri.rfind(package, 0) == 0) {
@@ -59,7 +59,7 @@ std::string MeshLibrary::Resolve(const std::string& uri) {
     if (it == folders_.packages.end()) {
       warnings_.push_back("mesh '" + uri + "': no folder for package '" + name +
                           "' (give one with --package-path " + name +
-                          "=DIR or robot.packages); drawn as a capsule");
+                          "=DIR or robot.packages); drawn as " + instead);
       return "";
     }
     folder = it->second;
@@ -73,39 +73,39 @@ std::string MeshLibrary::Resolve(const std::string& uri) {
     const fs::path resolved = ResolvedPath(file, uri);
     if (!folders_.allow_any_path && !IsInside(ResolvedPath(folder, folder.string()), resolved)) {
       warnings_.push_back("mesh '" + uri + "' is outside its folder '" + folder.string() +
-                          "' (pass --allow-any-path to allow it); drawn as a capsule");
+                          "' (pass --allow-any-path to allow it); drawn as " + instead);
       return "";
     }
     return resolved.string();
   } catch (const std::invalid_argument& e) {
-    warnings_.push_back("mesh '" + uri + "': " + e.what() + "; drawn as a capsule");
+    warnings_.push_back("mesh '" + uri + "': " + e.what() + "; drawn as " + instead);
     return "";
   }
 }
 
-std::optional<MeshData> MeshLibrary::Read(const std::string& uri) {
+std::optional<MeshData> MeshLibrary::Read(const std::string& uri, const std::string& instead) {
   if (const auto it = read_.find(uri); it != read_.end()) return it->second;
   std::optional<MeshData>& entry = read_[uri];
   const std::string format = FormatOf(uri);
   if (format.empty()) {
     warnings_.push_back("mesh '" + uri +
-                        "': expected an STL, OBJ or Collada (.dae) file; drawn as a capsule");
+                        "': expected an STL, OBJ or Collada (.dae) file; drawn as " + instead);
     return entry;
   }
-  const std::string path = Resolve(uri);
+  const std::string path = Resolve(uri, instead);
   if (path.empty()) return entry;
   std::ifstream in(path, std::ios::binary);
   std::ostringstream bytes;
   bytes << in.rdbuf();
   if (!in || bytes.str().empty()) {
-    warnings_.push_back("mesh '" + uri + "': cannot read '" + path + "'; drawn as a capsule");
+    warnings_.push_back("mesh '" + uri + "': cannot read '" + path + "'; drawn as " + instead);
     return entry;
   }
   std::string base64 = Base64(bytes.str());
   if (used_ + base64.size() > budget_) {
     warnings_.push_back("mesh '" + uri + "': its " + std::to_string(base64.size()) +
                         " bytes (base64) would pass the page's budget of " +
-                        std::to_string(budget_) + " bytes of meshes; drawn as a capsule");
+                        std::to_string(budget_) + " bytes of meshes; drawn as " + instead);
     return entry;
   }
   used_ += base64.size();

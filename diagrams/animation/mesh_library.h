@@ -29,21 +29,23 @@ struct MeshData {
 /// within a budget of inlined bytes (10 MB of base64 by default: a page stays small enough
 /// to open; Universal Robots' UR5 takes 8.9 MB), and keeps a warning for each mesh it cannot give:
 /// not found, outside its folder, an unknown package or format, over the budget. Such a mesh is
-/// drawn as a link without visuals (a capsule).
+/// drawn as its link's collision geometry if the link has one, else as a link without
+/// visuals (a capsule).
 class MeshLibrary {
  public:
   static constexpr std::size_t kDefaultBudget = 10000000;  // bytes of base64
 
   explicit MeshLibrary(MeshFolders folders, std::size_t budget_bytes = kDefaultBudget);
 
-  /// The mesh of a URDF `<mesh filename>`, or none (and a warning naming it).
-  std::optional<MeshData> Read(const std::string& uri);
+  /// The mesh of a URDF `<mesh filename>`, or none and a warning naming it, which says what
+  /// is drawn `instead`.
+  std::optional<MeshData> Read(const std::string& uri, const std::string& instead = "a capsule");
 
   const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   /// The file `uri` names, resolved and checked against its folder; empty with a warning.
-  std::string Resolve(const std::string& uri);
+  std::string Resolve(const std::string& uri, const std::string& instead);
 
   MeshFolders folders_;
   std::size_t budget_;

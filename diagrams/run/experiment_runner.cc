@@ -64,9 +64,10 @@ void WriteFile(const std::string& text, const std::string& path) {
 /// run's files as NAME.urdf and named so, and the mesh folders (robot.packages, relative to
 /// the scenario's own folder) are left out, so that `iac animate DIR/NAME.csv` and `iac plot`
 /// rebuild the run from DIR alone, with the robot it flew. Shipped robots stay names.
-Scenario KeptScenario(const Scenario& scenario, const std::string& stem, const PathPolicy& policy) {
+Scenario KeptScenario(const Scenario& scenario, const std::string& stem) {
   if (IsShippedRobotName(scenario.robot.urdf)) return scenario;
-  const std::filesystem::path source = ScenarioRobotFile(scenario, policy);
+  // The scenario's reader checked the path against its policy: the file is the one it read.
+  const std::filesystem::path source = ScenarioRobotFile(scenario, PathPolicy{true});
   const std::filesystem::path copy = stem + ".urdf";
   std::error_code same_error;
   if (!std::filesystem::equivalent(source, copy, same_error)) {
@@ -133,7 +134,7 @@ ExperimentRun RunExperiment(const Scenario& scenario, const RunOptions& options)
     run.scenario_path = stem + ".scenario.yaml";
     std::filesystem::remove(run.summary_path);
     csv->Commit();
-    WriteFile(WriteScenarioYaml(KeptScenario(scenario, stem, options.paths)), run.scenario_path);
+    WriteFile(WriteScenarioYaml(KeptScenario(scenario, stem)), run.scenario_path);
     run.csv_path = csv->path();
     std::ostringstream json;
     run.summary.WriteJson(json, scenario.name);

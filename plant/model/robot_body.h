@@ -16,6 +16,10 @@ struct RobotBody {
   std::string name;                ///< the URDF link that roots the body
   MassProperties mass_properties;  ///< in B, of every link merged into the body
   std::vector<VisualShape> visuals;
+  /// The links' `<collision>` geometry, as shapes in B: an animation draws a link's in place
+  /// of a visual mesh it cannot inline (Franka's Panda: 10.5 MB of Collada visuals, 0.13 MB
+  /// of STL collision meshes). Never used for dynamics or contact.
+  std::vector<VisualShape> collisions;
 };
 
 }  // namespace iac

@@ -113,7 +113,8 @@ RobotBody PlanarBody(const std::string& name, double mass, const Eigen::Vector3d
   return RobotBody{
       name,
       MassProperties{mass, com, Eigen::Vector3d(0.5 * izz, 0.5 * izz, izz).asDiagonal()},
-      {visual}};
+      {visual},
+      {}};
 }
 
 // The colours of robots/paper.urdf; its 0.1 m thick link boxes.
@@ -229,6 +230,9 @@ void RobotModel::Validate() const {
     }
     for (std::size_t k = 0; k < bodies_[i].visuals.size(); ++k) {
       CheckVisual(where + ".visuals[" + std::to_string(k) + "]", bodies_[i].visuals[k]);
+    }
+    for (std::size_t k = 0; k < bodies_[i].collisions.size(); ++k) {
+      CheckVisual(where + ".collisions[" + std::to_string(k) + "]", bodies_[i].collisions[k]);
     }
   }
   names.clear();

@@ -17,6 +17,7 @@ struct VisualShape {
   /// its axis along G's z; sphere: (radius, 0, 0) (m); mesh: scale factors along x, y, z.
   Eigen::Vector3d size = Eigen::Vector3d::Zero();
   std::string mesh_file;  ///< mesh only: the file name as the URDF wrote it
+  std::string link;       ///< the URDF link it belongs to (empty: none named)
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< X_BG
   Eigen::Vector4d rgba{0.7, 0.7, 0.7, 1.0};                ///< colour and opacity, each in [0, 1]
 };

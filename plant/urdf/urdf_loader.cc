@@ -103,6 +103,29 @@ constexpr const char* kEndEffectorOption =
     "the end effector (--end-effector, or robot.end_effector in a scenario)";
 
 // Turns the urdfdom tree into the serial chain of a RobotModel, checking what needs a line.
+/// A URDF geometry (box, cylinder, sphere or mesh) as a shape placed at `pose` (X_BG), grey.
+VisualShape ShapeOfGeometry(const urdf::Geometry& g, const Eigen::Isometry3d& pose) {
+  VisualShape shape;
+  shape.pose = pose;
+  if (g.type == urdf::Geometry::BOX) {
+    shape.kind = VisualShape::Kind::kBox;
+    shape.size = ToVector(static_cast<const urdf::Box&>(g).dim);
+  } else if (g.type == urdf::Geometry::CYLINDER) {
+    const auto& cylinder = static_cast<const urdf::Cylinder&>(g);
+    shape.kind = VisualShape::Kind::kCylinder;
+    shape.size = Eigen::Vector3d(cylinder.radius, cylinder.length, 0.0);
+  } else if (g.type == urdf::Geometry::SPHERE) {
+    shape.kind = VisualShape::Kind::kSphere;
+    shape.size = Eigen::Vector3d(static_cast<const urdf::Sphere&>(g).radius, 0.0, 0.0);
+  } else {
+    const auto& mesh = static_cast<const urdf::Mesh&>(g);
+    shape.kind = VisualShape::Kind::kMesh;
+    shape.size = ToVector(mesh.scale);
+    shape.mesh_file = mesh.filename;
+  }
+  return shape;
+}
+
 class ChainBuilder {
  public:
   ChainBuilder(const urdf::ModelInterface& urdf, const UrdfDocument& document,
@@ -154,7 +177,7 @@ RobotModel ChainBuilder::Build(const UrdfOptions& options, std::vector<std::stri
   if (options.mount) {
     Mount(*options.mount);
   } else {
-    bodies_.push_back(RobotBody{base_link_, {}, {}});
+    bodies_.push_back(RobotBody{base_link_, {}, {}, {}});
   }
   Visit(Link(base_link_), 0, X_B_base_link_);
   RequireMassiveBodies();
@@ -217,7 +240,7 @@ void ChainBuilder::Mount(const UrdfMount& mount) {
   VisualShape box;
   box.size = mount.size;
   box.rgba = Eigen::Vector4d(0.85, 0.75, 0.35, 1.0);
-  bodies_.push_back(RobotBody{name, mount.spacecraft, {box}});
+  bodies_.push_back(RobotBody{name, mount.spacecraft, {box}, {}});
   frames_.push_back(RobotFrame{name, 0, Eigen::Isometry3d::Identity()});
 }
 
@@ -287,7 +310,7 @@ void ChainBuilder::Visit(const urdf::Link& link, int body, const Eigen::Isometry
                               "value)");
       }
       joints_.push_back(ToJoint(*joint, X_BJ));
-      bodies_.push_back(RobotBody{child.name, {}, {}});
+      bodies_.push_back(RobotBody{child.name, {}, {}, {}});
       Visit(child, static_cast<int>(bodies_.size()) - 1, Eigen::Isometry3d::Identity());
       continue;
     }
@@ -390,30 +413,19 @@ void ChainBuilder::AddInertial(const urdf::Link& link, int body, const Eigen::Is
 void ChainBuilder::AddVisuals(const urdf::Link& link, int body, const Eigen::Isometry3d& X_BL) {
   for (const urdf::VisualSharedPtr& visual : link.visual_array) {
     if (!visual || !visual->geometry) continue;
-    VisualShape shape;
-    shape.pose = X_BL * ToIsometry(visual->origin);
-    const urdf::Geometry& g = *visual->geometry;
-    if (g.type == urdf::Geometry::BOX) {
-      shape.kind = VisualShape::Kind::kBox;
-      shape.size = ToVector(static_cast<const urdf::Box&>(g).dim);
-    } else if (g.type == urdf::Geometry::CYLINDER) {
-      const auto& cylinder = static_cast<const urdf::Cylinder&>(g);
-      shape.kind = VisualShape::Kind::kCylinder;
-      shape.size = Eigen::Vector3d(cylinder.radius, cylinder.length, 0.0);
-    } else if (g.type == urdf::Geometry::SPHERE) {
-      shape.kind = VisualShape::Kind::kSphere;
-      shape.size = Eigen::Vector3d(static_cast<const urdf::Sphere&>(g).radius, 0.0, 0.0);
-    } else {
-      const auto& mesh = static_cast<const urdf::Mesh&>(g);
-      shape.kind = VisualShape::Kind::kMesh;
-      shape.size = ToVector(mesh.scale);
-      shape.mesh_file = mesh.filename;
-    }
+    VisualShape shape = ShapeOfGeometry(*visual->geometry, X_BL * ToIsometry(visual->origin));
+    shape.link = link.name;
     if (visual->material) {
       const urdf::Color& c = visual->material->color;
       shape.rgba = Eigen::Vector4d(c.r, c.g, c.b, c.a);
     }
     bodies_[body].visuals.push_back(shape);
+  }
+  for (const urdf::CollisionSharedPtr& collision : link.collision_array) {
+    if (!collision || !collision->geometry) continue;
+    VisualShape shape = ShapeOfGeometry(*collision->geometry, X_BL * ToIsometry(collision->origin));
+    shape.link = link.name;
+    bodies_[body].collisions.push_back(shape);
   }
 }
 

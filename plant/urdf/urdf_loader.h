@@ -67,7 +67,8 @@ RobotModel LoadUrdfFile(const std::string& path, const UrdfOptions& options = {}
 /// Rx(roll). Joint axes must be non-zero (they are normalized); limits are kept (continuous joints
 /// unbounded). Frames: every link but "world", by its name, in the body it was merged into. Visual
 /// colours come from the visual's material (urdfdom reads them as float); none: grey.
-/// The "world" link's own inertial and visuals, collision geometry, joint dynamics (damping,
+/// Collision geometry is kept as shapes for animations only (RobotBody::collisions).
+/// The "world" link's own inertial and visuals, contact, joint dynamics (damping,
 /// friction), calibration, safety controllers, transmissions, <gazebo>, <frame> and namespaced
 /// extensions are ignored (the elements of <robot> counted in a warning). A <mimic> joint off
 /// the chain is held at its mimicked value; on the chain, or mimicking a joint of it, it is an

@@ -52,8 +52,20 @@ task: {kind: pose}
 path: {segments: [{hold: {duration: 1}}]}
 duration: 1
 ")
+# The Panda of tests/data/robots/, whose visual meshes are not kept (10.5 MB of Collada, past
+# a page's budget): drawn with its links' collision meshes (STL) instead.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/panda.yaml "name: panda
+robot:
+  urdf: ${PROJECT_SOURCE_DIR}/tests/data/robots/panda.urdf
+  end_effector: panda_hand_tcp
+  mount: {spacecraft: {mass: 500}, position: [0, 0, 0.5]}
+  initial: {joints: [0, -0.5, 0, -2.0, 0, 1.6, 0.8]}
+task: {kind: pose}
+path: {segments: [{hold: {duration: 1}}]}
+duration: 1
+")
 add_test(NAME animation_meshes
-         COMMAND sh -c "$<TARGET_FILE:iac> run ur5-servicer-iac --out ${meshes} --animate --set duration=2 --package-path ${packages} && $<TARGET_FILE:iac> animate ${meshes}/ur5-servicer-iac.csv -o ${meshes}/capsules.html && $<TARGET_FILE:iac> run ${CMAKE_CURRENT_BINARY_DIR}/kinova.yaml --allow-any-path --out ${meshes} --animate --package-path ${packages} && $<TARGET_FILE:iac> animate ${meshes}/kinova.csv --allow-any-path -o ${meshes}/kinova-capsules.html")
+         COMMAND sh -c "$<TARGET_FILE:iac> run ur5-servicer-iac --out ${meshes} --animate --set duration=2 --package-path ${packages} && $<TARGET_FILE:iac> animate ${meshes}/ur5-servicer-iac.csv -o ${meshes}/capsules.html && $<TARGET_FILE:iac> run ${CMAKE_CURRENT_BINARY_DIR}/kinova.yaml --allow-any-path --out ${meshes} --animate --package-path ${packages} && $<TARGET_FILE:iac> animate ${meshes}/kinova.csv -o ${meshes}/kinova-capsules.html && $<TARGET_FILE:iac> run ${CMAKE_CURRENT_BINARY_DIR}/panda.yaml --allow-any-path --out ${meshes} --animate --package-path ${packages} && $<TARGET_FILE:iac> animate ${meshes}/panda.csv -o ${meshes}/panda-capsules.html")
 set_tests_properties(animation_meshes PROPERTIES FIXTURES_SETUP animation_pages LABELS browser
                                                  TIMEOUT 600)
 
@@ -62,6 +74,8 @@ iac_browser_test(browser_animation_meshes meshes/ur5-servicer-iac.html --times 1
                  --differs-from ${CMAKE_CURRENT_BINARY_DIR}/meshes/capsules.html)
 iac_browser_test(browser_animation_kinova_meshes meshes/kinova.html --times 0.5 --window 640x480
                  --differs-from ${CMAKE_CURRENT_BINARY_DIR}/meshes/kinova-capsules.html)
+iac_browser_test(browser_animation_panda_collision_meshes meshes/panda.html --times 0.5
+                 --window 640x480 --differs-from ${CMAKE_CURRENT_BINARY_DIR}/meshes/panda-capsules.html)
 # STL and OBJ meshes (the demo's links), against the same scene drawn with capsules.
 iac_browser_test(browser_animation_stl_obj animations/meshes.html --times 0.5 4.75
                  --differs-from ${CMAKE_CURRENT_BINARY_DIR}/animations/spatial.html)

@@ -16,6 +16,7 @@ namespace iac {
 namespace {
 
 namespace fs = std::filesystem;
+using ::testing::AllOf;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
@@ -132,6 +133,47 @@ TEST(MeshLibrary, TheBodiesDrawTheMeshesItReadsAndCapsulesForTheRest) {
   const std::string json = AnimationJson::Write(scene, 30.0);
   EXPECT_THAT(json, HasSubstr("\"kind\":\"mesh\""));
   EXPECT_THAT(json, HasSubstr("\"format\":\"stl\",\"data\":\"" + bodies[0].shapes[0].mesh_base64));
+}
+
+TEST(MeshLibrary, ALinkWhoseVisualMeshIsOverTheBudgetIsDrawnWithItsCollisionGeometry) {
+  // The arm's visual (big.dae) does not fit in the budget left by the base's a.stl; its
+  // collision mesh (d.stl) and box do; the base's collision geometry is never drawn.
+  const Folders folders;
+  folders.Write("pkg/big.dae", "<COLLADA>" + std::string(200, ' ') + "</COLLADA>");
+  const std::string urdf = R"(<robot name="r">
+  <link name="base"><inertial><mass value="10"/>
+    <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
+    <visual><geometry><mesh filename="package://pkg/a.stl"/></geometry></visual>
+    <collision><geometry><box size="1 1 1"/></geometry></collision>
+  </link>
+  <link name="arm"><inertial><mass value="1"/>
+    <inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
+    <visual><geometry><mesh filename="package://pkg/big.dae"/></geometry></visual>
+    <collision><geometry><mesh filename="meshes/d.stl" scale="3 3 3"/></geometry></collision>
+    <collision><origin xyz="0.5 0 0"/><geometry><box size="0.1 0.2 0.3"/></geometry></collision>
+  </link>
+  <joint name="j" type="continuous"><parent link="base"/><child link="arm"/>
+    <origin xyz="1 0 0"/><axis xyz="0 0 1"/></joint>
+</robot>)";
+  const RobotModel robot = LoadUrdfString(urdf, "r.urdf");
+  ASSERT_EQ(robot.bodies()[1].collisions.size(), 2u);
+  EXPECT_EQ(robot.bodies()[1].collisions[0].link, "arm");
+  const std::size_t budget = 2 * Base64("solid a\nendsolid a\n").size();  // a.stl and d.stl
+  MeshLibrary meshes(folders.Of(), budget);
+  const auto bodies = AnimationBodies::OfRobot(robot, &meshes);
+  ASSERT_EQ(bodies[0].shapes.size(), 1u);
+  EXPECT_EQ(bodies[0].shapes[0].mesh_format, "stl");
+  ASSERT_EQ(bodies[1].shapes.size(), 2u);
+  EXPECT_EQ(bodies[1].shapes[0].kind, AnimationScene::ShapeKind::kMesh);
+  EXPECT_EQ(bodies[1].shapes[0].mesh_base64, Base64("solid d\nendsolid d\n"));
+  EXPECT_EQ(bodies[1].shapes[0].size, (AnimationScene::Vec3{3, 3, 3}));
+  EXPECT_EQ(bodies[1].shapes[1].kind, AnimationScene::ShapeKind::kBox);
+  EXPECT_EQ(bodies[1].shapes[1].size, (AnimationScene::Vec3{0.1, 0.2, 0.3}));
+  EXPECT_DOUBLE_EQ(bodies[1].shapes[1].offset.position[0], 0.5);
+  EXPECT_THAT(meshes.warnings(),
+              ElementsAre(AllOf(HasSubstr("mesh 'package://pkg/big.dae'"),
+                                HasSubstr("would pass the page's budget"),
+                                HasSubstr("drawn as link 'arm''s collision geometry"))));
 }
 
 }  // namespace

@@ -82,7 +82,7 @@ RobotModel FreeSlider(const Eigen::Isometry3d& base_pose) {
   slide.pose.translation() = Eigen::Vector3d(0, 0, 1);
   const MassProperties cube{2.0, Eigen::Vector3d::Zero(), Diagonal(1, 1, 1)};
   return RobotModel(BaseKind::kFree, base_pose,
-                    {RobotBody{"base", cube, {}}, RobotBody{"carriage", cube, {}}}, {slide},
+                    {RobotBody{"base", cube, {}, {}}, RobotBody{"carriage", cube, {}, {}}}, {slide},
                     {RobotFrame{"base", 0}, RobotFrame{"carriage", 1}}, "carriage");
 }
 
