@@ -66,8 +66,7 @@ const std::map<std::string, std::string>& ExperimentDiagram::SignalSymbols() {
 }
 
 ExperimentDiagram::ExperimentDiagram(const Scenario& scenario, const PathPolicy& policy)
-    : scenario_(scenario),
-      robot_(ScenarioRobot(scenario, policy)) {
+    : scenario_(scenario), robot_(ScenarioRobot(scenario, policy)) {
   const RobotSetup truth = TrueSetup(scenario_, *robot_);
   const RobotSetup nominal = NominalSetup(scenario_, *robot_);
   const Eigen::VectorXd q0 = InitialQ(scenario_, *robot_), v0 = InitialV(scenario_, *robot_);
@@ -80,6 +79,9 @@ ExperimentDiagram::ExperimentDiagram(const Scenario& scenario, const PathPolicy&
   auto& instruments = b.AddBlock(std::move(instrumentation.diagram));
   logger_ = instrumentation.logger;
   column_names_ = instrumentation.column_names;
+  summary_logger_ = instrumentation.summary_logger;
+  summary_end_logger_ = instrumentation.summary_end_logger;
+  summary_column_names_ = instrumentation.summary_column_names;
 
   const std::map<std::string, const OutputPort*> signals{
       {"X_d", &trajectory.output("X_d")},
@@ -124,6 +126,12 @@ const OutputPort& ExperimentDiagram::desired_pose() const {
 }
 const OutputPort& ExperimentDiagram::torques() const {
   return diagram_->child("controller").output("u");
+}
+const OutputPort& ExperimentDiagram::estimate() const {
+  return diagram_->child("controller").output("xbar");
+}
+const OutputPort& ExperimentDiagram::true_parameters() const {
+  return diagram_->child("plant").output("x_true");
 }
 
 }  // namespace iac

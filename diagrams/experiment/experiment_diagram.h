@@ -38,11 +38,22 @@ class ExperimentDiagram {
   const SignalLogger& logger() const { return *logger_; }
   /// The CSV columns after "t" (diagrams/scenario/signal_groups.h).
   const std::vector<std::string>& column_names() const { return column_names_; }
+  /// The summary's logger, at every controller sample (Instrumentation::summary_logger).
+  const SignalLogger& summary_logger() const { return *summary_logger_; }
+  /// Its columns after "t".
+  const std::vector<std::string>& summary_column_names() const { return summary_column_names_; }
+  /// The joint-space estimate and the true x at t = 0 and at the end, or nullptr
+  /// (Instrumentation::summary_end_logger).
+  const SignalLogger* summary_end_logger() const { return summary_end_logger_; }
   /// The task pose, the desired pose and the held joint torques: what the divergence
   /// monitor watches.
   const OutputPort& task_pose() const;
   const OutputPort& desired_pose() const;
   const OutputPort& torques() const;
+  /// The controller's estimate xbar and the plant's true x of eq. (13) (the joint rows of
+  /// xbar are its first n (n + 1) numbers but for the direct extended law's [A | d]).
+  const OutputPort& estimate() const;
+  const OutputPort& true_parameters() const;
 
   /// The paper's symbol for each signal between the top-level parts (for `iac dot`):
   /// "plant.q" -> "q", "controller.u" -> "u", ...
@@ -54,6 +65,9 @@ class ExperimentDiagram {
   std::unique_ptr<Diagram> diagram_;
   const SignalLogger* logger_ = nullptr;
   std::vector<std::string> column_names_;
+  const SignalLogger* summary_logger_ = nullptr;
+  const SignalLogger* summary_end_logger_ = nullptr;
+  std::vector<std::string> summary_column_names_;
 };
 
 }  // namespace iac

@@ -26,10 +26,12 @@ std::vector<std::string> EstimateNames(const std::string& m, const std::string& 
   return names;
 }
 
-/// Gathers the logged signals: exported inputs into a Mux in front of one SignalLogger.
+/// Gathers the logged signals: exported inputs into a Mux in front of one SignalLogger,
+/// named `logger` (its Mux `logger`_signals).
 class LogWiring {
  public:
-  explicit LogWiring(DiagramBuilder& builder) : builder_(builder) {}
+  LogWiring(DiagramBuilder& builder, std::string logger)
+      : builder_(builder), logger_(std::move(logger)) {}
 
   /// Logs the diagram input `name` (size = names.size()) under `names`.
   void Input(const std::string& name, std::vector<std::string> names) {
@@ -46,14 +48,14 @@ class LogWiring {
   const SignalLogger& Build(double period) {
     std::vector<int> sizes;
     for (const auto& input : inputs_) sizes.push_back(input.second);
-    auto& mux = builder_.Add<Mux>("log_signals", sizes);
+    auto& mux = builder_.Add<Mux>(logger_ + "_signals", sizes);
     for (size_t k = 0; k < inputs_.size(); ++k) {
       if (!inputs_[k].first.empty()) {
         builder_.ExportInput(mux.input(static_cast<int>(k)), inputs_[k].first);
       }
     }
     for (const auto& [port, k] : outputs_) builder_.Connect(*port, mux.input(k));
-    auto& logger = builder_.Add<SignalLogger>("log", names_, period);
+    auto& logger = builder_.Add<SignalLogger>(logger_, names_, period);
     builder_.Connect(mux.output("y"), logger.input("u"));
     return logger;
   }
@@ -61,6 +63,7 @@ class LogWiring {
 
  private:
   DiagramBuilder& builder_;
+  std::string logger_;
   std::vector<std::pair<std::string, int>> inputs_;  // exported name ("" for Output), size
   std::vector<std::pair<const OutputPort*, int>> outputs_;
   std::vector<std::string> names_;
@@ -73,85 +76,107 @@ class InstrumentationBuild {
       : s_(scenario),
         truth_(truth),
         b_("instrumentation"),
-        log_(b_),
+        log_(b_, "log"),
+        summary_(b_, "summary"),
+        summary_end_(b_, "summary_end"),
         n_(truth.robot.num_joints()),
         nb_(truth.robot.num_v() - n_),
         k_(TaskDimension(scenario.task.kind)),
         composed_(scenario.controller.law == ControlLaw::kExtended && !UsesDirectForm(scenario)) {}
 
   Instrumentation Build() {
-    for (const std::string& group : s_.logging.signals) AddGroup(group);
+    for (const std::string& group : s_.logging.signals) AddGroup(group, log_);
+    for (const std::string& group : SummarySignalGroups()) AddGroup(group, summary_);
     Instrumentation out;
     out.logger = &log_.Build(s_.logging.period);
     out.column_names = log_.names();
+    out.summary_logger = &summary_.Build(s_.controller.sample_period);
+    out.summary_column_names = summary_.names();
+    if (s_.adaptation.kind == AdaptationKind::kIntegrated && !UsesDirectForm(s_)) {
+      AddGroup("estimate", summary_end_);
+      AddGroup("true_model", summary_end_);
+      out.summary_end_logger = &summary_end_.Build(s_.duration);
+    }
     out.diagram = b_.Build();
     return out;
   }
 
  private:
-  void AddGroup(const std::string& group) {
+  /// Adds the signals of `group` to the logger `log`.
+  void AddGroup(const std::string& group, LogWiring& log) {
     const TaskKind kind = s_.task.kind;
     if (group == "tracking") {
-      log_.Input("X", TaskPoseColumns(kind));
-      log_.Input("X_d", SuffixedColumns(TaskPoseColumns(kind), "_des"));
-      log_.Input("Xd", TaskVelocityColumns(kind));
-      log_.Input("Xd_d", SuffixedColumns(TaskVelocityColumns(kind), "_des"));
+      log.Input("X", TaskPoseColumns(kind));
+      log.Input("X_d", SuffixedColumns(TaskPoseColumns(kind), "_des"));
+      log.Input("Xd", TaskVelocityColumns(kind));
+      log.Input("Xd_d", SuffixedColumns(TaskVelocityColumns(kind), "_des"));
     } else if (group == "torques") {
-      log_.Input("u", IndexedColumns("u_", n_));
+      log.Input("u", IndexedColumns("u_", n_));
     } else if (group == "accelerations") {
-      log_.Input("qdd", IndexedColumns("qdd_", n_));
+      log.Input("qdd", IndexedColumns("qdd_", n_));
     } else if (group == "momentum") {
-      log_.Input("momentum",
-                 truth_.robot.base_kind() == BaseKind::kPlanar
-                     ? std::vector<std::string>{"L_z", "p_x", "p_y"}
-                     : std::vector<std::string>{"L_x", "L_y", "L_z", "p_x", "p_y", "p_z"});
+      log.Input("momentum",
+                truth_.robot.base_kind() == BaseKind::kPlanar
+                    ? std::vector<std::string>{"L_z", "p_x", "p_y"}
+                    : std::vector<std::string>{"L_x", "L_y", "L_z", "p_x", "p_y", "p_z"});
     } else if (group == "state") {
-      log_.Input("q_m", IndexedColumns("q_", n_));
-      if (nb_ > 0) log_.Input("x_s", BaseColumns(truth_.robot.base_kind()));
+      log.Input("q_m", IndexedColumns("q_", n_));
+      if (nb_ > 0) log.Input("x_s", BaseColumns(truth_.robot.base_kind()));
     } else if (group == "payloads") {
-      AddPayloads();
+      AddPayloads(log);
     } else if (group == "loop_gain") {
-      auto& gain = b_.Add<SpacecraftLoopGain>("loop_gain", nb_, n_, k_);
-      b_.ExportInput(gain.input("H"), "H");
-      b_.ExportInput(gain.input("J"), "J");
-      log_.Output(gain.output("rho"), {"rho_G"});
+      log.Output(LoopGain(), {"rho_G"});
     } else if (group == "singular") {
-      log_.Input("singular", {"singular"});
+      log.Input("singular", {"singular"});
     } else if (group == "estimate") {
-      AddEstimate();
+      AddEstimate(log);
     } else if (group == "true_model") {
-      log_.Input("x_true", EstimateNames("M_", "b_", n_, n_));
+      log.Input("x_true", EstimateNames("M_", "b_", n_, n_));
     } else if (group == "innovation") {
-      AddInnovation();
+      AddInnovation(log);
     }
   }
 
-  void AddPayloads() {
+  /// The loop gain's block, added on first use (the CSV and the summary may both log it).
+  const OutputPort& LoopGain() {
+    if (loop_gain_ == nullptr) {
+      auto& gain = b_.Add<SpacecraftLoopGain>("loop_gain", nb_, n_, k_);
+      b_.ExportInput(gain.input("H"), "H");
+      b_.ExportInput(gain.input("J"), "J");
+      loop_gain_ = &gain.output("rho");
+    }
+    return *loop_gain_;
+  }
+
+  void AddPayloads(LogWiring& log) {
     std::vector<std::string> names;
     for (const Payload& p : truth_.payloads) {
       const std::vector<std::string> pose = PayloadPoseColumns(p.name);
       names.insert(names.end(), pose.begin(), pose.end());
     }
-    if (!names.empty()) log_.Input("payload_poses", names);
+    if (!names.empty()) log.Input("payload_poses", names);
   }
 
-  void AddEstimate() {
+  void AddEstimate(LogWiring& log) {
     if (UsesDirectForm(s_)) {
-      log_.Input("xbar", EstimateNames("A_hat_", "d_hat_", n_, k_));
+      log.Input("xbar", EstimateNames("A_hat_", "d_hat_", n_, k_));
     } else if (composed_) {  // the joint rows only
-      auto& split = b_.Add<Demux>("xbar_joint", std::vector<int>{n_ * (n_ + 1), nb_ * (n_ + 1)});
-      b_.ExportInput(split.input("u"), "xbar");
-      log_.Output(split.output("y0"), EstimateNames("M_hat_", "b_hat_", n_, n_));
+      if (xbar_joint_ == nullptr) {
+        auto& split = b_.Add<Demux>("xbar_joint", std::vector<int>{n_ * (n_ + 1), nb_ * (n_ + 1)});
+        b_.ExportInput(split.input("u"), "xbar");
+        xbar_joint_ = &split.output("y0");
+      }
+      log.Output(*xbar_joint_, EstimateNames("M_hat_", "b_hat_", n_, n_));
     } else {
-      log_.Input("xbar", EstimateNames("M_hat_", "b_hat_", n_, n_));
+      log.Input("xbar", EstimateNames("M_hat_", "b_hat_", n_, n_));
     }
   }
 
-  void AddInnovation() {
+  void AddInnovation(LogWiring& log) {
     const bool adaptive = s_.adaptation.kind == AdaptationKind::kIntegrated;
     const OutputPort* innovation = nullptr;
     if (adaptive && !composed_) {
-      log_.Input("innovation", IndexedColumns("innov_", UsesDirectForm(s_) ? k_ : n_));
+      log.Input("innovation", IndexedColumns("innov_", UsesDirectForm(s_) ? k_ : n_));
       return;
     }
     const int m = composed_ ? n_ + nb_ : n_;
@@ -176,15 +201,17 @@ class InstrumentationBuild {
         innovation = &residual.output("residual");
       }
     }
-    log_.Output(*innovation, IndexedColumns("innov_", n_));
+    log.Output(*innovation, IndexedColumns("innov_", n_));
   }
 
   const Scenario& s_;
   const RobotSetup& truth_;
   DiagramBuilder b_;
-  LogWiring log_;
+  LogWiring log_, summary_, summary_end_;
   int n_, nb_, k_;
   bool composed_;
+  const OutputPort* loop_gain_ = nullptr;
+  const OutputPort* xbar_joint_ = nullptr;  // the composed estimate's joint rows
 };
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "diagrams/experiment/experiment_diagram.h"
@@ -83,6 +84,30 @@ Scenario KeptScenario(const Scenario& scenario, const std::string& stem) {
   return kept;
 }
 
+/// The last row a logger gave.
+struct LastRow : LogObserver {
+  void OnRow(double time, const Eigen::Ref<const Eigen::VectorXd>& row) override {
+    t = time;
+    values = row;
+  }
+  double t = -1.0;  // s; < 0: no row yet
+  Eigen::VectorXd values;
+};
+
+/// param_error_final from the joint-space estimate and the true x at the end: the end
+/// logger's row at t = duration (the values just before the events there, as a CSV's last
+/// row), or, for a run that stopped before, the context where it stopped.
+void SetFinalEstimate(const ExperimentDiagram& experiment, const Context& end,
+                      const LastRow& end_row, RunSummaryAccumulator* accumulator) {
+  if (end_row.t == experiment.scenario().duration) {
+    const Eigen::Index half = end_row.values.size() / 2;
+    accumulator->SetFinalEstimate(end_row.values.head(half), end_row.values.tail(half));
+  } else {
+    accumulator->SetFinalEstimate(end.Eval(experiment.estimate()),
+                                  end.Eval(experiment.true_parameters()));
+  }
+}
+
 void Finish(const SimulationResult& simulation, const Simulator& simulator, RunSummary* s) {
   s->interrupted = simulation.outcome == SimulationOutcome::kInterrupted;
   s->diverged = !simulation.reached_end() && !s->interrupted;
@@ -106,22 +131,32 @@ ExperimentRun RunExperiment(const Scenario& scenario, const RunOptions& options)
     std::filesystem::create_directories(options.out_dir);
     csv = std::make_unique<CsvLogWriter>(stem + ".csv", experiment.column_names());
   }
-  RunSummaryAccumulator accumulator(
-      experiment.column_names(),
-      SummarySpec::Of(scenario, TrueSetup(scenario, experiment.robot())));
-  // The summary and the CSV are made on a thread of their own (LogObserverThread).
-  std::vector<LogObserver*> observers = {&accumulator};
-  if (csv) observers.push_back(csv.get());
-  LogObserverThread observer_thread(static_cast<int>(experiment.column_names().size()), observers);
+  // The summary samples its own signals at every controller sample, whatever the CSV logs;
+  // the CSV is written on a thread of its own (LogObserverThread).
+  const SummarySpec spec = SummarySpec::Of(scenario, TrueSetup(scenario, experiment.robot()));
+  RunSummaryAccumulator accumulator(experiment.summary_column_names(), spec);
+  std::optional<LogObserverThread> observer_thread;
   Simulator simulator(experiment.diagram(), nullptr, scenario.integrator);
-  experiment.logger().AddObserver(simulator.mutable_context(), observer_thread);
+  experiment.summary_logger().AddObserver(simulator.mutable_context(), accumulator);
+  LastRow end_row;
+  if (const SignalLogger* end = experiment.summary_end_logger()) {
+    end->AddObserver(simulator.mutable_context(), end_row);
+  }
+  if (csv) {
+    observer_thread.emplace(static_cast<int>(experiment.column_names().size()),
+                            std::vector<LogObserver*>{csv.get()});
+    experiment.logger().AddObserver(simulator.mutable_context(), *observer_thread);
+  }
   simulator.set_monitor(RunMonitor(experiment, csv.get(), options.progress));
   simulator.set_interrupt_flag(options.interrupt);
 
   // Every numerical failure (non-finite values, the adaptive step below min_step, a
   // factorization that fails) ends the run with its outcome; what was logged is kept.
   run.simulation = simulator.AdvanceTo(scenario.duration);
-  observer_thread.Finish();
+  if (observer_thread) observer_thread->Finish();
+  if (experiment.summary_end_logger() != nullptr) {
+    SetFinalEstimate(experiment, simulator.context(), end_row, &accumulator);
+  }
   run.summary = accumulator.summary();
   Finish(run.simulation, simulator, &run.summary);
   run.summary.wall_time_s =

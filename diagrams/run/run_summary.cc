@@ -40,6 +40,7 @@ void RunSummary::WriteJson(std::ostream& out, const std::string& name) const {
   Number(out, "base_attitude_change_deg", base_attitude_change_deg);
   Number(out, "obstacle_clearance_m", obstacle_clearance_m);
   Number(out, "peak_torque_Nm", peak_torque_Nm);
+  Number(out, "actuator_work_J", actuator_work_J);
   Number(out, "param_error_final", param_error_final);
   Number(out, "momentum_drift_rel", momentum_drift_rel);
   Number(out, "max_rho_G", max_rho_G);

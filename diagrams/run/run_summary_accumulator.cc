@@ -88,6 +88,9 @@ RunSummaryAccumulator::RunSummaryAccumulator(const std::vector<std::string>& nam
   if (base_attitude_.empty()) base_attitude_ = FindAll(names, {"theta_s"});
   for (int i = 1; Find(names, "u_" + std::to_string(i)) >= 0; ++i)
     torque_.push_back(Find(names, "u_" + std::to_string(i)));
+  std::vector<std::string> joints;
+  for (std::size_t i = 1; i <= torque_.size(); ++i) joints.push_back("q_" + std::to_string(i));
+  joint_ = FindAll(names, joints);
   if (spec_.adaptive) estimate_ = EstimatePairs(names);
 }
 
@@ -126,6 +129,11 @@ void RunSummaryAccumulator::OnRow(double, const Eigen::Ref<const Eigen::VectorXd
   }
   max_base_turn_ = std::max(max_base_turn_, BaseTurn(row));
   for (int c : torque_) peak_torque_ = std::max(peak_torque_, std::abs(row[c]));
+  if (rows_ > 1) {  // u held over (t_k-1, t_k): its work there is u . (q(t_k) - q(t_k-1))
+    for (std::size_t i = 0; i < joint_.size(); ++i) {
+      work_ += std::abs(row[torque_[i]] * (row[joint_[i]] - last_[joint_[i]]));
+    }
+  }
   if (!velocity_.empty()) max_speed_ = std::max(max_speed_, Gather(row, velocity_).norm());
   if (!linear_momentum_.empty()) {
     drift_p_ = std::max(drift_p_, (Gather(row, linear_momentum_) - first_linear_).norm());
@@ -149,12 +157,24 @@ RunSummary RunSummaryAccumulator::summary() const {
   s.base_attitude_change_deg = base_attitude_.empty() ? nan : max_base_turn_ * kDegrees;
   s.obstacle_clearance_m = spec_.obstacles.empty() ? nan : clearance_;
   s.peak_torque_Nm = peak_torque_;
+  s.actuator_work_J = joint_.empty() || torque_.empty() ? nan : work_;
   const double scale = spec_.total_mass * std::max(max_speed_, 1e-12);
   s.momentum_drift_rel =
       linear_momentum_.empty() ? nan : std::max(drift_p_ / scale, drift_l_ / (scale * spec_.reach));
   s.max_rho_G = rho_ >= 0 ? max_rho_ : nan;
-  s.param_error_final = spec_.adaptive ? ParamError() : nan;
+  s.param_error_final = !spec_.adaptive ? nan : final_estimate_ ? final_param_error_ : ParamError();
   return s;
+}
+
+void RunSummaryAccumulator::SetFinalEstimate(const Eigen::VectorXd& x_hat,
+                                             const Eigen::VectorXd& x) {
+  final_estimate_ = true;
+  double err = 0.0, norm = 0.0;  // summed in ParamError's order: the same number
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    err += (x_hat[i] - x[i]) * (x_hat[i] - x[i]);
+    norm += x[i] * x[i];
+  }
+  final_param_error_ = std::sqrt(err / norm);
 }
 
 double RunSummaryAccumulator::ParamError() const {

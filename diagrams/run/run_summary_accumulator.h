@@ -1,5 +1,6 @@
 #pragma once
 
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,8 +22,9 @@ namespace iac {
 ///
 /// It reads the columns of diagrams/scenario/signal_groups.h by name: the task position (ee_x, ee_y
 /// [, ee_z]) and its desired twin are required; the attitude (ee_qw.. and _des), velocity,
-/// momentum, base attitude (theta_s or qw_s..), torques (u_i), rho_G and estimate pairs
-/// (M_hat_ij with M_ij, b_hat_i with b_i) are used when present.
+/// momentum, base attitude (theta_s or qw_s..), torques (u_i), joint angles (q_i, with the
+/// torques for the work), rho_G and estimate pairs (M_hat_ij with M_ij, b_hat_i with b_i)
+/// are used when present.
 class RunSummaryAccumulator : public LogObserver {
  public:
   /// For rows with `column_names` (without "t"); throws std::invalid_argument naming a
@@ -33,6 +35,9 @@ class RunSummaryAccumulator : public LogObserver {
   /// The figures over the rows so far (all zero before the first row); the fields that
   /// come from the simulation (diverged, steps, ...) are left at their defaults.
   RunSummary summary() const;
+  /// The joint-space estimate x_hat (its first x.size() numbers are used) and the true x of
+  /// eq. (13) at the end of the run: param_error_final from them instead of the last row.
+  void SetFinalEstimate(const Eigen::VectorXd& x_hat, const Eigen::VectorXd& x);
 
   /// The log-derived figures of a run from its table ("t" first), by feeding its rows to an
   /// accumulator.
@@ -55,12 +60,16 @@ class RunSummaryAccumulator : public LogObserver {
   std::vector<int> linear_momentum_, angular_momentum_, base_attitude_;
   int rho_ = -1;
   std::vector<int> torque_;                    // u_1, u_2, ...
+  std::vector<int> joint_;                     // q_1, q_2, ... (all or none)
   std::vector<std::pair<int, int>> estimate_;  // (x_hat, x): M_hat_ij with M_ij, ...
   // Running figures.
   long long rows_ = 0;
   double sum_squares_ = 0.0, max_error_ = 0.0, clearance_, peak_torque_ = 0.0;
   double sum_squares_attitude_ = 0.0, max_attitude_ = 0.0, max_base_turn_ = 0.0;
   double max_speed_ = 0.0, drift_p_ = 0.0, drift_l_ = 0.0, max_rho_ = 0.0;
+  double work_ = 0.0;
+  double final_param_error_ = std::numeric_limits<double>::quiet_NaN();
+  bool final_estimate_ = false;  // SetFinalEstimate was called
   Small first_linear_, first_angular_, first_base_;
   Eigen::VectorXd last_;  // the last row
 };

@@ -11,6 +11,10 @@ std::vector<std::string> DefaultSignalGroups() {
   return {"tracking", "torques", "state", "payloads", "singular", "estimate"};
 }
 
+std::vector<std::string> SummarySignalGroups() {
+  return {"tracking", "torques", "state", "momentum", "loop_gain"};
+}
+
 std::vector<std::string> TaskPoseColumns(TaskKind kind) {
   if (kind == TaskKind::kPlanarPosition) return {"ee_x", "ee_y"};
   if (kind == TaskKind::kPosition) return {"ee_x", "ee_y", "ee_z"};

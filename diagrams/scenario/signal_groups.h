@@ -37,6 +37,10 @@ std::vector<std::string> SignalGroupNames();
 /// Performance section says what each costs.
 std::vector<std::string> DefaultSignalGroups();
 
+/// The groups a run's summary samples at every controller sample, whatever the CSV logs
+/// (diagrams/run/run_summary.h): tracking, torques, state, momentum, loop_gain.
+std::vector<std::string> SummarySignalGroups();
+
 /// The column names of the groups that describe the robot (the instrumentation writes
 /// them, an animation reads them back). The task pose in the task coordinates of
 /// plant/model/coordinates.h: ee_x, ee_y; ee_x, ee_y, ee_z; or ee_qw, ee_qx, ee_qy, ee_qz, ee_x,

@@ -13,6 +13,7 @@ const std::vector<std::string>& SweepTable::ResultColumns() {
                                                 "base_attitude_change_deg",
                                                 "obstacle_clearance_m",
                                                 "peak_torque_Nm",
+                                                "actuator_work_J",
                                                 "param_error_final",
                                                 "momentum_drift_rel",
                                                 "max_rho_G",
@@ -43,8 +44,8 @@ std::string SweepTable::Row(const SweepPoint& point, const RunSummary& s,
   std::string line = Prefix(point);
   for (const double figure :
        {s.rms_error_m, s.max_error_m, s.final_error_m, s.orientation_rms_deg, s.orientation_max_deg,
-        s.base_attitude_change_deg, s.obstacle_clearance_m, s.peak_torque_Nm, s.param_error_final,
-        s.momentum_drift_rel, s.max_rho_G, s.end_time_s}) {
+        s.base_attitude_change_deg, s.obstacle_clearance_m, s.peak_torque_Nm, s.actuator_work_J,
+        s.param_error_final, s.momentum_drift_rel, s.max_rho_G, s.end_time_s}) {
     line += ",";
     AppendNumber(line, figure);
   }

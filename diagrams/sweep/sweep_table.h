@@ -14,7 +14,8 @@ namespace iac {
 ///
 ///   index, seed, KEY..., rms_error_m, max_error_m, final_error_m, orientation_rms_deg,
 ///   orientation_max_deg, base_attitude_change_deg, obstacle_clearance_m, peak_torque_Nm,
-///   param_error_final, momentum_drift_rel, max_rho_G, end_time_s, steps, status, reason
+///   actuator_work_J, param_error_final, momentum_drift_rel, max_rho_G, end_time_s, steps, status,
+///   reason
 ///
 /// KEY... are the dispersed key paths as the sweep file writes them, with the run's values;
 /// the figures are RunSummary's (diagrams/run/run_summary.h; `nan` where a figure does not

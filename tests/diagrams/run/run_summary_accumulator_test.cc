@@ -11,12 +11,14 @@
 #include "diagrams/run/experiment_runner.h"
 #include "diagrams/run/log_table.h"
 #include "diagrams/scenario/scenario_setup.h"
+#include "tests/diagrams/run/same_summary.h"
 #include "tests/diagrams/shipped_scenario.h"
 #include "tests/scratch_dir.h"
 
 namespace iac {
 namespace {
 
+using testing::ExpectSame;
 using testing::ShippedScenario;
 
 /// The summary spec of a shipped scenario.
@@ -67,12 +69,6 @@ RunSummary ReferenceSummary(const LogTable& log, const SummarySpec& spec) {
     s.param_error_final = std::sqrt(err / norm);
   }
   return s;
-}
-
-/// Equal doubles, NaN equal to NaN.
-void ExpectSame(double a, double b, const char* what) {
-  if (std::isnan(a) && std::isnan(b)) return;
-  EXPECT_EQ(a, b) << what;
 }
 
 void ExpectSameFigures(const RunSummary& a, const RunSummary& b) {
