@@ -19,17 +19,35 @@ SpacecraftLoopGain::SpacecraftLoopGain(std::string name, int num_base_v, int num
       });
 }
 
+namespace {
+
+/// The spectral radius of G (SpacecraftLoopGain), in matrices of type `Matrix`: with a
+/// fixed largest size, nothing is allocated on the heap.
+template <class Matrix>
+double SpectralRadiusIn(const Eigen::Ref<const Eigen::MatrixXd>& H,
+                        const Eigen::Ref<const Eigen::MatrixXd>& J, int nb) {
+  const int n = static_cast<int>(H.rows()) - nb;
+  const Matrix H_ss = H.topLeftCorner(nb, nb);
+  const Matrix H_sm = H.topRightCorner(nb, n);
+  const Matrix base_solve = Eigen::LDLT<Matrix>(H_ss).solve(H_sm);
+  const Matrix J_m = J.rightCols(n);
+  const Matrix J_s = J.leftCols(nb);
+  const Matrix G = Eigen::CompleteOrthogonalDecomposition<Matrix>(J_m).solve(J_s * base_solve);
+  return Eigen::EigenSolver<Matrix>(G, false).eigenvalues().cwiseAbs().maxCoeff();
+}
+
+}  // namespace
+
 double SpacecraftLoopGain::SpectralRadius(const Eigen::Ref<const Eigen::MatrixXd>& H,
                                           const Eigen::Ref<const Eigen::MatrixXd>& J,
                                           int num_base_v) {
-  const int nb = num_base_v;
-  const int n = static_cast<int>(H.rows()) - nb;
-  if (nb == 0) return 0.0;
-  const Eigen::MatrixXd base_solve = H.topLeftCorner(nb, nb).ldlt().solve(H.topRightCorner(nb, n));
-  const Eigen::MatrixXd J_m = J.rightCols(n);
-  const Eigen::MatrixXd G =
-      J_m.completeOrthogonalDecomposition().solve(J.leftCols(nb) * base_solve);
-  return G.eigenvalues().cwiseAbs().maxCoeff();
+  if (num_base_v == 0) return 0.0;
+  constexpr int kMax = 16;  // up to 16 velocity coordinates (a free base and 10 joints)
+  if (H.rows() <= kMax && J.rows() <= kMax) {
+    using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMax, kMax>;
+    return SpectralRadiusIn<Small>(H, J, num_base_v);
+  }
+  return SpectralRadiusIn<Eigen::MatrixXd>(H, J, num_base_v);
 }
 
 }  // namespace iac

@@ -22,7 +22,7 @@ class SpacecraftLoopGain : public LeafBlock {
   /// task of `task_dimension` rows.
   SpacecraftLoopGain(std::string name, int num_base_v, int num_joints, int task_dimension);
 
-  /// rho(G) from H and J as above (allocates).
+  /// rho(G) from H and J as above (on the stack up to 16 velocity coordinates).
   static double SpectralRadius(const Eigen::Ref<const Eigen::MatrixXd>& H,
                                const Eigen::Ref<const Eigen::MatrixXd>& J, int num_base_v);
 };

@@ -86,7 +86,8 @@ class InstrumentationBuild {
 
   Instrumentation Build() {
     for (const std::string& group : s_.logging.signals) AddGroup(group, log_);
-    for (const std::string& group : SummarySignalGroups()) AddGroup(group, summary_);
+    for (const std::string& group : SummarySignalGroups(s_.logging.signals))
+      AddGroup(group, summary_);
     Instrumentation out;
     out.logger = &log_.Build(s_.logging.period);
     out.column_names = log_.names();

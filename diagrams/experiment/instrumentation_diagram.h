@@ -26,7 +26,7 @@ struct Instrumentation {
   /// The CSV columns after "t".
   std::vector<std::string> column_names;
   /// The run summary's own logger, inside `diagram`: the groups of SummarySignalGroups()
-  /// at every controller sample (controller.sample_period), whatever the CSV logs.
+  /// at every controller sample (controller.sample_period), whatever the CSV's period.
   const SignalLogger* summary_logger = nullptr;
   std::vector<std::string> summary_column_names;  ///< its columns after "t"
   /// For an adaptive run with a joint-space estimate: a logger of that estimate and the

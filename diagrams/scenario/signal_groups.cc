@@ -1,5 +1,7 @@
 #include "diagrams/scenario/signal_groups.h"
 
+#include <algorithm>
+
 namespace iac {
 
 std::vector<std::string> SignalGroupNames() {
@@ -11,8 +13,12 @@ std::vector<std::string> DefaultSignalGroups() {
   return {"tracking", "torques", "state", "payloads", "singular", "estimate"};
 }
 
-std::vector<std::string> SummarySignalGroups() {
-  return {"tracking", "torques", "state", "momentum", "loop_gain"};
+std::vector<std::string> SummarySignalGroups(const std::vector<std::string>& logged) {
+  std::vector<std::string> groups{"tracking", "torques", "state", "momentum"};
+  if (std::find(logged.begin(), logged.end(), "loop_gain") != logged.end()) {
+    groups.push_back("loop_gain");
+  }
+  return groups;
 }
 
 std::vector<std::string> TaskPoseColumns(TaskKind kind) {

@@ -37,9 +37,11 @@ std::vector<std::string> SignalGroupNames();
 /// Performance section says what each costs.
 std::vector<std::string> DefaultSignalGroups();
 
-/// The groups a run's summary samples at every controller sample, whatever the CSV logs
-/// (diagrams/run/run_summary.h): tracking, torques, state, momentum, loop_gain.
-std::vector<std::string> SummarySignalGroups();
+/// The groups a run's summary samples at every controller sample, whatever the CSV's period
+/// (diagrams/run/run_summary.h): tracking, torques, state, momentum, and loop_gain when the
+/// CSV's groups `logged` include it (it costs the plant's H and J at every sample: a
+/// diagnostic is opted into).
+std::vector<std::string> SummarySignalGroups(const std::vector<std::string>& logged);
 
 /// The column names of the groups that describe the robot (the instrumentation writes
 /// them, an animation reads them back). The task pose in the task coordinates of

@@ -32,10 +32,11 @@ TEST(SummarySampling, TheSummaryIsTheSameWhateverTheCsvLogs) {
       {"fig8", {"duration=1"}},                // IAC, payload released at 0.5 s
       {"ets7-iac-composed", {"duration=1"}}};  // free base, pose task, composed estimate
   // Logging periods that are multiples of the controller's (1 ms): a CSV row falls where
-  // the integrator's steps end anyway.
+  // the integrator's steps end anyway. The shipped scenarios log `all`; without the
+  // loop_gain group, max_rho_G (a diagnostic, opted into) is null and the rest the same.
   const std::vector<std::vector<std::string>> loggings = {
       {"logging.period=0.1"},
-      {"logging.period=0.01", "logging.signals=all"},
+      {"logging.period=0.01", "logging.signals=[tracking, loop_gain]"},
       {"logging.period=0.002", "logging.signals=[tracking]"},
       {"logging.signals=[state, momentum]"}};
   for (const Case& c : cases) {
@@ -46,13 +47,17 @@ TEST(SummarySampling, TheSummaryIsTheSameWhateverTheCsvLogs) {
     EXPECT_TRUE(std::isfinite(reference.summary.max_rho_G));
     EXPECT_TRUE(std::isfinite(reference.summary.momentum_drift_rel));
     for (const std::vector<std::string>& logging : loggings) {
-      SCOPED_TRACE(logging.front());
+      SCOPED_TRACE(logging.back());
       std::vector<std::string> sets = c.sets;
       sets.insert(sets.end(), logging.begin(), logging.end());
       const ExperimentRun run =
           RunExperiment(ShippedScenario(c.scenario, sets), RunOptions::WritingTo(dir.path()));
       ASSERT_FALSE(run.csv_path.empty());
-      ExpectSameSummary(run.summary, reference.summary);
+      RunSummary expected = reference.summary;
+      const bool gain = logging.back().find("loop_gain") != std::string::npos ||
+                        logging.back().find("signals") == std::string::npos;
+      if (!gain) expected.max_rho_G = std::nan("");
+      ExpectSameSummary(run.summary, expected);
     }
   }
 }
