@@ -152,7 +152,7 @@ endif()
 # The engines' own headers are internal to plant/ (its sources alone include them) and are not
 # installed: a user reaches Simbody and MuJoCo only through the plants and models.
 set(iac_internal_patterns)
-foreach(header simbody_system.h simbody_task.h mujoco_load.h)
+foreach(header simbody_system.h simbody_task.h mujoco_load.h mujoco_task.h)
   list(APPEND iac_internal_patterns PATTERN ${header} EXCLUDE)
 endforeach()
 set(iac_install_libraries)

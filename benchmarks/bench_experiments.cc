@@ -309,7 +309,7 @@ class FusedRun {
   RobotModel model_;
   SimbodySystem robot_;
   SimbodyModel nominal_;
-  mutable SimbodyModelData nominal_data_;
+  mutable DynamicsModelData nominal_data_;
   std::unique_ptr<EndEffectorTrajectory> trajectory_;
   int n_, nb_, nbq_, k_, r_, m_, nq_, nu_;
   std::string task_frame_;

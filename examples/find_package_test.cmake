@@ -33,7 +33,7 @@ endforeach()
 # The engines are internal to plant/: none of their headers is installed, and no installed
 # header includes Simbody or MuJoCo.
 foreach(file include/iac/plant/simbody/simbody_system.h include/iac/plant/simbody/simbody_task.h
-             include/iac/plant/mujoco/mujoco_load.h)
+             include/iac/plant/mujoco/mujoco_load.h include/iac/plant/mujoco/mujoco_task.h)
   if(EXISTS ${prefix}/${file})
     message(FATAL_ERROR "install: ${prefix}/${file} is internal to plant/ and must not be installed")
   endif()

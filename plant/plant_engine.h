@@ -2,8 +2,9 @@
 
 namespace iac {
 
-/// The multibody engine a plant block is built on: Simbody (plant/simbody/simbody_plant.h),
-/// the reference, or MuJoCo (faster, for sweeps).
+/// The multibody engine a plant block (plant/make_plant.h) or a controller's model
+/// (plant/make_dynamics_model.h) is built on: Simbody (plant/simbody/), the reference, or
+/// MuJoCo (plant/mujoco/: faster, for sweeps).
 enum class PlantEngine { kSimbody, kMujoco };
 
 /// "simbody", "mujoco" (for files and messages).

@@ -62,7 +62,7 @@ void WriteAtConfiguration(const RobotSetup& setup, const Eigen::VectorXd& q0, st
   const Eigen::Isometry3d X_WT = robot.FramePose(setup.task_frame_name(), q0) * setup.task.offset;
   out << "  task frame origin " << Vector(X_WT.translation()) << " m (world)\n";
   const SimbodyModel model(setup);
-  SimbodyModelData model_data = model.MakeData();
+  DynamicsModelData model_data = model.MakeData();
   ReducedDynamics reduced = ReducedDynamics::Sized(model.num_base_v(), model.num_joints());
   model.CalcReducedDynamics(model_data, q0, Eigen::VectorXd::Zero(robot.num_v()), &reduced);
   const Eigen::VectorXd eigenvalues =

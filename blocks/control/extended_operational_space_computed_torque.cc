@@ -5,13 +5,14 @@
 #include <optional>
 #include <stdexcept>
 
+#include "plant/make_dynamics_model.h"
 #include "plant/model/task_kinematics.h"
 
 namespace iac {
 
 class ExtendedOperationalSpaceComputedTorque::Scratch : public BlockScratch, public Torques {
  public:
-  Scratch(const SimbodyModel* model, int n, int k, int nb)
+  Scratch(const DynamicsModel* model, int n, int k, int nb)
       : Torques(n),
         kin(TaskKinematics::Sized(model ? model->task_kind() : TaskKind::kPosition, nb, n)),
         J(k, n + nb),
@@ -22,7 +23,7 @@ class ExtendedOperationalSpaceComputedTorque::Scratch : public BlockScratch, pub
     if (model != nullptr) data.emplace(model->MakeData());
   }
   std::uint64_t epoch = 0;
-  std::optional<SimbodyModelData> data;  // the composed form's queries of the model
+  std::optional<DynamicsModelData> data;  // the composed form's queries of the model
   TaskKinematics kin;
   Eigen::MatrixXd J;  // [J_m, J_s]: the columns of xbar are joints first, then the base
   Eigen::MatrixXd A;
@@ -33,10 +34,10 @@ ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
     std::string name, const RobotSetup& nominal, DampedLeastSquares dls,
     const NullSpacePosture::Defaults& posture)
     : ExtendedOperationalSpaceComputedTorque(
-          std::move(name), std::make_shared<const SimbodyModel>(nominal), dls, posture) {}
+          std::move(name), MakeDynamicsModel(nominal, PlantEngine::kSimbody), dls, posture) {}
 
 ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
-    std::string name, std::shared_ptr<const SimbodyModel> nominal, DampedLeastSquares dls,
+    std::string name, std::shared_ptr<const DynamicsModel> nominal, DampedLeastSquares dls,
     const NullSpacePosture::Defaults& posture)
     : ExtendedOperationalSpaceComputedTorque(std::move(name), nominal, nominal->num_joints(),
                                              nominal->task_dimension(), dls, posture) {}
@@ -48,8 +49,8 @@ ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
                                              dls, posture) {}
 
 ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
-    std::string name, std::shared_ptr<const SimbodyModel> model, int num_joints, int task_dimension,
-    DampedLeastSquares dls, const NullSpacePosture::Defaults& posture)
+    std::string name, std::shared_ptr<const DynamicsModel> model, int num_joints,
+    int task_dimension, DampedLeastSquares dls, const NullSpacePosture::Defaults& posture)
     : OperationalSpaceLaw(std::move(name), "ExtendedOperationalSpaceComputedTorque", num_joints,
                           task_dimension),
       model_(std::move(model)),
@@ -64,6 +65,14 @@ ExtendedOperationalSpaceComputedTorque::ExtendedOperationalSpaceComputedTorque(
     qd_m_ = &DeclareInput("qd_m", n_);
   }
   DeclareSettingsAndOutputs(dls, posture);
+}
+
+const DynamicsModel& ExtendedOperationalSpaceComputedTorque::model() const {
+  if (is_direct()) {
+    throw std::logic_error("ExtendedOperationalSpaceComputedTorque '" + path() +
+                           "': the direct form has no model");
+  }
+  return *model_;
 }
 
 std::unique_ptr<BlockScratch> ExtendedOperationalSpaceComputedTorque::AllocateScratch() const {

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "blocks/control/operational_space_law.h"
+#include "plant/dynamics_model.h"
 #include "plant/model/robot_setup.h"
-#include "plant/simbody/simbody_model.h"
 
 namespace iac {
 
@@ -22,8 +22,9 @@ namespace iac {
 /// (NullSpacePosture, in torque units) pulls the joints toward "q_rest".
 ///
 /// Two forms (nb = the base's velocity coordinates, plant/model/coordinates.h):
-///  - Composed (constructed from a nominal RobotSetup): the estimator measures
-///    z = [qdd_m; vd_s] (n + nb rows); J_s, J_m and the bias come from the nominal model.
+///  - Composed (constructed from a nominal RobotSetup or its DynamicsModel,
+///    plant/dynamics_model.h): the estimator measures z = [qdd_m; vd_s] (n + nb rows); J_s,
+///    J_m and the bias come from the nominal model.
 ///    Inputs "Xdd_c" (k), "xbar" ((n+1) x (n+nb): columns [m_i; b_i] of the joints, then of
 ///    the base's coordinates), "q" (nq), "v" (nv).
 ///  - Direct (constructed from n and k): the estimator measures the task acceleration itself,
@@ -37,15 +38,15 @@ namespace iac {
 /// "q_rest" (n).
 class ExtendedOperationalSpaceComputedTorque : public OperationalSpaceLaw {
  public:
-  /// The composed form, with a nominal model of its own. Throws std::invalid_argument if
-  /// n < k.
+  /// The composed form, with a nominal model of its own, on Simbody (the reference). Throws
+  /// std::invalid_argument if n < k.
   ExtendedOperationalSpaceComputedTorque(std::string name, const RobotSetup& nominal,
                                          DampedLeastSquares dls = DampedLeastSquares::Relative(),
                                          const NullSpacePosture::Defaults& posture = {});
   /// The composed form on a nominal model shared with other blocks (each context queries it
   /// with data of its own).
   ExtendedOperationalSpaceComputedTorque(std::string name,
-                                         std::shared_ptr<const SimbodyModel> nominal,
+                                         std::shared_ptr<const DynamicsModel> nominal,
                                          DampedLeastSquares dls = DampedLeastSquares::Relative(),
                                          const NullSpacePosture::Defaults& posture = {});
   /// The direct form, for `num_joints` joints and a task of `task_dimension` rows.
@@ -54,6 +55,8 @@ class ExtendedOperationalSpaceComputedTorque : public OperationalSpaceLaw {
                                          const NullSpacePosture::Defaults& posture = {});
 
   bool is_direct() const { return model_ == nullptr; }
+  /// The composed form's nominal model; throws std::logic_error in the direct form.
+  const DynamicsModel& model() const;
 
   /// A (k x n) and d (k) from xbar (column-major) and, in the composed form, the state
   /// (allocates; for tests and diagnostics).
@@ -63,7 +66,7 @@ class ExtendedOperationalSpaceComputedTorque : public OperationalSpaceLaw {
  private:
   class Scratch;
   ExtendedOperationalSpaceComputedTorque(std::string name,
-                                         std::shared_ptr<const SimbodyModel> model, int num_joints,
+                                         std::shared_ptr<const DynamicsModel> model, int num_joints,
                                          int task_dimension, DampedLeastSquares dls,
                                          const NullSpacePosture::Defaults& posture);
   std::unique_ptr<BlockScratch> AllocateScratch() const override;
@@ -71,7 +74,7 @@ class ExtendedOperationalSpaceComputedTorque : public OperationalSpaceLaw {
   void TaskModel(const Eigen::VectorXd& xbar, const Eigen::VectorXd* q, const Eigen::VectorXd* v,
                  Scratch* s) const;
 
-  std::shared_ptr<const SimbodyModel> model_;  // null: the direct form
+  std::shared_ptr<const DynamicsModel> model_;  // null: the direct form
   int nb_;
   const InputPort* Xdd_c_ = nullptr;
   const InputPort* xbar_ = nullptr;

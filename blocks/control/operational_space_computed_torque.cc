@@ -2,13 +2,14 @@
 
 #include <cstdint>
 
+#include "plant/make_dynamics_model.h"
 #include "plant/model/task_kinematics.h"
 
 namespace iac {
 
 class OperationalSpaceComputedTorque::Scratch : public BlockScratch, public Torques {
  public:
-  Scratch(const SimbodyModel& model)
+  explicit Scratch(const DynamicsModel& model)
       : Torques(model.num_joints()),
         data(model.MakeData()),
         kin(TaskKinematics::Sized(model.task_kind(), model.num_base_v(), model.num_joints())),
@@ -16,7 +17,7 @@ class OperationalSpaceComputedTorque::Scratch : public BlockScratch, public Torq
         qdd(model.num_joints()),
         pull(model.num_joints()) {}
   std::uint64_t epoch = 0;
-  SimbodyModelData data;
+  DynamicsModelData data;
   TaskKinematics kin;
   Eigen::VectorXd r, qdd, pull;
 };
@@ -24,11 +25,11 @@ class OperationalSpaceComputedTorque::Scratch : public BlockScratch, public Torq
 OperationalSpaceComputedTorque::OperationalSpaceComputedTorque(
     std::string name, const RobotSetup& nominal, DampedLeastSquares dls,
     const NullSpacePosture::Defaults& posture)
-    : OperationalSpaceComputedTorque(std::move(name), std::make_shared<const SimbodyModel>(nominal),
-                                     dls, posture) {}
+    : OperationalSpaceComputedTorque(
+          std::move(name), MakeDynamicsModel(nominal, PlantEngine::kSimbody), dls, posture) {}
 
 OperationalSpaceComputedTorque::OperationalSpaceComputedTorque(
-    std::string name, std::shared_ptr<const SimbodyModel> nominal, DampedLeastSquares dls,
+    std::string name, std::shared_ptr<const DynamicsModel> nominal, DampedLeastSquares dls,
     const NullSpacePosture::Defaults& posture)
     : OperationalSpaceLaw(std::move(name), "OperationalSpaceComputedTorque", nominal->num_joints(),
                           nominal->task_dimension()),

@@ -4,8 +4,8 @@
 #include <string>
 
 #include "blocks/control/operational_space_law.h"
+#include "plant/dynamics_model.h"
 #include "plant/model/robot_setup.h"
-#include "plant/simbody/simbody_model.h"
 
 namespace iac {
 
@@ -14,7 +14,8 @@ namespace iac {
 ///   qdd_c = J_m^# (Xdd_c - J_s_dot xd_s - J_m_dot qd_m - J_s xdd_s)       (49)
 ///   u_m   = Hbar qdd_c + Vbar                                              (51)
 /// with J_s, J_m and the bias J_s_dot xd_s + J_m_dot qd_m from the nominal geometry at the
-/// measured state (a SimbodyModel of `nominal`; only its kinematics are used), and
+/// measured state (a DynamicsModel of `nominal`, plant/dynamics_model.h, on Simbody or
+/// MuJoCo; only its kinematics are used), and
 /// xdd_s the measured spacecraft acceleration. J_m^# is the inverse (n = k) or the
 /// minimum-norm right inverse J_m^T (J_m J_m^T)^-1 (n > k), replaced near a kinematic
 /// singularity (smallest singular value of J_m below "singular_threshold") by the damped
@@ -35,25 +36,25 @@ namespace iac {
 /// "q_rest" (n).
 class OperationalSpaceComputedTorque : public OperationalSpaceLaw {
  public:
-  /// Throws std::invalid_argument naming the block, n and k if the arm has fewer joints
-  /// than the task has rows.
+  /// With a model of `nominal` of its own, on Simbody (the reference). Throws std::invalid_argument
+  /// naming the block, n and k if the arm has fewer joints than the task has rows.
   OperationalSpaceComputedTorque(std::string name, const RobotSetup& nominal,
                                  DampedLeastSquares dls = DampedLeastSquares::Absolute(),
                                  const NullSpacePosture::Defaults& posture = {});
   /// On a nominal model shared with other blocks (each context queries it with data of its
   /// own).
-  OperationalSpaceComputedTorque(std::string name, std::shared_ptr<const SimbodyModel> nominal,
+  OperationalSpaceComputedTorque(std::string name, std::shared_ptr<const DynamicsModel> nominal,
                                  DampedLeastSquares dls = DampedLeastSquares::Absolute(),
                                  const NullSpacePosture::Defaults& posture = {});
 
-  const SimbodyModel& model() const { return *model_; }
+  const DynamicsModel& model() const { return *model_; }
 
  private:
   class Scratch;
   std::unique_ptr<BlockScratch> AllocateScratch() const override;
   const Torques& Solve(const BlockContext& context) const override;
 
-  std::shared_ptr<const SimbodyModel> model_;
+  std::shared_ptr<const DynamicsModel> model_;
   const InputPort* Xdd_c_;
   const InputPort* H_;
   const InputPort* V_;

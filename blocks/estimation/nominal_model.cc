@@ -6,6 +6,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 
+#include "plant/make_dynamics_model.h"
 #include "plant/model/reduced_dynamics.h"
 #include "plant/model/task_kinematics.h"
 
@@ -13,7 +14,7 @@ namespace iac {
 
 class NominalModel::Scratch : public BlockScratch {
  public:
-  Scratch(const SimbodyModel& model, int nb, int n)
+  Scratch(const DynamicsModel& model, int nb, int n)
       : data(model.MakeData()),
         dynamics(ReducedDynamics::Sized(nb, n)),
         x(n * (n + 1)),
@@ -21,7 +22,7 @@ class NominalModel::Scratch : public BlockScratch {
         HsmM(nb, n + 1),
         ldlt(nb) {}
   std::uint64_t epoch = 0;
-  SimbodyModelData data;
+  DynamicsModelData data;
   ReducedDynamics dynamics;
   Eigen::VectorXd x, x_extended;
   Eigen::MatrixXd HsmM;  // H_sm [M | b], nb x (n+1)
@@ -29,9 +30,9 @@ class NominalModel::Scratch : public BlockScratch {
 };
 
 NominalModel::NominalModel(std::string name, const RobotSetup& setup)
-    : NominalModel(std::move(name), std::make_shared<const SimbodyModel>(setup)) {}
+    : NominalModel(std::move(name), MakeDynamicsModel(setup, PlantEngine::kSimbody)) {}
 
-NominalModel::NominalModel(std::string name, std::shared_ptr<const SimbodyModel> model)
+NominalModel::NominalModel(std::string name, std::shared_ptr<const DynamicsModel> model)
     : LeafBlock(std::move(name)),
       model_(std::move(model)),
       n_(model_->num_joints()),
@@ -86,7 +87,7 @@ const NominalModel::Scratch& NominalModel::Update(const BlockContext& context) c
 
 namespace {
 
-void CheckState(const SimbodyModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+void CheckState(const DynamicsModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   if (q.size() != model.num_q() || v.size() != model.num_v() || !q.allFinite() || !v.allFinite()) {
     throw std::invalid_argument("initial estimate: q and v must be finite of sizes " +
                                 std::to_string(model.num_q()) + " and " +
@@ -97,21 +98,21 @@ void CheckState(const SimbodyModel& model, const Eigen::VectorXd& q, const Eigen
 
 }  // namespace
 
-Eigen::VectorXd JointEstimate(const SimbodyModel& model, const Eigen::VectorXd& q,
+Eigen::VectorXd JointEstimate(const DynamicsModel& model, const Eigen::VectorXd& q,
                               const Eigen::VectorXd& v) {
   CheckState(model, q, v);
   Eigen::VectorXd x;
-  SimbodyModelData data = model.MakeData();
+  DynamicsModelData data = model.MakeData();
   model.CalcGeneralizedParameters(data, q, v, &x);
   return x;
 }
 
-Eigen::VectorXd JointAndBaseEstimate(const SimbodyModel& model, const Eigen::VectorXd& q,
+Eigen::VectorXd JointAndBaseEstimate(const DynamicsModel& model, const Eigen::VectorXd& q,
                                      const Eigen::VectorXd& v) {
   CheckState(model, q, v);
   const int n = model.num_joints(), nb = model.num_base_v();
   ReducedDynamics dyn = ReducedDynamics::Sized(nb, n);
-  SimbodyModelData data = model.MakeData();
+  DynamicsModelData data = model.MakeData();
   model.CalcReducedDynamics(data, q, v, &dyn);
   const Eigen::MatrixXd M = dyn.H_m.inverse();
   const Eigen::VectorXd b = -M * dyn.V_m;
@@ -135,12 +136,12 @@ Eigen::VectorXd JointAndBaseEstimate(const SimbodyModel& model, const Eigen::Vec
   return x;
 }
 
-Eigen::VectorXd TaskEstimate(const SimbodyModel& model, const Eigen::VectorXd& q,
+Eigen::VectorXd TaskEstimate(const DynamicsModel& model, const Eigen::VectorXd& q,
                              const Eigen::VectorXd& v) {
   const Eigen::VectorXd xs = JointAndBaseEstimate(model, q, v);
   const int n = model.num_joints(), nb = model.num_base_v();
   TaskKinematics kin = TaskKinematics::Sized(model.task_kind(), nb, n);
-  SimbodyModelData data = model.MakeData();
+  DynamicsModelData data = model.MakeData();
   model.CalcTaskKinematics(data, q, v, &kin);
   const int r = n + 1, k = model.task_dimension();
   const Eigen::Map<const Eigen::MatrixXd> X(xs.data(), r, n + nb);  // column j = row j

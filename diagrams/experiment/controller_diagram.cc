@@ -9,6 +9,7 @@
 #include "framework/diagram_builder.h"
 #include "framework/primitives/mux.h"
 #include "framework/primitives/zero_order_hold.h"
+#include "plant/make_dynamics_model.h"
 
 namespace iac {
 
@@ -82,7 +83,7 @@ class ControllerBuild {
     static_cast<EstimatorSettings&>(config) = a;
     config.sample_period = s_.controller.sample_period;
     if (a.initial_estimate == InitialEstimate::kNominal) {
-      const SimbodyModel& model = Model();
+      const DynamicsModel& model = Model();
       config.initial_estimate = direct_     ? TaskEstimate(model, q0_, v0_)
                                 : extended_ ? JointAndBaseEstimate(model, q0_, v0_)
                                             : JointEstimate(model, q0_, v0_);
@@ -147,17 +148,18 @@ class ControllerBuild {
     return law.output("u");
   }
 
-  /// The controller's nominal model, one Simbody system for every block that queries it
-  /// (each context of each block with data of its own), built when first needed.
-  const std::shared_ptr<const SimbodyModel>& SharedModel() {
-    if (model_ == nullptr) model_ = std::make_shared<const SimbodyModel>(nominal_);
+  /// The controller's nominal model on the scenario's controller.model.engine, one model for
+  /// every block that queries it (each context of each block with data of its own), built
+  /// when first needed.
+  const std::shared_ptr<const DynamicsModel>& SharedModel() {
+    if (model_ == nullptr) model_ = MakeDynamicsModel(nominal_, ControllerModelEngine(s_));
     return model_;
   }
-  const SimbodyModel& Model() { return *SharedModel(); }
+  const DynamicsModel& Model() { return *SharedModel(); }
 
   const Scenario& s_;
   const RobotSetup& nominal_;
-  std::shared_ptr<const SimbodyModel> model_;
+  std::shared_ptr<const DynamicsModel> model_;
   const Eigen::VectorXd& q0_;
   const Eigen::VectorXd& v0_;
   DiagramBuilder b_;

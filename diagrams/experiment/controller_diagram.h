@@ -17,6 +17,9 @@ namespace iac {
 /// or the fixed nominal model ("model", eq. 46) — and the sample-and-hold ("hold") that
 /// makes it a sampled controller (the law is evaluated at the samples t_k from the
 /// measurements at t_k; vd_s at t_k was produced by u_(k-1): eq. 51's sampled loop).
+/// The nominal model, the laws' task kinematics and the estimator's xbar(0) query one
+/// DynamicsModel of `nominal` on ControllerModelEngine(scenario) (controller.model.engine,
+/// default the plant's; plant/make_dynamics_model.h).
 ///
 /// Exported inputs (only those the scenario's law and adaptation need):
 ///   X_d, Xd_d, Xdd_d   the desired task motion (the trajectory's)

@@ -140,6 +140,9 @@ struct Scenario {
     Eigen::VectorXd q_rest;               ///< n; empty: the initial joints
     /// The payloads the controller's model believes in (its nominal model).
     std::vector<PayloadSpec> model_payloads;
+    /// The engine of the controller's model (plant/make_dynamics_model.h); empty: the
+    /// plant's (Scenario::plant). See ControllerModelEngine.
+    std::optional<PlantEngine> model_engine;
   };
 
   /// The estimator's and the inverse estimate's own settings (form, k0, reset_period,
@@ -188,5 +191,11 @@ struct Scenario {
   };
   LoadedRobot loaded_robot;
 };
+
+/// The engine the controller's model queries run on: controller.model_engine if the scenario
+/// names one, else the plant's engine.
+inline PlantEngine ControllerModelEngine(const Scenario& scenario) {
+  return scenario.controller.model_engine.value_or(scenario.plant);
+}
 
 }  // namespace iac

@@ -64,6 +64,12 @@ std::optional<double> ReadOptionalTime(const YamlNode& node) {
   return t;
 }
 
+/// "simbody" or "mujoco" (plant.engine, controller.model.engine).
+PlantEngine ReadEngine(const YamlNode& node) {
+  return node.Choice<PlantEngine>(
+      {{"simbody", PlantEngine::kSimbody}, {"mujoco", PlantEngine::kMujoco}});
+}
+
 /// Runs `check` and turns a RobotModelError or std::invalid_argument it throws into an
 /// InputError at `node`.
 template <class Check>
@@ -170,10 +176,7 @@ Scenario ScenarioReader::Read(const YamlNode& root, const std::string& directory
   if (const auto v = map.Optional("controller")) ReadController(*v);
   if (const auto v = map.Optional("adaptation")) ReadAdaptation(*v);
   if (const auto v = map.Optional("plant")) {
-    scenario_.plant = v->Map({"engine"})
-                          .Required("engine")
-                          .Choice<PlantEngine>({{"simbody", PlantEngine::kSimbody},
-                                                {"mujoco", PlantEngine::kMujoco}});
+    scenario_.plant = ReadEngine(v->Map({"engine"}).Required("engine"));
   }
   if (const auto v = map.Optional("integrator")) ReadIntegrator(*v);
   if (const auto v = map.Optional("duration")) scenario_.duration = v->Number(kPositive);
@@ -442,8 +445,9 @@ void ScenarioReader::ReadController(const YamlNode& node) {
     if (const auto q = ns.Optional("q_rest")) c.q_rest = q->Vector(n());
   }
   if (const auto v = map.Optional("model")) {
-    const YamlNode model = v->Map({"payloads"});
+    const YamlNode model = v->Map({"payloads", "engine"});
     if (const auto p = model.Optional("payloads")) c.model_payloads = ReadPayloads(*p);
+    if (const auto e = model.Optional("engine")) c.model_engine = ReadEngine(*e);
   }
 }
 

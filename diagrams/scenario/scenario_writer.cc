@@ -121,7 +121,7 @@ void WritePath(YamlWriter& out, const Scenario::Path& path, TaskKind kind) {
   out.EndMap();
 }
 
-void WriteController(YamlWriter& out, const Scenario::Controller& c) {
+void WriteController(YamlWriter& out, const Scenario::Controller& c, PlantEngine plant) {
   out.Key("controller").BeginMap();
   out.Key("law").Value(LawName(c.law));
   out.Key("extended_form").Value(FormName(c.extended_form));
@@ -142,6 +142,10 @@ void WriteController(YamlWriter& out, const Scenario::Controller& c) {
   out.Key("model").BeginMap();
   out.Key("payloads");
   WritePayloads(out, c.model_payloads);
+  // Written only where it differs from its default, the plant's engine.
+  if (c.model_engine.value_or(plant) != plant) {
+    out.Key("engine").Value(PlantEngineName(*c.model_engine));
+  }
   out.EndMap();
   out.EndMap();
 }
@@ -202,7 +206,7 @@ std::string WriteScenarioYaml(const Scenario& scenario) {
   WritePayloads(out, scenario.payloads);
   WriteTask(out, scenario.task);
   WritePath(out, scenario.path, scenario.task.kind);
-  WriteController(out, scenario.controller);
+  WriteController(out, scenario.controller, scenario.plant);
   WriteAdaptation(out, scenario.adaptation);
   WriteSimulation(out, scenario);
   out.EndMap();

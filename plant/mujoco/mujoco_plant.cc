@@ -13,6 +13,7 @@
 #include "plant/mujoco/mujoco_coordinates.h"
 #include "plant/mujoco/mujoco_load.h"
 #include "plant/mujoco/mujoco_mjcf.h"
+#include "plant/mujoco/mujoco_task.h"
 
 namespace iac {
 namespace {
@@ -34,24 +35,6 @@ Vector7d VectorFromPose(const Eigen::Isometry3d& X) {
   Vector7d pose;
   pose << WxyzFromQuaternion(CanonicalQuaternion(Eigen::Quaterniond(X.linear()))), X.translation();
   return pose;
-}
-
-/// X_WB of MuJoCo body `body` (xmat is row-major).
-Eigen::Isometry3d BodyPose(const mjData& data, int body) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data.xmat + 9 * body);
-  X.translation() = Eigen::Map<const Eigen::Vector3d>(data.xpos + 3 * body);
-  return X;
-}
-
-/// The spatial vector `com_based` of body `body` (MuJoCo's cvel or cacc: [angular; linear]
-/// at the subtree centre of mass of its root, in W's axes) at the point `point` in W.
-Vector6d AtPoint(const mjModel& model, const mjData& data, const mjtNum* com_based, int body,
-                 const Eigen::Vector3d& point) {
-  Vector6d out;
-  mju_transformSpatial(out.data(), com_based, 0, point.data(),
-                       data.subtree_com + 3 * model.body_rootid[body], nullptr);
-  return out;
 }
 
 /// body_subtreemass from body_mass (as mj_setConst computes it).
@@ -127,14 +110,9 @@ struct MujocoPlant::Impl {
         nbq(nq - n),
         nbv(nv - n),
         kind(setup.task.kind),
-        planar_base(setup.robot.base_kind() == BaseKind::kPlanar) {
+        planar_base(setup.robot.base_kind() == BaseKind::kPlanar),
+        task(setup, *model) {
     const RobotModel& robot = setup.robot;
-    const RobotFrame& frame = robot.frame(setup.task_frame_name());
-    task_body = BodyId(*model, robot.bodies()[frame.body].name);
-    const Eigen::Isometry3d X_BT = frame.pose * setup.task.offset;
-    task_station = X_BT.translation();
-    R_BT = X_BT.linear();
-    if (planar_base) X_WP = robot.base_pose();
     for (const Payload& p : setup.payloads) {
       const RobotFrame& f = robot.frame(p.frame);
       const int body = BodyId(*model, p.name);
@@ -151,10 +129,7 @@ struct MujocoPlant::Impl {
   int n, nq, nv, nbq, nbv;
   TaskKind kind;
   bool planar_base;
-  int task_body = 0;             // the MuJoCo body carrying the task frame T
-  Eigen::Vector3d task_station;  // T's origin in that body, m
-  Eigen::Matrix3d R_BT;
-  Eigen::Isometry3d X_WP = Eigen::Isometry3d::Identity();  // the task plane (planar base)
+  MujocoTask task;
   std::vector<PayloadSlot> payloads;
 };
 
@@ -170,7 +145,7 @@ class MujocoPlant::Scratch : public BlockScratch {
         qacc(impl.nv),
         product(impl.nv),
         vdot(impl.nv),
-        row(impl.nv),
+        task_scratch(impl.task.MakeScratch(impl.nv)),
         jacp(3, impl.nv),
         jacr(3, impl.nv),
         J(TaskDimension(impl.kind), impl.nv),
@@ -214,9 +189,9 @@ class MujocoPlant::Scratch : public BlockScratch {
   std::uint64_t task_epoch = 0, model_epoch = 0;
   Eigen::VectorXd qfrc, qacc, product;  // MuJoCo's order (product: M qvel)
   Eigen::VectorXd vdot;                 // ours
-  Eigen::VectorXd row;                  // one Jacobian row, converted
-  RowJacobian jacp, jacr;               // mj_jac's, MuJoCo's order
-  Eigen::MatrixXd J;                    // the task's, ours
+  MujocoTask::Scratch task_scratch;
+  RowJacobian jacp, jacr;  // mj_jac's at a payload (Grasp), MuJoCo's order
+  Eigen::MatrixXd J;       // the task's, ours
   Eigen::VectorXd bias;
   Eigen::MatrixXd full_m, H;
   Eigen::VectorXd V;
@@ -384,34 +359,8 @@ MujocoPlant::Scratch& MujocoPlant::Task(const BlockContext& context) const {
   Scratch& s = Kinematics(context);
   if (s.task_epoch == context.epoch()) return s;
   const Impl& m = *impl_;
-  const mjModel* model = s.model.get();
-  mjData* data = s.data.get();
-  const Eigen::Isometry3d X_WB = BodyPose(*data, m.task_body);
-  const Eigen::Vector3d p = X_WB * m.task_station;
-  mj_jac(model, data, s.jacp.data(), s.jacr.data(), p.data(), m.task_body);
-  // The bias J_dot v: the task point's acceleration at qacc = 0 (data->qacc stays zero).
-  mj_rnePostConstraint(model, data);
-  Vector6d a = AtPoint(*model, *data, data->cacc + 6 * m.task_body, m.task_body, p);
-  const Vector6d V = AtPoint(*model, *data, data->cvel + 6 * m.task_body, m.task_body, p);
-  a.tail<3>() += V.head<3>().cross(V.tail<3>());  // spatial to classical
-  const auto q = q_->Get(context);
-  const auto set_row = [&](int r, const auto& mujoco_row) {
-    m.coordinates.VFromQvel(q, mujoco_row.transpose(), s.row);
-    s.J.row(r) = s.row.transpose();
-  };
-  if (m.kind == TaskKind::kPlanarPosition) {
-    const Eigen::Matrix<double, 2, 3> R_PW = m.X_WP.linear().transpose().topRows<2>();
-    s.jacr.topRows<2>().noalias() = R_PW * s.jacp;  // jacr is not needed: a workspace
-    for (int r = 0; r < 2; ++r) set_row(r, s.jacr.row(r));
-    s.bias = R_PW * a.tail<3>();
-  } else if (m.kind == TaskKind::kPosition) {
-    for (int r = 0; r < 3; ++r) set_row(r, s.jacp.row(r));
-    s.bias = a.tail<3>();
-  } else {
-    for (int r = 0; r < 3; ++r) set_row(r, s.jacr.row(r));
-    for (int r = 0; r < 3; ++r) set_row(3 + r, s.jacp.row(r));
-    s.bias = a;
-  }
+  m.task.CalcJacobianAndBias(*s.model, *s.data, m.coordinates, q_->Get(context), s.task_scratch,
+                             s.J, s.bias);
   s.task_epoch = context.epoch();
   return s;
 }
@@ -433,9 +382,9 @@ MujocoPlant::Scratch& MujocoPlant::TrueModel(const BlockContext& context) const 
 
 void MujocoPlant::HeldPayloadState(const Scratch& s, int k, VectorRef pose, VectorRef twist) const {
   const int b = impl_->payloads[k].body;
-  const Eigen::Isometry3d X_WP = BodyPose(*s.data, b);
+  const Eigen::Isometry3d X_WP = MujocoBodyPose(*s.data, b);
   pose = VectorFromPose(X_WP);
-  twist = AtPoint(*s.model, *s.data, s.data->cvel + 6 * b, b, X_WP.translation());
+  twist = MujocoAtPoint(*s.model, *s.data, s.data->cvel + 6 * b, b, X_WP.translation());
 }
 
 // ---------------------------------------------------------------- derivatives and outputs
@@ -518,31 +467,12 @@ void MujocoPlant::CalcKineticEnergy(const BlockContext& context, VectorRef y) co
 }
 
 void MujocoPlant::CalcEePose(const BlockContext& context, VectorRef y) const {
-  const Impl& m = *impl_;
-  const Scratch& s = Kinematics(context);
-  const Eigen::Isometry3d X_WB = BodyPose(*s.data, m.task_body);
-  const Eigen::Vector3d p = X_WB * m.task_station;
-  if (m.kind == TaskKind::kPose) {
-    y << WxyzFromQuaternion(CanonicalQuaternion(Eigen::Quaterniond(X_WB.linear() * m.R_BT))), p;
-  } else if (m.kind == TaskKind::kPosition) {
-    y = p;
-  } else {
-    y = (m.X_WP.inverse() * p).head<2>();
-  }
+  impl_->task.CalcPose(*Kinematics(context).data, y);
 }
 
 void MujocoPlant::CalcEeVelocity(const BlockContext& context, VectorRef y) const {
-  const Impl& m = *impl_;
   const Scratch& s = Kinematics(context);
-  const Eigen::Vector3d p = BodyPose(*s.data, m.task_body) * m.task_station;
-  const Vector6d V = AtPoint(*s.model, *s.data, s.data->cvel + 6 * m.task_body, m.task_body, p);
-  if (m.kind == TaskKind::kPose) {
-    y = V;
-  } else if (m.kind == TaskKind::kPosition) {
-    y = V.tail<3>();
-  } else {
-    y = (m.X_WP.linear().transpose() * V.tail<3>()).head<2>();
-  }
+  impl_->task.CalcVelocity(*s.model, *s.data, y);
 }
 
 void MujocoPlant::CalcEeAcceleration(const BlockContext& context, VectorRef y) const {
@@ -557,7 +487,7 @@ void MujocoPlant::CalcPayloadPoses(const BlockContext& context, VectorRef y) con
   const Scratch& s = Kinematics(context);
   for (int k = 0; k < num_payloads(); ++k) {
     if (held_[k]->Get(context)) {
-      y.segment<7>(7 * k) = VectorFromPose(BodyPose(*s.data, impl_->payloads[k].body));
+      y.segment<7>(7 * k) = VectorFromPose(MujocoBodyPose(*s.data, impl_->payloads[k].body));
     } else {
       y.segment<7>(7 * k) = VectorFromPose(PoseFromVector(pose_[k]->Get(context)));
     }
@@ -570,7 +500,7 @@ void MujocoPlant::CalcPayloadVelocities(const BlockContext& context, VectorRef y
     const int b = impl_->payloads[k].body;
     if (held_[k]->Get(context)) {
       const Eigen::Vector3d origin = Eigen::Map<const Eigen::Vector3d>(s.data->xpos + 3 * b);
-      y.segment<6>(6 * k) = AtPoint(*s.model, *s.data, s.data->cvel + 6 * b, b, origin);
+      y.segment<6>(6 * k) = MujocoAtPoint(*s.model, *s.data, s.data->cvel + 6 * b, b, origin);
     } else {
       y.segment<6>(6 * k) = twist_[k]->Get(context);
     }
@@ -616,7 +546,7 @@ void MujocoPlant::Grasp(int k, const BlockContext& pre, StateUpdate& next) const
   // Caught where it is: X_FP = X_WF^-1 X_WP.
   const auto pose = pose_[k]->Get(pre);
   const Eigen::Isometry3d X_WP = PoseFromVector(pose);
-  const Eigen::Isometry3d X_WF = BodyPose(*s.data, slot.frame_body) * slot.X_BF;
+  const Eigen::Isometry3d X_WF = MujocoBodyPose(*s.data, slot.frame_body) * slot.X_BF;
   const Vector7d X_FP = VectorFromPose(X_WF.inverse() * X_WP);
   // The robot holding it there (the scratch's model until the next sync), at the same q, v.
   s.SetPayload(slot, k, true, X_FP);
@@ -633,7 +563,7 @@ void MujocoPlant::Grasp(int k, const BlockContext& pre, StateUpdate& next) const
   // Its momentum relative to its frame's motion, h = M_P (V_P - J_P v-): [L about P; p] in W.
   const Eigen::Vector3d o = X_WP.translation();
   const Vector6d relative =
-      twist_[k]->Get(pre) - AtPoint(*model, *data, data->cvel + 6 * slot.body, slot.body, o);
+      twist_[k]->Get(pre) - MujocoAtPoint(*model, *data, data->cvel + 6 * slot.body, slot.body, o);
   const SystemMomentum h = slot.free.CalcMomentum(pose, relative);
   const Eigen::Vector3d L_P = h.angular + (h.center_of_mass - o).cross(h.linear);
   // The impulse J_P^T h on the robot: v+ = v- + M^-1 J_P^T h, solved in MuJoCo's coordinates.

@@ -1,8 +1,6 @@
 #include "plant/simbody/simbody_model.h"
 
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 #include "plant/model/dynamics_reduction.h"
 #include "plant/simbody/simbody_system.h"
@@ -11,20 +9,19 @@
 namespace iac {
 
 struct SimbodyModel::Impl {
-  explicit Impl(const RobotSetup& s)
-      : setup(s.Validated()),
-        system(setup.robot, setup.payloads, SimbodySystem::PayloadMode::kWelded),
+  explicit Impl(const RobotSetup& setup)
+      : system(setup.robot, setup.payloads, SimbodySystem::PayloadMode::kWelded),
         task(system, setup.task, setup.task_frame_name()),
         nb(system.num_robot_u() - system.num_joints()) {}
 
-  RobotSetup setup;
   SimbodySystem system;
   SimbodyTask task;
   int nb;
 };
 
-struct SimbodyModelData::Impl {
-  explicit Impl(const SimbodyModel::Impl& m)
+/// One caller's workspace: a Simbody State at the last (q, v), H, C and their reduction.
+struct SimbodyModel::Data : DynamicsModelData::Workspace {
+  explicit Data(const SimbodyModel::Impl& m, int k)
       : model(&m),
         task_scratch(m.task.MakeScratch()),
         reduction(m.nb, m.system.num_joints()),
@@ -35,7 +32,7 @@ struct SimbodyModelData::Impl {
     last_v.setConstant(nu, std::nan(""));
     H.setZero(nu, nu);
     C.setZero(nu);
-    J.setZero(m.setup.task.dimension(), nu);
+    J.setZero(k, nu);
     M_simbody.resize(nu, nu);
     C_simbody.resize(nu);
   }
@@ -70,7 +67,7 @@ struct SimbodyModelData::Impl {
     dynamics_valid = true;
   }
 
-  const SimbodyModel::Impl* model;  // the model that made this data
+  const SimbodyModel::Impl* model;
   SimbodyTask::Scratch task_scratch;
   DynamicsReduction reduction;
   ReducedDynamics reduced;  // at the current configuration
@@ -86,54 +83,32 @@ struct SimbodyModelData::Impl {
   Eigen::MatrixXd J;  // k x nu
 };
 
-SimbodyModelData::SimbodyModelData(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
-SimbodyModelData::~SimbodyModelData() = default;
-SimbodyModelData::SimbodyModelData(SimbodyModelData&&) noexcept = default;
-SimbodyModelData& SimbodyModelData::operator=(SimbodyModelData&&) noexcept = default;
-
-SimbodyModel::SimbodyModel(const RobotSetup& setup) : impl_(std::make_unique<Impl>(setup)) {}
+SimbodyModel::SimbodyModel(const RobotSetup& setup)
+    : DynamicsModel(setup, PlantEngine::kSimbody, "SimbodyModel"),
+      impl_(std::make_unique<Impl>(this->setup())) {}
 SimbodyModel::~SimbodyModel() = default;
-SimbodyModel::SimbodyModel(SimbodyModel&&) noexcept = default;
-SimbodyModel& SimbodyModel::operator=(SimbodyModel&&) noexcept = default;
 
-const RobotSetup& SimbodyModel::setup() const { return impl_->setup; }
-int SimbodyModel::num_joints() const { return impl_->system.num_joints(); }
-int SimbodyModel::num_base_v() const { return impl_->nb; }
-int SimbodyModel::num_q() const { return impl_->system.num_robot_q(); }
-int SimbodyModel::num_v() const { return impl_->system.num_robot_u(); }
-
-SimbodyModelData SimbodyModel::MakeData() const {
-  return SimbodyModelData(std::make_unique<SimbodyModelData::Impl>(*impl_));
+std::unique_ptr<DynamicsModelData::Workspace> SimbodyModel::MakeWorkspace() const {
+  return std::make_unique<Data>(*impl_, task_dimension());
 }
 
-SimbodyModelData::Impl& SimbodyModel::At(SimbodyModelData& data, const char* query,
-                                         const Eigen::VectorXd& q, const Eigen::VectorXd& v) const {
-  if (data.impl_ == nullptr || data.impl_->model != impl_.get()) {
-    throw std::invalid_argument("SimbodyModel::" + std::string(query) +
-                                ": the data was made by another model (or moved from); make it "
-                                "with this model's MakeData()");
-  }
-  const int nq = num_q(), nu = num_v();
-  if (q.size() != nq || v.size() != nu) {
-    throw std::invalid_argument("SimbodyModel::" + std::string(query) + ": q and v must have " +
-                                std::to_string(nq) + " and " + std::to_string(nu) +
-                                " entries (plant/model/coordinates.h), got " +
-                                std::to_string(q.size()) + " and " + std::to_string(v.size()));
-  }
-  data.impl_->SetConfiguration(q, v);
-  return *data.impl_;
+SimbodyModel::Data& SimbodyModel::At(Workspace& workspace, const Eigen::VectorXd& q,
+                                     const Eigen::VectorXd& v) const {
+  Data& d = static_cast<Data&>(workspace);  // DynamicsModel checked that this model made it
+  d.SetConfiguration(q, v);
+  return d;
 }
 
-void SimbodyModel::CalcReducedDynamics(SimbodyModelData& data, const Eigen::VectorXd& q,
-                                       const Eigen::VectorXd& v, ReducedDynamics* out) const {
-  SimbodyModelData::Impl& d = At(data, "CalcReducedDynamics", q, v);
+void SimbodyModel::DoCalcReducedDynamics(Workspace& workspace, const Eigen::VectorXd& q,
+                                         const Eigen::VectorXd& v, ReducedDynamics* out) const {
+  Data& d = At(workspace, q, v);
   d.EnsureDynamics();
   *out = d.reduced;
 }
 
-void SimbodyModel::CalcTaskKinematics(SimbodyModelData& data, const Eigen::VectorXd& q,
-                                      const Eigen::VectorXd& v, TaskKinematics* out) const {
-  SimbodyModelData::Impl& d = At(data, "CalcTaskKinematics", q, v);
+void SimbodyModel::DoCalcTaskKinematics(Workspace& workspace, const Eigen::VectorXd& q,
+                                        const Eigen::VectorXd& v, TaskKinematics* out) const {
+  Data& d = At(workspace, q, v);
   d.EnsureDynamics();
   const SimbodyTask& task = impl_->task;
   const int n = num_joints(), nb = impl_->nb;
@@ -147,16 +122,16 @@ void SimbodyModel::CalcTaskKinematics(SimbodyModelData& data, const Eigen::Vecto
   if (nb > 0) out->J_star.noalias() -= out->J_s * d.reduction.base_solve();
 }
 
-void SimbodyModel::CalcGeneralizedParameters(SimbodyModelData& data, const Eigen::VectorXd& q,
-                                             const Eigen::VectorXd& v, Eigen::VectorXd* x) const {
-  SimbodyModelData::Impl& d = At(data, "CalcGeneralizedParameters", q, v);
+void SimbodyModel::DoCalcGeneralizedParameters(Workspace& workspace, const Eigen::VectorXd& q,
+                                               const Eigen::VectorXd& v, Eigen::VectorXd* x) const {
+  Data& d = At(workspace, q, v);
   d.EnsureDynamics();
   d.reduction.GeneralizedParameters(d.reduced, x);
 }
 
-SystemMomentum SimbodyModel::CalcMomentum(SimbodyModelData& data, const Eigen::VectorXd& q,
-                                          const Eigen::VectorXd& v) const {
-  const SimbodyModelData::Impl& d = At(data, "CalcMomentum", q, v);
+SystemMomentum SimbodyModel::DoCalcMomentum(Workspace& workspace, const Eigen::VectorXd& q,
+                                            const Eigen::VectorXd& v) const {
+  const Data& d = At(workspace, q, v);
   const SimTK::SpatialVec h = impl_->system.matter().calcSystemCentralMomentum(d.state);
   const SimTK::Vec3 c = impl_->system.matter().calcSystemMassCenterLocationInGround(d.state);
   SystemMomentum out;
@@ -166,44 +141,10 @@ SystemMomentum SimbodyModel::CalcMomentum(SimbodyModelData& data, const Eigen::V
   return out;
 }
 
-double SimbodyModel::CalcKineticEnergy(SimbodyModelData& data, const Eigen::VectorXd& q,
-                                       const Eigen::VectorXd& v) const {
-  const SimbodyModelData::Impl& d = At(data, "CalcKineticEnergy", q, v);
+double SimbodyModel::DoCalcKineticEnergy(Workspace& workspace, const Eigen::VectorXd& q,
+                                         const Eigen::VectorXd& v) const {
+  const Data& d = At(workspace, q, v);
   return impl_->system.matter().calcKineticEnergy(d.state);
-}
-
-void SimbodyModel::PackGeneralizedParameters(const Eigen::MatrixXd& M, const Eigen::VectorXd& b,
-                                             Eigen::VectorXd* x) {
-  const int n = static_cast<int>(b.size());
-  if (M.rows() != n || M.cols() != n) {
-    throw std::invalid_argument("SimbodyModel::PackGeneralizedParameters: M must be " +
-                                std::to_string(n) + " x " + std::to_string(n) +
-                                " (the size of b), got " + std::to_string(M.rows()) + " x " +
-                                std::to_string(M.cols()));
-  }
-  x->resize(n * (n + 1));
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) (*x)[i * (n + 1) + j] = M(i, j);
-    (*x)[i * (n + 1) + n] = b[i];
-  }
-}
-
-void SimbodyModel::UnpackGeneralizedParameters(const Eigen::VectorXd& x, Eigen::MatrixXd* M,
-                                               Eigen::VectorXd* b) {
-  const int size = static_cast<int>(x.size());
-  int n = static_cast<int>(std::lround((std::sqrt(1.0 + 4.0 * size) - 1.0) / 2.0));
-  if (n < 1 || n * (n + 1) != size) {
-    throw std::invalid_argument(
-        "SimbodyModel::UnpackGeneralizedParameters: x must have n (n + 1) entries for some "
-        "n >= 1, got " +
-        std::to_string(size));
-  }
-  M->resize(n, n);
-  b->resize(n);
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) (*M)(i, j) = x[i * (n + 1) + j];
-    (*b)[i] = x[i * (n + 1) + n];
-  }
 }
 
 }  // namespace iac

@@ -126,7 +126,7 @@ TEST(BlocksAllocation, ModelBasedBlocksDoNotAllocate) {
   // plant/'s model queries are outside blocks/: count what they allocate by themselves and
   // require the blocks to add nothing on top.
   SimbodyModel bare(PlanarSetup(p));
-  SimbodyModelData bare_data = bare.MakeData();
+  DynamicsModelData bare_data = bare.MakeData();
   ReducedDynamics d = ReducedDynamics::Sized(3, 2);
   TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
   Eigen::VectorXd x(6);

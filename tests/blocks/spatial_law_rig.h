@@ -15,6 +15,7 @@
 #include "plant/model/reduced_dynamics.h"
 #include "plant/model/robot_setup.h"
 #include "plant/model/task_kinematics.h"
+#include "plant/simbody/simbody_model.h"
 #include "plant/simbody/simbody_plant.h"
 #include "plant/urdf/shipped_robots.h"
 #include "plant/urdf/urdf_loader.h"
@@ -94,7 +95,7 @@ struct ExactModel {
       : model(truth),
         dynamics(ReducedDynamics::Sized(model.num_base_v(), model.num_joints())),
         kinematics(TaskKinematics::Sized(truth.task.kind, model.num_base_v(), model.num_joints())) {
-    SimbodyModelData data = model.MakeData();
+    DynamicsModelData data = model.MakeData();
     model.CalcReducedDynamics(data, state.q, state.v, &dynamics);
     model.CalcTaskKinematics(data, state.q, state.v, &kinematics);
   }

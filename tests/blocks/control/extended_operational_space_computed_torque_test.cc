@@ -10,6 +10,7 @@
 #include "plant/model/planar_setup.h"
 #include "plant/model/reduced_dynamics.h"
 #include "plant/model/task_kinematics.h"
+#include "plant/simbody/simbody_model.h"
 #include "tests/blocks/robot_test_state.h"
 #include "tests/blocks/spatial_law_rig.h"
 
@@ -28,7 +29,7 @@ Eigen::Vector2d EndEffectorAcceleration(const RobotParameters& truth, const Eige
   Eigen::VectorXd qdd, xdd_s;
   oracle.Accelerations(u, &qdd, &xdd_s);
   SimbodyModel model(PlanarSetup(truth));
-  SimbodyModelData model_data = model.MakeData();
+  DynamicsModelData model_data = model.MakeData();
   TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
   model.CalcTaskKinematics(model_data, q, v, &kin);
   return kin.J_s * xdd_s + kin.J_m * qdd + kin.bias;
@@ -80,7 +81,7 @@ TEST(ExtendedOperationalSpaceComputedTorque, IsTheFixedPointOfTheHeldLaw) {
   OperationalSpaceComputedTorque held("held", PlanarSetup(truth));
   auto held_context = held.CreateDefaultContext();
   ReducedDynamics d = ReducedDynamics::Sized(3, 2);
-  SimbodyModelData data = held.model().MakeData();
+  DynamicsModelData data = held.model().MakeData();
   held.model().CalcReducedDynamics(data, TestQ(), TestV(), &d);
   held_context->FixInput(held.input("Xdd_c"), Xdd_c);
   held_context->FixInput(held.input("H"), Eigen::VectorXd(d.H_m.reshaped()));

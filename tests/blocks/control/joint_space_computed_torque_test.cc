@@ -44,7 +44,7 @@ TEST(JointSpaceComputedTorque, ExactModelGivesTheCommandedJointAccelerationOnThe
   for (double payload : {0.0, 200.0}) {
     const RobotParameters truth = PaperRobot(payload);
     SimbodyModel model(PlanarSetup(truth));
-    SimbodyModelData model_data = model.MakeData();
+    DynamicsModelData model_data = model.MakeData();
     ReducedDynamics d = ReducedDynamics::Sized(3, 2);
     model.CalcReducedDynamics(model_data, TestQ(), TestV(), &d);
     JointSpaceComputedTorque law("law", 2);  // k_p = k_v = 4

@@ -28,7 +28,7 @@ struct Rig {
         law("law", PlanarSetup(truth)),
         oracle(truth, q, v),
         context(law.CreateDefaultContext()) {
-    SimbodyModelData data = law.model().MakeData();
+    DynamicsModelData data = law.model().MakeData();
     law.model().CalcReducedDynamics(data, q, v, &dyn);
     law.model().CalcTaskKinematics(data, q, v, &kin);
     context->FixInput(law.input("H"), Eigen::VectorXd(dyn.H_m.reshaped()));

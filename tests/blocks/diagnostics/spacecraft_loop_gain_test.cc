@@ -47,7 +47,7 @@ double ClosedFormRho(const RobotParameters& p, const Eigen::VectorXd& q) {
 // rho(G) from the model's own queries, by another factorization and eigen-solver path.
 double ModelRho(const RobotParameters& p, const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   const SimbodyModel model(PlanarSetup(p));
-  SimbodyModelData model_data = model.MakeData();
+  DynamicsModelData model_data = model.MakeData();
   ReducedDynamics d = ReducedDynamics::Sized(3, 2);
   TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
   model.CalcReducedDynamics(model_data, q, v, &d);
@@ -62,7 +62,7 @@ Eigen::VectorXd InitialQ(const RobotParameters& p) { return PlanarInitialQ(p); }
 void TrueHJ(const RobotParameters& p, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
             Eigen::MatrixXd* H, Eigen::MatrixXd* J) {
   const SimbodyModel model(PlanarSetup(p));
-  SimbodyModelData model_data = model.MakeData();
+  DynamicsModelData model_data = model.MakeData();
   ReducedDynamics d = ReducedDynamics::Sized(3, 2);
   TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
   model.CalcReducedDynamics(model_data, q, v, &d);

@@ -7,6 +7,7 @@
 #include "plant/model/planar_setup.h"
 #include "plant/model/reduced_dynamics.h"
 #include "plant/model/task_kinematics.h"
+#include "plant/simbody/simbody_model.h"
 #include "tests/blocks/robot_test_state.h"
 
 namespace iac {
@@ -31,7 +32,7 @@ TEST(NominalModel, OutputsTheReducedModelOfEq46) {
   context->FixInput(model.input("q"), TestQ());
   context->FixInput(model.input("v"), TestV());
   SimbodyModel reference(PlanarSetup(p));
-  SimbodyModelData reference_data = reference.MakeData();
+  DynamicsModelData reference_data = reference.MakeData();
   ReducedDynamics d = ReducedDynamics::Sized(3, 2);
   reference.CalcReducedDynamics(reference_data, TestQ(), TestV(), &d);
   const Eigen::MatrixXd H = Eigen::MatrixXd(context->EvalMatrix(model.output("H")));
@@ -59,7 +60,7 @@ TEST(NominalModel, EstimatesPredictThePlantsAccelerations) {
   Unpack(xs, 5, 2, &M, &b);
   Unpack(TaskEstimate(model.model(), TestQ(), TestV()), 2, 2, &A, &d);
   TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
-  SimbodyModelData data = model.model().MakeData();
+  DynamicsModelData data = model.model().MakeData();
   model.model().CalcTaskKinematics(data, TestQ(), TestV(), &kin);
   for (const Eigen::Vector2d& u :
        {Eigen::Vector2d(0, 0), Eigen::Vector2d(30.0, -12.0), Eigen::Vector2d(-5.0, 40.0)}) {

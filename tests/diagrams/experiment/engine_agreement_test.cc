@@ -1,7 +1,7 @@
 // The MuJoCo plant against the Simbody plant in the closed loop: every planar experiment
 // of the paper run to its full 10 s (or its divergence) on either engine (about 1 s of wall
 // time per pair in Release), its logged end-effector positions (1 ms) compared sample by
-// sample.
+// sample; and the controller's model on either engine with the plant on MuJoCo.
 
 #include <algorithm>
 #include <cmath>
@@ -121,6 +121,30 @@ TEST(EngineAgreement, Fig4bAgreesUntilItsEstimatePassesASingularityAsSimbodyWith
   EXPECT_GT(ulp.max_distance, 1e-2);  // and by as much
   EXPECT_LT(engines.max_distance, 2.0 * ulp.max_distance);
 }
+
+// The controller's model on MuJoCo (controller.model.engine) against the same on Simbody,
+// the plant on MuJoCo in both: the laws' geometry, the nominal model and xbar(0) differ by
+// round-off alone, and the runs agree as the two plants do.
+class ControllerModelAgreement : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ControllerModelAgreement, TheEndEffectorFollowsTheSimbodyModelsRunWithinAMicrometre) {
+  const Agreement a = Compare(
+      testing::ShippedScenario(GetParam(), {"plant=mujoco", "controller.model.engine=simbody"}),
+      testing::ShippedScenario(GetParam(), {"plant=mujoco", "controller.model.engine=mujoco"}),
+      "model");
+  ExpectTheSameVerdict(a);
+  EXPECT_LE(a.max_distance, kTolerance);
+}
+
+// The paper's law with the nominal model (fig3) and with IAC (fig4), the extended law with
+// the nominal model (fig7-ext, composed from it), and with IAC in the composed form.
+INSTANTIATE_TEST_SUITE_P(Planar, ControllerModelAgreement,
+                         ::testing::Values("fig3", "fig4", "fig7-ext", "planar3-iac-composed"),
+                         [](const ::testing::TestParamInfo<const char*>& param) {
+                           std::string name = param.param;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace iac

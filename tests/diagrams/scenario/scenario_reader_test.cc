@@ -110,6 +110,30 @@ TEST(ScenarioReaderTest, OldFlatKeysAreAliasesOfKeyPaths) {
             Eigen::Vector2d(9, 9));  // every axis
 }
 
+// controller.model.engine defaults to the plant's engine, follows it when the plant's is
+// changed, and is written back only where it differs from it.
+TEST(ScenarioReaderTest, TheControllerModelEngineDefaultsToThePlants) {
+  const Scenario plain = ReadScenario(kMinimalScenario, {});
+  EXPECT_FALSE(plain.controller.model_engine.has_value());
+  EXPECT_EQ(ControllerModelEngine(plain), PlantEngine::kSimbody);
+  EXPECT_EQ(ControllerModelEngine(ReadScenario(kMinimalScenario, {"plant.engine=mujoco"})),
+            PlantEngine::kMujoco);
+  for (const char* plant : {"simbody", "mujoco"}) {
+    for (const char* model : {"simbody", "mujoco"}) {
+      const Scenario s = ReadScenario(
+          kMinimalScenario,
+          {std::string("plant.engine=") + plant, std::string("controller.model.engine=") + model});
+      EXPECT_EQ(PlantEngineName(ControllerModelEngine(s)), std::string(model));
+      const std::string text = WriteScenarioYaml(s);
+      const Scenario again = ScenarioReader::ReadText(text, "shown.yaml", s.directory);
+      EXPECT_EQ(ControllerModelEngine(again), ControllerModelEngine(s)) << plant << " " << model;
+      EXPECT_EQ(WriteScenarioYaml(again), text);
+      const bool written_back = YAML::Load(text)["controller"]["model"]["engine"].IsDefined();
+      EXPECT_EQ(written_back, std::string(plant) != model) << plant << " " << model;
+    }
+  }
+}
+
 TEST(ScenarioReaderTest, AnIndexIntoADefaultedListStartsFromTheDefault) {
   EXPECT_EQ(ReadScenario(kMinimalScenario, {"controller.gains.kp[1]=5"}).controller.kp,
             Eigen::Vector2d(4, 5));
@@ -387,6 +411,8 @@ const Malformed kMalformedScenarios[] = {
      "path.obstacles[0].radius", "> 0"},
     {"divergence_error_zero", With("divergence: {error: 0}\n"), 7, 21, "divergence.error", "> 0"},
     {"engine_unknown", With("plant: {engine: ode}\n"), 7, 17, "plant.engine", "simbody, mujoco"},
+    {"model_engine_unknown", With("controller:\n  model: {engine: ode}\n"), 8, 19,
+     "controller.model.engine", "simbody, mujoco"},
     {"q_rest_wrong_size", With("controller:\n  null_space: {q_rest: [0, 0, 0]}\n"), 8, 24,
      "controller.null_space.q_rest", "2 numbers"},
     {"name_escapes_folder", With("name: ../evil\n"), 7, 7, "name", "file name"},

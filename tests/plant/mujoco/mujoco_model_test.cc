@@ -168,7 +168,7 @@ TEST_P(MujocoVsSimbody, PaperRobotDynamicsMatchSimbodyModel) {
   RobotParameters parameters = RobotParameters::Paper();
   parameters.payload_mass = payload_mass;
   const SimbodyModel simbody(PlanarSetup(parameters));
-  SimbodyModelData simbody_data = simbody.MakeData();
+  DynamicsModelData simbody_data = simbody.MakeData();
   std::vector<Payload> held;
   if (payload_mass > 0.0) held.push_back(Payload::PointMass("payload", "tool", payload_mass));
   const MujocoModel mujoco(LoadUrdfFile(RobotPath("paper.urdf")), held);

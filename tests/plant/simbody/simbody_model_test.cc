@@ -51,7 +51,7 @@ class ModelVsClosedForm : public ::testing::TestWithParam<Case> {};
 TEST_P(ModelVsClosedForm, FullAndReducedDynamicsMatchLagrangian) {
   const RobotParameters p = OddRobot(GetParam().links, GetParam().payload);
   const SimbodyModel model(PlanarSetup(p));
-  SimbodyModelData model_data = model.MakeData();
+  DynamicsModelData model_data = model.MakeData();
   const ClosedFormPlanarRobot reference(p, /*with_payload=*/true);
   const int n = p.num_joints();
   ReducedDynamics d = ReducedDynamics::Sized(3, n);
@@ -80,7 +80,7 @@ TEST_P(ModelVsClosedForm, FullAndReducedDynamicsMatchLagrangian) {
 TEST_P(ModelVsClosedForm, EndEffectorMatchesClosedFormAndFiniteDifferences) {
   const RobotParameters p = OddRobot(GetParam().links, GetParam().payload);
   const SimbodyModel model(PlanarSetup(p));
-  SimbodyModelData model_data = model.MakeData();
+  DynamicsModelData model_data = model.MakeData();
   const ClosedFormPlanarRobot reference(p, true);
   const int n = p.num_joints();
   TaskKinematics k = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, n);
@@ -120,7 +120,7 @@ TEST_P(ModelVsClosedForm, EndEffectorMatchesClosedFormAndFiniteDifferences) {
 TEST_P(ModelVsClosedForm, GeneralizedJacobianGivesTipVelocityAtZeroMomentum) {
   const RobotParameters p = OddRobot(GetParam().links, GetParam().payload);
   const SimbodyModel model(PlanarSetup(p));
-  SimbodyModelData model_data = model.MakeData();
+  DynamicsModelData model_data = model.MakeData();
   const ClosedFormPlanarRobot reference(p, true);
   const int n = p.num_joints();
   std::mt19937 rng(13);
@@ -141,7 +141,7 @@ TEST_P(ModelVsClosedForm, GeneralizedJacobianGivesTipVelocityAtZeroMomentum) {
 TEST_P(ModelVsClosedForm, MomentumAndKineticEnergyMatchClosedForm) {
   const RobotParameters p = OddRobot(GetParam().links, GetParam().payload);
   const SimbodyModel model(PlanarSetup(p));
-  SimbodyModelData model_data = model.MakeData();
+  DynamicsModelData model_data = model.MakeData();
   const ClosedFormPlanarRobot reference(p, true);
   std::mt19937 rng(17);
   for (int trial = 0; trial < 5; ++trial) {
@@ -166,7 +166,7 @@ INSTANTIATE_TEST_SUITE_P(Robots, ModelVsClosedForm,
 
 TEST(SimbodyModel, PaperRobotStartsWithTheTipAtOnePointFiveRootThree) {
   const SimbodyModel model(PlanarSetup(RobotParameters::Paper()));
-  SimbodyModelData model_data = model.MakeData();
+  DynamicsModelData model_data = model.MakeData();
   Eigen::VectorXd q(5), v = Eigen::VectorXd::Zero(5);
   q << 0, 0, 0, 0, 2 * M_PI / 3;
   TaskKinematics k = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
@@ -180,10 +180,10 @@ TEST(SimbodyModel, PaperRobotStartsWithTheTipAtOnePointFiveRootThree) {
 TEST(SimbodyModel, PayloadChangesTheReducedModelAsAPointMassAtTheTip) {
   RobotParameters p = RobotParameters::Paper();
   const SimbodyModel bare(PlanarSetup(p));
-  SimbodyModelData bare_data = bare.MakeData();
+  DynamicsModelData bare_data = bare.MakeData();
   p.payload_mass = 200.0;
   const SimbodyModel loaded(PlanarSetup(p));
-  SimbodyModelData loaded_data = loaded.MakeData();
+  DynamicsModelData loaded_data = loaded.MakeData();
   Eigen::VectorXd q(5), v(5);
   q << 0.2, 0.1, -0.3, 0.4, 1.9;
   v << 0.1, -0.2, 0.3, 0.5, -0.7;
@@ -199,7 +199,7 @@ TEST(SimbodyModel, PayloadChangesTheReducedModelAsAPointMassAtTheTip) {
 TEST(SimbodyModel, GeneralizedParametersAreRowWiseInverseAndBias) {
   const RobotParameters p = OddRobot(3, 40.0);
   const SimbodyModel model(PlanarSetup(p));
-  SimbodyModelData model_data = model.MakeData();
+  DynamicsModelData model_data = model.MakeData();
   const int n = 3;
   Eigen::VectorXd q(6), v(6);
   q << 0.3, 1.0, -2.0, 0.5, -1.2, 2.2;
@@ -233,7 +233,7 @@ TEST(SimbodyModel, GeneralizedParametersAreRowWiseInverseAndBias) {
 TEST(SimbodyModel, InterleavedQueriesAtDifferentStatesAreNotStale) {
   const RobotParameters p = OddRobot(2, 60.0);
   const SimbodyModel model(PlanarSetup(p));
-  SimbodyModelData model_data = model.MakeData();
+  DynamicsModelData model_data = model.MakeData();
   std::mt19937 rng(3);
   const RandomState s1 = MakeRandomState(2, rng), s2 = MakeRandomState(2, rng);
   ReducedDynamics d1 = ReducedDynamics::Sized(3, 2), d2 = d1, again = d1;
@@ -244,7 +244,7 @@ TEST(SimbodyModel, InterleavedQueriesAtDifferentStatesAreNotStale) {
   model.CalcTaskKinematics(model_data, s1.q, s1.v, &k1);
   model.CalcReducedDynamics(model_data, s1.q, s1.v, &again);
   const SimbodyModel fresh(PlanarSetup(p));
-  SimbodyModelData fresh_data = fresh.MakeData();
+  DynamicsModelData fresh_data = fresh.MakeData();
   ReducedDynamics expected = ReducedDynamics::Sized(3, 2);
   TaskKinematics expected_k = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
   fresh.CalcReducedDynamics(fresh_data, s1.q, s1.v, &expected);
@@ -262,18 +262,18 @@ TEST(SimbodyModel, InterleavedQueriesAtDifferentStatesAreNotStale) {
 
 TEST(SimbodyModel, RejectsBadSizesAndBadParameters) {
   const SimbodyModel model(PlanarSetup(RobotParameters::Paper()));
-  SimbodyModelData model_data = model.MakeData();
+  DynamicsModelData model_data = model.MakeData();
   ReducedDynamics d = ReducedDynamics::Sized(3, 2);
   EXPECT_THAT(
       [&] { model.CalcReducedDynamics(model_data, Eigen::VectorXd(4), Eigen::VectorXd(5), &d); },
       ::testing::ThrowsMessage<std::invalid_argument>(
-          ::testing::StrEq("SimbodyModel::CalcReducedDynamics: q and v must have 5 and 5 entries "
-                           "(plant/model/coordinates.h), got 4 and 5")));
+          ::testing::StrEq("SimbodyModel::CalcReducedDynamics: q must hold 5 finite numbers "
+                           "(plant/model/coordinates.h), got 4")));
   TaskKinematics k = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
   EXPECT_THAT(
       [&] { model.CalcTaskKinematics(model_data, Eigen::VectorXd(5), Eigen::VectorXd(2), &k); },
       ::testing::ThrowsMessage<std::invalid_argument>(
-          ::testing::HasSubstr("CalcTaskKinematics: q and v must have 5 and 5 entries")));
+          ::testing::HasSubstr("CalcTaskKinematics: v must hold 5 finite numbers")));
   RobotParameters bad = RobotParameters::Paper();
   bad.links[1].inertia = 0.0;
   EXPECT_THAT([&] { SimbodyModel m(PlanarSetup(bad)); },
@@ -287,7 +287,7 @@ TEST(SimbodyModel, AllocatesOnlyInsideSimbodyOperatorsAtANewState) {
   RobotParameters p = RobotParameters::Paper();
   p.payload_mass = 200.0;
   const SimbodyModel model(PlanarSetup(p));
-  SimbodyModelData model_data = model.MakeData();
+  DynamicsModelData model_data = model.MakeData();
   ReducedDynamics d = ReducedDynamics::Sized(3, 2);
   TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
   Eigen::VectorXd x(6);
@@ -385,7 +385,7 @@ TEST_P(TaskKinematicsOfEveryRobot, JacobianAndBiasMatchFiniteDifferences) {
   RobotSetup setup{LoadUrdfFile(RobotFile(GetParam().file)), {}, {}};
   setup.task.kind = GetParam().kind;
   const SimbodyModel model(setup);
-  SimbodyModelData model_data = model.MakeData();
+  DynamicsModelData model_data = model.MakeData();
   const RobotModel& robot = setup.robot;
   const int nb = NumBaseV(robot.base_kind()), n = robot.num_joints();
   TaskKinematics k = TaskKinematics::Sized(GetParam().kind, nb, n), kp = k, km = k;
@@ -428,8 +428,8 @@ TEST(SimbodyModelSpatial, ThePaperRobotOnAFreeBaseEqualsThePlanarModelInThePlane
   RobotSetup spatial = planar;
   spatial.robot = WithFreeBase(planar.robot);
   const SimbodyModel planar_model(planar), spatial_model(spatial);
-  SimbodyModelData planar_model_data = planar_model.MakeData();
-  SimbodyModelData spatial_model_data = spatial_model.MakeData();
+  DynamicsModelData planar_model_data = planar_model.MakeData();
+  DynamicsModelData spatial_model_data = spatial_model.MakeData();
   std::mt19937 rng(29);
   std::uniform_real_distribution<double> d(-1.0, 1.0);
   for (int trial = 0; trial < 5; ++trial) {
@@ -471,8 +471,8 @@ TEST(SimbodyModelSpatial, PaperUrdfBuildsTodaysSystem) {
   RobotSetup from_file{LoadUrdfFile(std::string(IAC_SOURCE_DIR) + "/robots/paper.urdf"), {}, {}};
   from_file.task.frame = "tool";
   const SimbodyModel urdf(from_file), parameters(PlanarSetup(RobotParameters::Paper()));
-  SimbodyModelData urdf_data = urdf.MakeData();
-  SimbodyModelData parameters_data = parameters.MakeData();
+  DynamicsModelData urdf_data = urdf.MakeData();
+  DynamicsModelData parameters_data = parameters.MakeData();
   std::mt19937 rng(31);
   std::uniform_real_distribution<double> d(-2.0, 2.0);
   ReducedDynamics a = ReducedDynamics::Sized(3, 2), b = a;
@@ -492,7 +492,7 @@ TEST(SimbodyModelSpatial, PaperUrdfBuildsTodaysSystem) {
 
 /// Every query of `model` at (q, v) with `data`, gathered (task kinematics, reduced
 /// dynamics, x, momentum, energy), for comparing two evaluations bit for bit.
-Eigen::VectorXd AllQueries(const SimbodyModel& model, SimbodyModelData& data,
+Eigen::VectorXd AllQueries(const SimbodyModel& model, DynamicsModelData& data,
                            const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   ReducedDynamics d = ReducedDynamics::Sized(model.num_base_v(), model.num_joints());
   TaskKinematics k =
@@ -517,7 +517,7 @@ TEST(SimbodyModel, TwoThreadsQueryOneModelWithTwoDataObjectsAtOnce) {
   const SimbodyModel model(setup);
   std::mt19937 rng(11);
   std::vector<Eigen::VectorXd> qs(200), vs(200), expected(200);
-  SimbodyModelData reference = model.MakeData();
+  DynamicsModelData reference = model.MakeData();
   for (int i = 0; i < 200; ++i) {
     RandomRobotState(setup.robot, rng, &qs[i], &vs[i]);
     expected[i] = AllQueries(model, reference, qs[i], vs[i]);
@@ -525,11 +525,11 @@ TEST(SimbodyModel, TwoThreadsQueryOneModelWithTwoDataObjectsAtOnce) {
   // Each thread walks every state with its own data, in its own order, both at once.
   std::vector<Eigen::VectorXd> forward(200), backward(200);
   std::thread one([&] {
-    SimbodyModelData data = model.MakeData();
+    DynamicsModelData data = model.MakeData();
     for (int i = 0; i < 200; ++i) forward[i] = AllQueries(model, data, qs[i], vs[i]);
   });
   std::thread two([&] {
-    SimbodyModelData data = model.MakeData();
+    DynamicsModelData data = model.MakeData();
     for (int i = 199; i >= 0; --i) backward[i] = AllQueries(model, data, qs[i], vs[i]);
   });
   one.join();
@@ -543,7 +543,7 @@ TEST(SimbodyModel, TwoThreadsQueryOneModelWithTwoDataObjectsAtOnce) {
 TEST(SimbodyModel, DataOfAnotherModelIsRejected) {
   const SimbodyModel model(PlanarSetup(RobotParameters::Paper()));
   const SimbodyModel other(PlanarSetup(RobotParameters::Paper()));
-  SimbodyModelData data = other.MakeData();
+  DynamicsModelData data = other.MakeData();
   ReducedDynamics d = ReducedDynamics::Sized(3, 2);
   EXPECT_THAT(
       [&] {

@@ -193,7 +193,7 @@ TEST_P(PlantAccelerations, MatchClosedFormReducedDynamics) {
     EXPECT_LT(RelativeError(context->Eval(plant.output("xdd_s")), xdd_s), 1e-9) << trial;
     // The tip's acceleration, eq. (48): J_s xdd_s + J_m qdd_m + bias.
     const SimbodyModel model(PlanarSetup(truth));
-    SimbodyModelData model_data = model.MakeData();
+    DynamicsModelData model_data = model.MakeData();
     TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
     model.CalcTaskKinematics(model_data, q, v, &kin);
     const Eigen::Vector2d ee_acceleration = kin.J_s * xdd_s + kin.J_m * qdd + kin.bias;
@@ -315,7 +315,7 @@ TEST(SimbodyPlant, AfterReleaseThePayloadFliesStraightAndTheRobotIsUnloaded) {
     p.payload_mass = 0;
     return PlanarSetup(p);
   }());
-  SimbodyModelData unloaded_data = unloaded.MakeData();
+  DynamicsModelData unloaded_data = unloaded.MakeData();
   RobotParameters unloaded_parameters = truth;
   unloaded_parameters.payload_mass = 0.0;
   const ClosedFormPlanarRobot unloaded_reference(unloaded_parameters, false);
@@ -541,7 +541,7 @@ TEST(SimbodyPlantSpatial, TheTrueModelLeavesAFreePayloadOut) {
   RobotSetup holding_box = setup;
   holding_box.payloads = {setup.payloads[1]};
   const SimbodyModel model(holding_box);
-  SimbodyModelData model_data = model.MakeData();
+  DynamicsModelData model_data = model.MakeData();
   ReducedDynamics d = ReducedDynamics::Sized(6, 6);
   model.CalcReducedDynamics(model_data, q, v, &d);
   EXPECT_LT(RelativeError(context->EvalMatrix(plant.output("H_m")), d.H_m), 1e-10);
