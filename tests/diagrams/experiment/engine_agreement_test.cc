@@ -1,7 +1,8 @@
 // The MuJoCo plant against the Simbody plant in the closed loop: every planar experiment
 // of the paper run to its full 10 s (or its divergence) on either engine (about 1 s of wall
 // time per pair in Release), its logged end-effector positions (1 ms) compared sample by
-// sample; and the controller's model on either engine with the plant on MuJoCo.
+// sample (their distance in the task's x, y and z); and the controller's model on either
+// engine with the plant on MuJoCo.
 
 #include <algorithm>
 #include <cmath>
@@ -51,8 +52,9 @@ Agreement Compare(const Scenario& reference, const Scenario& other, const std::s
   bool apart = false;
   for (int k = 0; k < a.rows; ++k) {
     EXPECT_EQ(r.at(k, "t"), o.at(k, "t")) << other.name << " row " << k;
+    const double dz = r.has("ee_z") ? o.at(k, "ee_z") - r.at(k, "ee_z") : 0.0;
     const double d =
-        std::hypot(o.at(k, "ee_x") - r.at(k, "ee_x"), o.at(k, "ee_y") - r.at(k, "ee_y"));
+        std::hypot(o.at(k, "ee_x") - r.at(k, "ee_x"), o.at(k, "ee_y") - r.at(k, "ee_y"), dz);
     a.max_distance = std::max(a.max_distance, d);
     if (!apart && d > kTolerance) {
       apart = true;
@@ -136,10 +138,16 @@ TEST_P(ControllerModelAgreement, TheEndEffectorFollowsTheSimbodyModelsRunWithinA
   EXPECT_LE(a.max_distance, kTolerance);
 }
 
-// The paper's law with the nominal model (fig3) and with IAC (fig4), the extended law with
-// the nominal model (fig7-ext, composed from it), and with IAC in the composed form.
-INSTANTIATE_TEST_SUITE_P(Planar, ControllerModelAgreement,
-                         ::testing::Values("fig3", "fig4", "fig7-ext", "planar3-iac-composed"),
+// The paper's law with the nominal model (fig3, ets7-ideal) and with IAC (fig4,
+// ur5-servicer-iac), the extended law with the nominal model (fig7-ext, composed from it),
+// and with IAC in the composed form (ur5-servicer-iac-composed). Left out: the runs whose
+// verdict is chance on any engine (planar3-iac-composed diverges on the MuJoCo plant at
+// 5.5-6.0 s whichever model; ets7-iac-composed leaves itself at 3.8 s by 2.2 cm with the
+// model swapped, by 2.2 mm with the target one ulp heavier, by 1.7 cm with the plant
+// swapped).
+INSTANTIATE_TEST_SUITE_P(Closed, ControllerModelAgreement,
+                         ::testing::Values("fig3", "fig4", "fig7-ext", "ets7-ideal",
+                                           "ur5-servicer-iac", "ur5-servicer-iac-composed"),
                          [](const ::testing::TestParamInfo<const char*>& param) {
                            std::string name = param.param;
                            std::replace(name.begin(), name.end(), '-', '_');
