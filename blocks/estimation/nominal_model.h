@@ -13,9 +13,9 @@ namespace iac {
 
 /// The reduced model of eq. (46) computed from a given RobotSetup at the measured state:
 /// Hbar = H_m and Vbar = V_m of a DynamicsModel of `setup` (plant/dynamics_model.h, on Simbody
-/// or MuJoCo: the same numbers to 1e-9). With the nominal (wrong)
-/// setup it is the non-adaptive controller's model; with the true one, the "ideal"
-/// controller's (Sec. VI). It also gives the estimators' initial estimates xbar(0) (eq. 17).
+/// or MuJoCo: the same numbers to round-off, tested to 1e-9). With the nominal (wrong) setup
+/// it is the non-adaptive controller's model; with the true one, the "ideal" controller's
+/// (Sec. VI). It also gives the estimators' initial estimates xbar(0) (eq. 17).
 /// nb = the base's velocity coordinates, k = the task's rows (plant/model/coordinates.h).
 ///
 /// Inputs: "q" (nq) and "v" (nv), measured.

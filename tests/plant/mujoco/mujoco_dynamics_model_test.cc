@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "plant/model/planar_setup.h"
+#include "plant/model/robot_model_error.h"
 #include "plant/simbody/simbody_model.h"
 #include "plant/urdf/urdf_loader.h"
 #include "tests/allocation_count.h"
