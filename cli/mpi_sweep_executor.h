@@ -21,6 +21,11 @@ namespace iac::cli {
 /// 0 answers with the next index (tag kWorkTag), or -1 when there is none, the sweep is
 /// interrupted, or the worker's run came back interrupted (a rank that got SIGINT or SIGTERM
 /// gets no more work).
+///
+/// With IAC_SWEEP_MPI_STATS set (to anything but 0) in its environment, every rank prints one
+/// line on stderr when it stops: rank 0 what answering the workers cost it (per message: the
+/// whole, recording the row, and the MPI calls), each worker how long it waited for its next
+/// index.
 class MpiSweepExecutor : public SweepExecutor {
  public:
   /// Initializes MPI (MPI_THREAD_FUNNELED); throws std::runtime_error if it cannot.
@@ -56,6 +61,7 @@ class MpiSweepExecutor : public SweepExecutor {
   void ReleaseWorkers();
 
   const std::atomic<bool>* interrupt_;
+  bool stats_ = false;  // IAC_SWEEP_MPI_STATS
   int rank_ = 0;
   int size_ = 1;
   bool workers_serve_ = false;
