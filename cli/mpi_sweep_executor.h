@@ -25,7 +25,7 @@ namespace iac::cli {
 /// With IAC_SWEEP_MPI_STATS set (to anything but 0) in its environment, every rank prints one
 /// line on stderr when it stops: rank 0 what answering the workers cost it (per message: the
 /// whole, recording the row, and the MPI calls), each worker how long it waited for its next
-/// index.
+/// index (docs/cluster.md, "Is rank 0 the bottleneck?").
 class MpiSweepExecutor : public SweepExecutor {
  public:
   /// Initializes MPI (MPI_THREAD_FUNNELED); throws std::runtime_error if it cannot.
