@@ -51,20 +51,26 @@ Robot MakeRobot(bool ets7) {
   return r;
 }
 
-// A plant's derivative through a Context: each iteration sets time and state (a new
-// epoch, as an integrator stage does) and evaluates xdot.
+// A plant's derivative through a Context: each iteration sets time and a state other than
+// the last one (as an integrator's stages do; a plant keeps what it realized at the same
+// numbers) and evaluates xdot.
 template <class Plant>
 void PlantDerivatives(benchmark::State& bench, bool ets7) {
   const Robot robot = MakeRobot(ets7);
   const Plant plant("plant", robot.setup);
   auto context = plant.CreateDefaultContext();
   context->FixInput(0, robot.u);
-  Eigen::VectorXd x = plant.MakeContinuousState(robot.q, robot.v);
+  const Eigen::VectorXd x = plant.MakeContinuousState(robot.q, robot.v);
+  Eigen::VectorXd moved_v = robot.v;
+  moved_v[moved_v.size() - 1] += 1e-3;
+  const Eigen::VectorXd moved = plant.MakeContinuousState(robot.q, moved_v);
+  const Eigen::VectorXd* states[2] = {&x, &moved};
   Eigen::VectorXd xdot(x.size());
   double t = 0.0;
+  int k = 0;
   for (auto _ : bench) {
     t += 1e-9;
-    context->SetTimeAndContinuousState(t, x.data());
+    context->SetTimeAndContinuousState(t, states[k++ & 1]->data());
     context->CalcTimeDerivatives(xdot);
     benchmark::DoNotOptimize(xdot.data());
   }

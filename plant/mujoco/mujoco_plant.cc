@@ -133,8 +133,10 @@ struct MujocoPlant::Impl {
   std::vector<PayloadSlot> payloads;
 };
 
-/// Per-context MuJoCo model and data, realized lazily (keyed by the context's epoch), and
-/// the workspaces of every query.
+/// Per-context MuJoCo model and data, realized lazily, and the workspaces of every query.
+/// The stages that depend on (q, v) and the held payloads alone are keyed by `stamp`,
+/// which changes only when those do (an event that changes something else, or a context
+/// set to the state it had, keeps them); the accelerations by the context's epoch.
 class MujocoPlant::Scratch : public BlockScratch {
  public:
   explicit Scratch(const Impl& impl)
@@ -178,15 +180,20 @@ class MujocoPlant::Scratch : public BlockScratch {
   }
   /// Forgets every realized stage.
   void Invalidate() {
-    kinematics_epoch = dynamics_epoch = acceleration_epoch = task_epoch = model_epoch = 0;
+    checked_epoch = acceleration_epoch = 0;
+    realized = false;
   }
 
   MujocoModelPointer model;
-  MujocoDataPointer data;      // qacc stays zero: mj_rnePostConstraint then gives the bias
-  std::vector<bool> held;      // payloads held in `model`
-  std::vector<Vector7d> hold;  // and their X_FP there
-  std::uint64_t kinematics_epoch = 0, dynamics_epoch = 0, acceleration_epoch = 0;
-  std::uint64_t task_epoch = 0, model_epoch = 0;
+  MujocoDataPointer data;           // qacc stays zero: mj_rnePostConstraint then gives the bias
+  std::vector<bool> held;           // payloads held in `model`
+  std::vector<Vector7d> hold;       // and their X_FP there
+  std::uint64_t checked_epoch = 0;  // the context epoch whose (q, v) `stamp` names
+  std::uint64_t stamp = 0;          // of (last_q, last_v, the payloads held)
+  Eigen::VectorXd last_q, last_v;   // the state the stages below were realized at
+  bool realized = false;            // whether last_q, last_v hold one
+  std::uint64_t kinematics_stamp = 0, dynamics_stamp = 0, task_stamp = 0, model_stamp = 0;
+  std::uint64_t acceleration_epoch = 0;
   Eigen::VectorXd qfrc, qacc, product;  // MuJoCo's order (product: M qvel)
   Eigen::VectorXd vdot;                 // ours
   MujocoTask::Scratch task_scratch;
@@ -271,7 +278,7 @@ Eigen::VectorXd MujocoPlant::MakeContinuousState(const Eigen::VectorXd& q,
 
 // ---------------------------------------------------------------- realizing MuJoCo
 
-void MujocoPlant::SyncPayloads(const BlockContext& context, Scratch& s) const {
+bool MujocoPlant::SyncPayloads(const BlockContext& context, Scratch& s) const {
   bool changed = false;
   for (int k = 0; k < num_payloads(); ++k) {
     const bool held = held_[k]->Get(context);
@@ -281,6 +288,7 @@ void MujocoPlant::SyncPayloads(const BlockContext& context, Scratch& s) const {
     changed = true;
   }
   if (changed) UpdateSubtreeMass(*s.model);
+  return changed;
 }
 
 namespace {
@@ -314,23 +322,39 @@ void MujocoPlant::RunKinematics(Scratch& s, const Eigen::Ref<const Eigen::Vector
 
 MujocoPlant::Scratch& MujocoPlant::Kinematics(const BlockContext& context) const {
   Scratch& s = context.scratch<Scratch>();
-  if (s.kinematics_epoch == context.epoch()) return s;
-  SyncPayloads(context, s);
-  RunKinematics(s, q_->Get(context), v_->Get(context));
-  s.kinematics_epoch = context.epoch();
+  if (s.checked_epoch != context.epoch()) {
+    // The same numbers give the same results: a new epoch at the same q, v and payloads
+    // (the monitor after a step, the events there, then the next step's first stage)
+    // realizes nothing again.
+    const bool payloads = SyncPayloads(context, s);
+    const auto q = q_->Get(context);
+    const auto v = v_->Get(context);
+    if (payloads || !s.realized || (s.last_q.array() != q.array()).any() ||
+        (s.last_v.array() != v.array()).any()) {
+      s.last_q = q;
+      s.last_v = v;
+      s.realized = true;
+      ++s.stamp;
+    }
+    s.checked_epoch = context.epoch();
+  }
+  if (s.kinematics_stamp != s.stamp) {
+    RunKinematics(s, s.last_q, s.last_v);
+    s.kinematics_stamp = s.stamp;
+  }
   return s;
 }
 
 MujocoPlant::Scratch& MujocoPlant::Dynamics(const BlockContext& context) const {
   Scratch& s = Kinematics(context);
-  if (s.dynamics_epoch == context.epoch()) return s;
+  if (s.dynamics_stamp == s.stamp) return s;
   const mjModel* model = s.model.get();
   mjData* data = s.data.get();
   mj_crb(model, data);
   mj_factorM(model, data);
   mj_rne(model, data, 0, data->qfrc_bias);
   ThrowOnWarning(*data);
-  s.dynamics_epoch = context.epoch();
+  s.dynamics_stamp = s.stamp;
   return s;
 }
 
@@ -357,17 +381,17 @@ MujocoPlant::Scratch& MujocoPlant::Acceleration(const BlockContext& context) con
 
 MujocoPlant::Scratch& MujocoPlant::Task(const BlockContext& context) const {
   Scratch& s = Kinematics(context);
-  if (s.task_epoch == context.epoch()) return s;
+  if (s.task_stamp == s.stamp) return s;
   const Impl& m = *impl_;
   m.task.CalcJacobianAndBias(*s.model, *s.data, m.coordinates, q_->Get(context), s.task_scratch,
                              s.J, s.bias);
-  s.task_epoch = context.epoch();
+  s.task_stamp = s.stamp;
   return s;
 }
 
 MujocoPlant::Scratch& MujocoPlant::TrueModel(const BlockContext& context) const {
   Scratch& s = Dynamics(context);
-  if (s.model_epoch == context.epoch()) return s;
+  if (s.model_stamp == s.stamp) return s;
   Task(context);
   const Impl& m = *impl_;
   const auto q = q_->Get(context);
@@ -376,7 +400,7 @@ MujocoPlant::Scratch& MujocoPlant::TrueModel(const BlockContext& context) const 
   m.coordinates.VFromQvel(q, Eigen::Map<const Eigen::VectorXd>(s.data->qfrc_bias, m.nv), s.V);
   s.reduction.Reduce(s.H, s.V, &s.reduced);
   s.reduction.GeneralizedParameters(s.reduced, &s.x);
-  s.model_epoch = context.epoch();
+  s.model_stamp = s.stamp;
   return s;
 }
 

@@ -90,16 +90,18 @@ class MujocoPlant : public FreeFloatingPlant {
   void Grasp(int k, const BlockContext& pre, StateUpdate& next) const override;
   void Release(int k, const BlockContext& pre, StateUpdate& next) const override;
 
-  // The context's scratch realized, once per context epoch: positions and velocities; then
+  // The context's scratch realized, once per (q, v, payloads held): positions and velocities; then
   // the mass matrix, its factorization and MuJoCo's bias; then the accelerations under "u";
-  // the task's Jacobian and bias; the true model (H, V, J, bias, eq. 46, x).
+  // the task's Jacobian and bias; the true model (H, V, J, bias, eq. 46, x). The
+  // accelerations, which depend on "u" too, once per context epoch.
   Scratch& Kinematics(const BlockContext& context) const;
   Scratch& Dynamics(const BlockContext& context) const;
   Scratch& Acceleration(const BlockContext& context) const;
   Scratch& Task(const BlockContext& context) const;
   Scratch& TrueModel(const BlockContext& context) const;
-  // The scratch's model made to hold the context's held payloads at their hold poses.
-  void SyncPayloads(const BlockContext& context, Scratch& s) const;
+  // The scratch's model made to hold the context's held payloads at their hold poses;
+  // whether that changed it.
+  bool SyncPayloads(const BlockContext& context, Scratch& s) const;
   // The robot's (q, v) into the scratch's mjData, then its kinematics and velocities.
   void RunKinematics(Scratch& s, const Eigen::Ref<const Eigen::VectorXd>& q,
                      const Eigen::Ref<const Eigen::VectorXd>& v) const;

@@ -43,7 +43,9 @@ struct SimbodyPlant::Impl {
 };
 
 /// Per-context Simbody State (realized lazily, keyed by the context's epoch), the torques,
-/// and the true model computed from that state.
+/// and the true model computed from that state. A new epoch at the q, v and payload locks
+/// the state was realized at (the monitor after a step, the events there, the next step's
+/// first stage) realizes nothing again: the same numbers give the same results.
 class SimbodyPlant::Scratch : public BlockScratch {
  public:
   explicit Scratch(const Impl& impl)
@@ -66,7 +68,10 @@ class SimbodyPlant::Scratch : public BlockScratch {
   SimTK::State state;
   std::uint64_t velocity_epoch = 0;      // state realized to Velocity at this epoch
   std::uint64_t acceleration_epoch = 0;  // state realized to Acceleration at this epoch
-  std::uint64_t model_epoch = 0;         // the true model below computed at this epoch
+  std::uint64_t stamp = 0;               // of the (q, v, locks) `state` was realized at
+  std::uint64_t model_stamp = 0;         // the true model below computed at this stamp
+  Eigen::VectorXd last_q, last_v;        // those q and v
+  bool realized = false;                 // whether last_q, last_v hold them
   std::vector<bool> locked;              // payload mobilizers locked in `state`
   SimTK::Vector torques;                 // mobility forces, nu (zero but on the joints)
   SimbodyTask::Scratch task;
@@ -227,9 +232,12 @@ const SimTK::State& SimbodyPlant::RealizeVelocity(const BlockContext& context) c
   const Impl& m = *impl_;
   const auto q_value = q_->Get(context);
   const auto u_value = v_->Get(context);
+  bool changed = !s.realized || (s.last_q.array() != q_value.array()).any() ||
+                 (s.last_v.array() != u_value.array()).any();
   for (int k = 0; k < num_payloads(); ++k) {
     const bool lock = held_[k]->Get(context);
     if (lock == s.locked[k]) continue;
+    changed = true;
     if (lock) {
       SimTK::Vector at(m.payload_nq[k]);
       for (int i = 0; i < m.payload_nq[k]; ++i) at[i] = q_value[m.payload_q[k] + i];
@@ -239,11 +247,20 @@ const SimTK::State& SimbodyPlant::RealizeVelocity(const BlockContext& context) c
     }
     s.locked[k] = lock;
   }
+  if (!changed) {
+    s.velocity_epoch = context.epoch();
+    return s.state;
+  }
+  s.realized = false;  // until realized: a failure below leaves nothing to reuse
   SimTK::Vector& q = s.state.updQ();
   for (int i = 0; i < m.nq_all; ++i) q[i] = q_value[i];
   SimTK::Vector& u = s.state.updU();
   for (int i = 0; i < m.nu_all; ++i) u[i] = u_value[i];
   Realize(s.state, SimTK::Stage::Velocity);
+  s.last_q = q_value;
+  s.last_v = u_value;
+  s.realized = true;
+  ++s.stamp;
   s.velocity_epoch = context.epoch();
   return s.state;
 }
@@ -311,9 +328,9 @@ void SimbodyPlant::Grasp(int k, const BlockContext& pre, StateUpdate& next) cons
 
 const SimbodyPlant::Scratch& SimbodyPlant::TrueModel(const BlockContext& context) const {
   Scratch& s = context.scratch<Scratch>();
-  if (s.model_epoch == context.epoch()) return s;
-  const Impl& m = *impl_;
   const SimTK::State& state = RealizeVelocity(context);
+  if (s.model_stamp == s.stamp) return s;
+  const Impl& m = *impl_;
   m.system.matter().calcM(state, s.M_simbody);
   m.system.matter().calcResidualForceIgnoringConstraints(state, s.no_forces, s.no_body_forces,
                                                          s.no_udot, s.C_simbody);
@@ -346,7 +363,7 @@ const SimbodyPlant::Scratch& SimbodyPlant::TrueModel(const BlockContext& context
   m.task.CalcBias(state, s.task, s.bias);
   s.reduction.Reduce(s.H, s.V, &s.reduced);
   s.reduction.GeneralizedParameters(s.reduced, &s.x);
-  s.model_epoch = context.epoch();
+  s.model_stamp = s.stamp;
   return s;
 }
 

@@ -1,6 +1,8 @@
 #include "plant/make_plant.h"
 
+#include <cmath>
 #include <iterator>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -29,6 +31,45 @@ TEST(MakePlant, BuildsEitherPlantAtTheSameInitialState) {
   for (const char* port : {"q", "v", "ee_pose", "momentum"}) {
     EXPECT_LT((a->Eval(simbody->output(port)) - b->Eval(mujoco->output(port))).norm(), 1e-12)
         << port;
+  }
+}
+
+// Both plants keep what they realized while q, v and the held payloads are the numbers they
+// were realized at, whatever the context's epoch says: a new epoch at another state, however
+// close, realizes it; back at the first state, the first numbers; new torques alone, new
+// accelerations over the same kinematics.
+TEST(MakePlant, BothEnginesRealizeAStateAgainOnlyWhenItsNumbersChange) {
+  RobotParameters parameters = RobotParameters::Paper();
+  parameters.payload_mass = 200.0;
+  const RobotSetup setup = PlanarSetup(parameters, 0.5);
+  Eigen::VectorXd q0(5), v0(5);
+  q0 << 0.1, 0.2, -0.3, 0.4, 1.9;
+  v0 << 0.05, -0.1, 0.02, 0.3, -0.2;
+  for (const PlantEngine engine : {PlantEngine::kSimbody, PlantEngine::kMujoco}) {
+    SCOPED_TRACE(PlantEngineName(engine));
+    const auto plant = MakePlant(engine, "truth", setup, q0, v0);
+    auto context = plant->CreateDefaultContext();
+    context->FixInput(0, Eigen::Vector2d(3.0, -2.0));
+    const char* ports[] = {"qdd_m", "ee_pose", "ee_acceleration", "H", "V_m", "momentum"};
+    std::vector<Eigen::VectorXd> first;
+    for (const char* port : ports) first.push_back(context->Eval(plant->output(port)));
+    const Eigen::VectorXd x0 = context->continuous_state();
+    Eigen::VectorXd x1 = x0;
+    x1[3] = std::nextafter(x1[3], 1.0);  // q of joint 1, one ulp on
+    context->mutable_continuous_state() = x1;
+    EXPECT_NE(context->Eval(plant->output("ee_pose")), first[1]);
+    EXPECT_NE(context->Eval(plant->output("H")), first[3]);
+    context->mutable_continuous_state() = x0;
+    for (std::size_t i = 0; i < std::size(ports); ++i) {
+      EXPECT_EQ(context->Eval(plant->output(ports[i])), first[i]) << ports[i];
+    }
+    context->FixInput(0, Eigen::Vector2d(3.0, -1.0));  // the torques alone
+    EXPECT_NE(context->Eval(plant->output("qdd_m")), first[0]);
+    EXPECT_EQ(context->Eval(plant->output("ee_pose")), first[1]);
+    Eigen::VectorXd x2 = x0;
+    x2[8] += 0.1;  // v of joint 1
+    context->mutable_continuous_state() = x2;
+    EXPECT_NE(context->Eval(plant->output("V_m")), first[4]);
   }
 }
 
