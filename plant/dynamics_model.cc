@@ -105,8 +105,16 @@ void DynamicsModel::CalcTaskKinematics(DynamicsModelData& data, const Eigen::Vec
   out->J_s.resize(k, nb);
   out->J_m.resize(k, n);
   out->bias.resize(k);
-  out->J_star.resize(k, n);
   DoCalcTaskKinematics(w, q, v, out);
+}
+
+void DynamicsModel::CalcGeneralizedJacobian(DynamicsModelData& data, const Eigen::VectorXd& q,
+                                            const Eigen::VectorXd& v,
+                                            Eigen::MatrixXd* J_star) const {
+  Workspace& w = Checked(data, "CalcGeneralizedJacobian", q, v);
+  CheckOutput(J_star, "CalcGeneralizedJacobian");
+  J_star->resize(task_dimension(), num_joints_);
+  DoCalcGeneralizedJacobian(w, q, v, J_star);
 }
 
 void DynamicsModel::CalcGeneralizedParameters(DynamicsModelData& data, const Eigen::VectorXd& q,

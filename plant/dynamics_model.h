@@ -88,9 +88,14 @@ class DynamicsModel {
   /// H, V partitions and the reduced H_m, V_m of eq. (46) at (q, v).
   void CalcReducedDynamics(DynamicsModelData& data, const Eigen::VectorXd& q,
                            const Eigen::VectorXd& v, ReducedDynamics* out) const;
-  /// The task's pose, velocity, J_s, J_m, bias (eqs. 47-48) and J* at (q, v).
+  /// The task's pose, velocity, J_s, J_m and bias (eqs. 47-48) at (q, v): no mass matrix.
   void CalcTaskKinematics(DynamicsModelData& data, const Eigen::VectorXd& q,
                           const Eigen::VectorXd& v, TaskKinematics* out) const;
+  /// k x n, the generalized Jacobian J* = J_m - J_s H_ss^-1 H_sm at q (v only realizes the
+  /// data): Xd = J* qd_m when the system's momentum is zero (free floating from rest); J_m
+  /// for a fixed base. It costs the mass matrix, which CalcTaskKinematics does not.
+  void CalcGeneralizedJacobian(DynamicsModelData& data, const Eigen::VectorXd& q,
+                               const Eigen::VectorXd& v, Eigen::MatrixXd* J_star) const;
   /// The true x of eq. (13) at (q, v), size n (n + 1), in the estimator's layout: the
   /// column-major (n+1) x n matrix [M | b]^T, i.e. x = [m_1; b_1; m_2; b_2; ...] with m_i^T
   /// row i of M = H_m^-1 (eq. 8) and b = -H_m^-1 V_m (eq. 9). (The paper stacks
@@ -126,6 +131,9 @@ class DynamicsModel {
                                      const Eigen::VectorXd& v, ReducedDynamics* out) const = 0;
   virtual void DoCalcTaskKinematics(Workspace& workspace, const Eigen::VectorXd& q,
                                     const Eigen::VectorXd& v, TaskKinematics* out) const = 0;
+  virtual void DoCalcGeneralizedJacobian(Workspace& workspace, const Eigen::VectorXd& q,
+                                         const Eigen::VectorXd& v,
+                                         Eigen::MatrixXd* J_star) const = 0;
   virtual void DoCalcGeneralizedParameters(Workspace& workspace, const Eigen::VectorXd& q,
                                            const Eigen::VectorXd& v, Eigen::VectorXd* x) const = 0;
   virtual SystemMomentum DoCalcMomentum(Workspace& workspace, const Eigen::VectorXd& q,

@@ -17,9 +17,6 @@ struct TaskKinematics {
   Eigen::MatrixXd J_m;       ///< k x n, w.r.t. the joint rates
   /// k: J_s_dot v_s + J_m_dot qd_m, the velocity-only part of the acceleration (eq. 48).
   Eigen::VectorXd bias;
-  /// k x n, the generalized Jacobian J* = J_m - J_s H_ss^-1 H_sm: Xd = J* qd_m when the
-  /// system's momentum is zero (free floating from rest); J_m for a fixed base.
-  Eigen::MatrixXd J_star;
 
   /// Zero-filled, sized for a task of `kind` on a robot with `num_base_v` base velocity
   /// coordinates and `num_joints` joints (so queries never allocate).
@@ -31,7 +28,6 @@ struct TaskKinematics {
     t.J_s.setZero(k, num_base_v);
     t.J_m.setZero(k, num_joints);
     t.bias.setZero(k);
-    t.J_star.setZero(k, num_joints);
     return t;
   }
 };

@@ -127,7 +127,6 @@ void MujocoDynamicsModel::DoCalcTaskKinematics(Workspace& workspace, const Eigen
                                                const Eigen::VectorXd& v,
                                                TaskKinematics* out) const {
   Data& d = At(workspace, q, v);
-  d.EnsureDynamics();
   d.EnsureTask();
   const int n = num_joints(), nb = num_base_v();
   impl_->task.CalcPose(*d.data, out->pose);
@@ -135,8 +134,17 @@ void MujocoDynamicsModel::DoCalcTaskKinematics(Workspace& workspace, const Eigen
   out->J_s = d.J.leftCols(nb);
   out->J_m = d.J.rightCols(n);
   out->bias = d.bias;
-  out->J_star = out->J_m;
-  if (nb > 0) out->J_star.noalias() -= out->J_s * d.reduction.base_solve();
+}
+
+void MujocoDynamicsModel::DoCalcGeneralizedJacobian(Workspace& workspace, const Eigen::VectorXd& q,
+                                                    const Eigen::VectorXd& v,
+                                                    Eigen::MatrixXd* J_star) const {
+  Data& d = At(workspace, q, v);
+  d.EnsureDynamics();
+  d.EnsureTask();
+  const int n = num_joints(), nb = num_base_v();
+  *J_star = d.J.rightCols(n);
+  if (nb > 0) J_star->noalias() -= d.J.leftCols(nb) * d.reduction.base_solve();
 }
 
 void MujocoDynamicsModel::DoCalcGeneralizedParameters(Workspace& workspace,

@@ -43,6 +43,8 @@ class MujocoDynamicsModel : public DynamicsModel {
                              const Eigen::VectorXd& v, ReducedDynamics* out) const override;
   void DoCalcTaskKinematics(Workspace& workspace, const Eigen::VectorXd& q,
                             const Eigen::VectorXd& v, TaskKinematics* out) const override;
+  void DoCalcGeneralizedJacobian(Workspace& workspace, const Eigen::VectorXd& q,
+                                 const Eigen::VectorXd& v, Eigen::MatrixXd* J_star) const override;
   void DoCalcGeneralizedParameters(Workspace& workspace, const Eigen::VectorXd& q,
                                    const Eigen::VectorXd& v, Eigen::VectorXd* x) const override;
   SystemMomentum DoCalcMomentum(Workspace& workspace, const Eigen::VectorXd& q,

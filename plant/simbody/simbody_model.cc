@@ -109,7 +109,6 @@ void SimbodyModel::DoCalcReducedDynamics(Workspace& workspace, const Eigen::Vect
 void SimbodyModel::DoCalcTaskKinematics(Workspace& workspace, const Eigen::VectorXd& q,
                                         const Eigen::VectorXd& v, TaskKinematics* out) const {
   Data& d = At(workspace, q, v);
-  d.EnsureDynamics();
   const SimbodyTask& task = impl_->task;
   const int n = num_joints(), nb = impl_->nb;
   task.CalcPose(d.state, out->pose);
@@ -118,8 +117,17 @@ void SimbodyModel::DoCalcTaskKinematics(Workspace& workspace, const Eigen::Vecto
   out->J_s = d.J.leftCols(nb);
   out->J_m = d.J.rightCols(n);
   task.CalcBias(d.state, d.task_scratch, out->bias);
-  out->J_star = out->J_m;
-  if (nb > 0) out->J_star.noalias() -= out->J_s * d.reduction.base_solve();
+}
+
+void SimbodyModel::DoCalcGeneralizedJacobian(Workspace& workspace, const Eigen::VectorXd& q,
+                                             const Eigen::VectorXd& v,
+                                             Eigen::MatrixXd* J_star) const {
+  Data& d = At(workspace, q, v);
+  d.EnsureDynamics();
+  const int n = num_joints(), nb = impl_->nb;
+  impl_->task.CalcJacobian(d.state, d.task_scratch, d.J);
+  *J_star = d.J.rightCols(n);
+  if (nb > 0) J_star->noalias() -= d.J.leftCols(nb) * d.reduction.base_solve();
 }
 
 void SimbodyModel::DoCalcGeneralizedParameters(Workspace& workspace, const Eigen::VectorXd& q,

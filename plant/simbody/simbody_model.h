@@ -21,8 +21,8 @@ namespace iac {
 ///  - CalcReducedDynamics, CalcGeneralizedParameters: at a new (q, v), ~31 allocations
 ///    (calcM 19, calcResidualForceIgnoringConstraints 12; once per (q, v), shared by both
 ///    queries); none when (q, v) equals the previous query's.
-///  - CalcTaskKinematics: ~19 allocations on every call (the station or frame Jacobian), plus
-///    the ~31 above at a new (q, v), because it also needs H_ss^-1 H_sm for J*.
+///  - CalcTaskKinematics: ~19 allocations on every call (the station or frame Jacobian);
+///    CalcGeneralizedJacobian those and the ~31 above at a new (q, v) (J* needs H_ss^-1 H_sm).
 ///  - CalcMomentum, CalcKineticEnergy: none.
 class SimbodyModel : public DynamicsModel {
  public:
@@ -38,6 +38,8 @@ class SimbodyModel : public DynamicsModel {
                              const Eigen::VectorXd& v, ReducedDynamics* out) const override;
   void DoCalcTaskKinematics(Workspace& workspace, const Eigen::VectorXd& q,
                             const Eigen::VectorXd& v, TaskKinematics* out) const override;
+  void DoCalcGeneralizedJacobian(Workspace& workspace, const Eigen::VectorXd& q,
+                                 const Eigen::VectorXd& v, Eigen::MatrixXd* J_star) const override;
   void DoCalcGeneralizedParameters(Workspace& workspace, const Eigen::VectorXd& q,
                                    const Eigen::VectorXd& v, Eigen::VectorXd* x) const override;
   SystemMomentum DoCalcMomentum(Workspace& workspace, const Eigen::VectorXd& q,

@@ -121,12 +121,15 @@ TEST_P(DynamicsModelContract, OutputsAreSizedForTheRobot) {
   model->CalcReducedDynamics(data, q, v, &d);
   model->CalcTaskKinematics(data, q, v, &k);
   model->CalcGeneralizedParameters(data, q, v, &x);
+  Eigen::MatrixXd J_star;
+  model->CalcGeneralizedJacobian(data, q, v, &J_star);
   EXPECT_EQ(d.H_ss.rows(), 6);
   EXPECT_EQ(d.H_sm.cols(), 6);
   EXPECT_EQ(d.V_m.size(), 6);
   EXPECT_EQ(k.pose.size(), 7);
   EXPECT_EQ(k.J_s.cols(), 6);
-  EXPECT_EQ(k.J_star.rows(), 6);
+  EXPECT_EQ(J_star.rows(), 6);
+  EXPECT_EQ(J_star.cols(), 6);
   EXPECT_EQ(x.size(), 42);
   EXPECT_GT(model->CalcKineticEnergy(data, q, v), 0.0);
 }

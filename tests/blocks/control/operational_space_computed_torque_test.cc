@@ -31,6 +31,7 @@ struct Rig {
     DynamicsModelData data = law.model().MakeData();
     law.model().CalcReducedDynamics(data, q, v, &dyn);
     law.model().CalcTaskKinematics(data, q, v, &kin);
+    law.model().CalcGeneralizedJacobian(data, q, v, &J_star);
     context->FixInput(law.input("H"), Eigen::VectorXd(dyn.H_m.reshaped()));
     context->FixInput(law.input("V"), dyn.V_m);
     context->FixInput(law.input("q"), q);
@@ -51,7 +52,7 @@ struct Rig {
   // through the generalized Jacobian J* = J_m - J_s H_ss^-1 H_sm.
   Eigen::VectorXd ExactTorque(const Eigen::Vector2d& Xdd_c) const {
     const Eigen::Vector2d r = Xdd_c - kin.bias + kin.J_s * dyn.H_ss.ldlt().solve(dyn.V_s);
-    const Eigen::VectorXd qdd = kin.J_star.lu().solve(r);
+    const Eigen::VectorXd qdd = J_star.lu().solve(r);
     return dyn.H_m * qdd + dyn.V_m;
   }
   // G = J_m^-1 J_s H_ss^-1 H_sm, the gain of the held loop.
@@ -65,6 +66,7 @@ struct Rig {
   std::unique_ptr<Context> context;
   ReducedDynamics dyn = ReducedDynamics::Sized(3, 2);
   TaskKinematics kin = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
+  Eigen::MatrixXd J_star;  // the generalized Jacobian at (q, v)
 };
 
 TEST(OperationalSpaceComputedTorque, ExactModelAndMeasurementGiveTheCommandedAcceleration) {

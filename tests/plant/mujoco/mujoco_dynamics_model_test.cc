@@ -151,10 +151,13 @@ void CompareAt(const SimbodyModel& simbody, DynamicsModelData& simbody_data,
   TaskKinematics ks = TaskKinematics::Sized(simbody.task_kind(), nb, n), km = ks;
   simbody.CalcTaskKinematics(simbody_data, q, v, &ks);
   mujoco.CalcTaskKinematics(mujoco_data, q, v, &km);
+  Eigen::MatrixXd Js_star, Jm_star;
+  simbody.CalcGeneralizedJacobian(simbody_data, q, v, &Js_star);
+  mujoco.CalcGeneralizedJacobian(mujoco_data, q, v, &Jm_star);
   const std::vector<std::pair<const char*, std::pair<Eigen::MatrixXd, Eigen::MatrixXd>>> task = {
       {"pose", {km.pose, ks.pose}}, {"velocity", {km.velocity, ks.velocity}},
       {"J_s", {km.J_s, ks.J_s}},    {"J_m", {km.J_m, ks.J_m}},
-      {"bias", {km.bias, ks.bias}}, {"J_star", {km.J_star, ks.J_star}}};
+      {"bias", {km.bias, ks.bias}}, {"J_star", {Jm_star, Js_star}}};
   for (const auto& [name, values] : task) {
     EXPECT_LT(worst(name, Mismatch(values.first, values.second)), kTolerance) << name;
   }
@@ -227,7 +230,11 @@ TEST(MujocoDynamicsModel, InterleavedQueriesAreNotStale) {
   model.CalcTaskKinematics(data, q2, v1, &k2);  // only q changes
   DynamicsModelData other = model.MakeData();
   model.CalcTaskKinematics(other, q2, v1, &fresh);
-  EXPECT_EQ(k2.J_star, fresh.J_star);
+  Eigen::MatrixXd J2, J_fresh;
+  model.CalcGeneralizedJacobian(data, q2, v1, &J2);
+  model.CalcGeneralizedJacobian(other, q2, v1, &J_fresh);
+  EXPECT_EQ(J2, J_fresh);
+  EXPECT_EQ(k2.J_m, fresh.J_m);
   EXPECT_EQ(k2.bias, fresh.bias);
   model.CalcTaskKinematics(data, q2, v2, &k2);  // only v changes
   model.CalcTaskKinematics(other, q2, v2, &fresh);
@@ -272,9 +279,11 @@ Eigen::VectorXd AllQueries(const DynamicsModel& model, DynamicsModelData& data,
   model.CalcReducedDynamics(data, q, v, &d);
   model.CalcTaskKinematics(data, q, v, &k);
   model.CalcGeneralizedParameters(data, q, v, &x);
+  Eigen::MatrixXd J_star;
+  model.CalcGeneralizedJacobian(data, q, v, &J_star);
   const SystemMomentum h = model.CalcMomentum(data, q, v);
   std::vector<double> all;
-  for (const Eigen::MatrixXd& m : {d.H_m, Eigen::MatrixXd(d.V_m), k.J_star, Eigen::MatrixXd(k.bias),
+  for (const Eigen::MatrixXd& m : {d.H_m, Eigen::MatrixXd(d.V_m), J_star, Eigen::MatrixXd(k.bias),
                                    Eigen::MatrixXd(x), Eigen::MatrixXd(h.angular)}) {
     all.insert(all.end(), m.data(), m.data() + m.size());
   }

@@ -134,7 +134,9 @@ TEST_P(ModelVsClosedForm, GeneralizedJacobianGivesTipVelocityAtZeroMomentum) {
     const SystemMomentum h = model.CalcMomentum(model_data, s.q, s.v);
     EXPECT_LT(h.linear.norm() + h.angular.norm(), 1e-9);
     model.CalcTaskKinematics(model_data, s.q, s.v, &k);
-    EXPECT_LT(RelativeError(k.J_star * s.v.tail(n), k.velocity), 1e-10);
+    Eigen::MatrixXd J_star;
+    model.CalcGeneralizedJacobian(model_data, s.q, s.v, &J_star);
+    EXPECT_LT(RelativeError(J_star * s.v.tail(n), k.velocity), 1e-10);
   }
 }
 
@@ -242,6 +244,8 @@ TEST(SimbodyModel, InterleavedQueriesAtDifferentStatesAreNotStale) {
   model.CalcTaskKinematics(model_data, s2.q, s2.v, &k2);
   model.CalcReducedDynamics(model_data, s2.q, s2.v, &d2);
   model.CalcTaskKinematics(model_data, s1.q, s1.v, &k1);
+  Eigen::MatrixXd J1, expected_J;
+  model.CalcGeneralizedJacobian(model_data, s1.q, s1.v, &J1);
   model.CalcReducedDynamics(model_data, s1.q, s1.v, &again);
   const SimbodyModel fresh(PlanarSetup(p));
   DynamicsModelData fresh_data = fresh.MakeData();
@@ -249,9 +253,11 @@ TEST(SimbodyModel, InterleavedQueriesAtDifferentStatesAreNotStale) {
   TaskKinematics expected_k = TaskKinematics::Sized(TaskKind::kPlanarPosition, 3, 2);
   fresh.CalcReducedDynamics(fresh_data, s1.q, s1.v, &expected);
   fresh.CalcTaskKinematics(fresh_data, s1.q, s1.v, &expected_k);
+  fresh.CalcGeneralizedJacobian(fresh_data, s1.q, s1.v, &expected_J);
   EXPECT_EQ(again.H_m, expected.H_m);
   EXPECT_EQ(again.V_m, expected.V_m);
-  EXPECT_EQ(k1.J_star, expected_k.J_star);
+  EXPECT_EQ(J1, expected_J);
+  EXPECT_EQ(k1.J_m, expected_k.J_m);
   EXPECT_EQ(k1.pose, expected_k.pose);
   // Only v changes: V must follow, H must not.
   Eigen::VectorXd v = s1.v * 2.0;
@@ -501,9 +507,11 @@ Eigen::VectorXd AllQueries(const SimbodyModel& model, DynamicsModelData& data,
   model.CalcTaskKinematics(data, q, v, &k);
   model.CalcReducedDynamics(data, q, v, &d);
   model.CalcGeneralizedParameters(data, q, v, &x);
+  Eigen::MatrixXd J_star;
+  model.CalcGeneralizedJacobian(data, q, v, &J_star);
   const SystemMomentum h = model.CalcMomentum(data, q, v);
   std::vector<double> all;
-  for (const Eigen::MatrixXd& m : {d.H_m, Eigen::MatrixXd(d.V_m), k.J_star, Eigen::MatrixXd(k.pose),
+  for (const Eigen::MatrixXd& m : {d.H_m, Eigen::MatrixXd(d.V_m), J_star, Eigen::MatrixXd(k.pose),
                                    Eigen::MatrixXd(x), Eigen::MatrixXd(h.angular)}) {
     all.insert(all.end(), m.data(), m.data() + m.size());
   }
