@@ -14,13 +14,24 @@
 namespace iac {
 namespace {
 
+/// The paper's robot with a 200 kg payload, and a state of it away from rest.
+struct PaperAtAState {
+  PaperAtAState() : setup(PlanarSetup(WithPayload(RobotParameters::Paper()), 0.5)), q0(5), v0(5) {
+    q0 << 0.1, 0.2, -0.3, 0.4, 1.9;
+    v0 << 0.05, -0.1, 0.02, 0.3, -0.2;
+  }
+  static RobotParameters WithPayload(RobotParameters parameters) {
+    parameters.payload_mass = 200.0;
+    return parameters;
+  }
+  RobotSetup setup;
+  Eigen::VectorXd q0, v0;
+};
+
 TEST(MakePlant, BuildsEitherPlantAtTheSameInitialState) {
-  RobotParameters parameters = RobotParameters::Paper();
-  parameters.payload_mass = 200.0;
-  const RobotSetup setup = PlanarSetup(parameters, 0.5);
-  Eigen::VectorXd q0(5), v0(5);
-  q0 << 0.1, 0.2, -0.3, 0.4, 1.9;
-  v0 << 0.05, -0.1, 0.02, 0.3, -0.2;
+  const PaperAtAState paper;
+  const RobotSetup& setup = paper.setup;
+  const Eigen::VectorXd &q0 = paper.q0, &v0 = paper.v0;
   const auto simbody = MakePlant(PlantEngine::kSimbody, "truth", setup, q0, v0);
   const auto mujoco = MakePlant(PlantEngine::kMujoco, "truth", setup, q0, v0);
   EXPECT_NE(dynamic_cast<const SimbodyPlant*>(simbody.get()), nullptr);
@@ -39,12 +50,9 @@ TEST(MakePlant, BuildsEitherPlantAtTheSameInitialState) {
 // close, realizes it; back at the first state, the first numbers; new torques alone, new
 // accelerations over the same kinematics.
 TEST(MakePlant, BothEnginesRealizeAStateAgainOnlyWhenItsNumbersChange) {
-  RobotParameters parameters = RobotParameters::Paper();
-  parameters.payload_mass = 200.0;
-  const RobotSetup setup = PlanarSetup(parameters, 0.5);
-  Eigen::VectorXd q0(5), v0(5);
-  q0 << 0.1, 0.2, -0.3, 0.4, 1.9;
-  v0 << 0.05, -0.1, 0.02, 0.3, -0.2;
+  const PaperAtAState paper;
+  const RobotSetup& setup = paper.setup;
+  const Eigen::VectorXd &q0 = paper.q0, &v0 = paper.v0;
   for (const PlantEngine engine : {PlantEngine::kSimbody, PlantEngine::kMujoco}) {
     SCOPED_TRACE(PlantEngineName(engine));
     const auto plant = MakePlant(engine, "truth", setup, q0, v0);

@@ -17,6 +17,8 @@
 #include "plant/simbody/simbody_model.h"
 #include "plant/urdf/urdf_loader.h"
 #include "tests/allocation_count.h"
+#include "tests/plant/all_model_queries.h"
+#include "tests/plant/worst_errors.h"
 
 // A named namespace: this file shares a unity batch with the other tests of the folder.
 namespace iac::mujoco_dynamics_model_test {
@@ -26,25 +28,6 @@ namespace iac::mujoco_dynamics_model_test {
 double Mismatch(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return (a - b).norm() / std::max(b.norm(), 1.0);
 }
-
-// Prints the worst mismatch of each query of one robot when it goes out of scope.
-class WorstMismatch {
- public:
-  explicit WorstMismatch(std::string what) : what_(std::move(what)) {}
-  ~WorstMismatch() {
-    std::cout << "[ measured ] " << what_ << ":";
-    for (const auto& [name, error] : worst_) std::cout << " " << name << " " << error << ";";
-    std::cout << "\n";
-  }
-  double operator()(const std::string& name, double error) {
-    worst_[name] = std::max(worst_[name], error);
-    return error;
-  }
-
- private:
-  std::string what_;
-  std::map<std::string, double> worst_;
-};
 
 Eigen::Isometry3d Pose(const Eigen::Vector3d& axis_angle, const Eigen::Vector3d& position) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
@@ -135,7 +118,7 @@ void RandomState(const RobotModel& robot, std::mt19937& rng, Eigen::VectorXd* q,
 /// Every query of both models at (q, v), compared query by query.
 void CompareAt(const SimbodyModel& simbody, DynamicsModelData& simbody_data,
                const MujocoDynamicsModel& mujoco, DynamicsModelData& mujoco_data,
-               const Eigen::VectorXd& q, const Eigen::VectorXd& v, WorstMismatch& worst) {
+               const Eigen::VectorXd& q, const Eigen::VectorXd& v, testing::WorstErrors& worst) {
   constexpr double kTolerance = 1e-9;
   const int nb = simbody.num_base_v(), n = simbody.num_joints();
   ReducedDynamics ds = ReducedDynamics::Sized(nb, n), dm = ds;
@@ -188,7 +171,7 @@ TEST_P(MujocoDynamicsModelCases, EveryQueryEqualsTheSimbodyModelsAtRandomStates)
   DynamicsModelData simbody_data = simbody.MakeData(), mujoco_data = mujoco.MakeData();
   std::ostringstream name;
   PrintTo(GetParam(), &name);
-  WorstMismatch worst("MujocoDynamicsModel vs SimbodyModel, " + name.str());
+  testing::WorstErrors worst("MujocoDynamicsModel vs SimbodyModel, " + name.str());
   std::mt19937 rng(41);
   for (int trial = 0; trial < 8; ++trial) {
     Eigen::VectorXd q, v;
@@ -270,27 +253,6 @@ TEST(MujocoDynamicsModel, QueriesDoNotAllocate) {
   EXPECT_EQ(testing::allocation_count().load() - before, 0);
 }
 
-// All queries at one state, flattened, for the comparison of threads.
-Eigen::VectorXd AllQueries(const DynamicsModel& model, DynamicsModelData& data,
-                           const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
-  ReducedDynamics d;
-  TaskKinematics k;
-  Eigen::VectorXd x;
-  model.CalcReducedDynamics(data, q, v, &d);
-  model.CalcTaskKinematics(data, q, v, &k);
-  model.CalcGeneralizedParameters(data, q, v, &x);
-  Eigen::MatrixXd J_star;
-  model.CalcGeneralizedJacobian(data, q, v, &J_star);
-  const SystemMomentum h = model.CalcMomentum(data, q, v);
-  std::vector<double> all;
-  for (const Eigen::MatrixXd& m : {d.H_m, Eigen::MatrixXd(d.V_m), J_star, Eigen::MatrixXd(k.bias),
-                                   Eigen::MatrixXd(x), Eigen::MatrixXd(h.angular)}) {
-    all.insert(all.end(), m.data(), m.data() + m.size());
-  }
-  all.push_back(model.CalcKineticEnergy(data, q, v));
-  return Eigen::Map<Eigen::VectorXd>(all.data(), static_cast<Eigen::Index>(all.size()));
-}
-
 TEST(MujocoDynamicsModel, TwoThreadsQueryOneModelWithTwoDataObjectsAtOnce) {
   const RobotSetup setup = MakeCaseSetup(Case{"ets7", TaskKind::kPose, Load::kBox});
   const MujocoDynamicsModel model(setup);
@@ -299,15 +261,15 @@ TEST(MujocoDynamicsModel, TwoThreadsQueryOneModelWithTwoDataObjectsAtOnce) {
   DynamicsModelData reference = model.MakeData();
   for (int i = 0; i < 100; ++i) {
     RandomState(setup.robot, rng, &qs[i], &vs[i]);
-    expected[i] = AllQueries(model, reference, qs[i], vs[i]);
+    expected[i] = testing::AllModelQueries(model, reference, qs[i], vs[i]);
   }
   std::thread one([&] {
     DynamicsModelData data = model.MakeData();
-    for (int i = 0; i < 100; ++i) forward[i] = AllQueries(model, data, qs[i], vs[i]);
+    for (int i = 0; i < 100; ++i) forward[i] = testing::AllModelQueries(model, data, qs[i], vs[i]);
   });
   std::thread two([&] {
     DynamicsModelData data = model.MakeData();
-    for (int i = 99; i >= 0; --i) backward[i] = AllQueries(model, data, qs[i], vs[i]);
+    for (int i = 99; i >= 0; --i) backward[i] = testing::AllModelQueries(model, data, qs[i], vs[i]);
   });
   one.join();
   two.join();

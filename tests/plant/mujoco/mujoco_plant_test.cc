@@ -31,6 +31,7 @@
 #include "plant/urdf/urdf_loader.h"
 #include "tests/allocation_count.h"
 #include "tests/plant/arbitrary_torques.h"
+#include "tests/plant/worst_errors.h"
 #include "tests/relative_error.h"
 
 namespace iac {
@@ -77,25 +78,6 @@ Eigen::Isometry3d PoseFromVector(const Eigen::Ref<const Eigen::VectorXd>& pose) 
   return AxisAnglePose(Eigen::Vector3d::Zero(), pose.tail<3>()) *
          Eigen::Isometry3d(QuaternionFromWxyz(pose.head<4>()).normalized());
 }
-
-// Prints the worst error of each named quantity when it goes out of scope.
-class WorstErrors {
- public:
-  explicit WorstErrors(std::string what) : what_(std::move(what)) {}
-  ~WorstErrors() {
-    std::cout << "[ measured ] " << what_ << ":";
-    for (const auto& [name, error] : worst_) std::cout << " " << name << " " << error << ";";
-    std::cout << "\n";
-  }
-  double operator()(const std::string& name, double error) {
-    worst_[name] = std::max(worst_[name], error);
-    return error;
-  }
-
- private:
-  std::string what_;
-  std::map<std::string, double> worst_;
-};
 
 // ---------------------------------------------------------------- the setups
 
@@ -271,7 +253,7 @@ TEST_P(MujocoPlantCases, EveryOutputEqualsTheSimbodyPlantsAtRandomStates) {
   Plants p(MakeSetup(GetParam()));
   std::ostringstream name;
   PrintTo(GetParam(), &name);
-  WorstErrors worst("MujocoPlant vs SimbodyPlant, " + name.str() + ", relative");
+  testing::WorstErrors worst("MujocoPlant vs SimbodyPlant, " + name.str() + ", relative");
   std::mt19937 rng(31);
   for (int trial = 0; trial < 8; ++trial) {
     SetRandomState(p, GetParam().load, rng);

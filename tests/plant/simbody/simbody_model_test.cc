@@ -12,6 +12,7 @@
 #include "plant/model/planar_setup.h"
 #include "plant/urdf/urdf_loader.h"
 #include "tests/allocation_counter.h"  // the one file of plant_tests that includes it
+#include "tests/plant/all_model_queries.h"
 #include "tests/plant/closed_form_planar_robot.h"
 #include "tests/relative_error.h"
 
@@ -496,29 +497,6 @@ TEST(SimbodyModelSpatial, PaperUrdfBuildsTodaysSystem) {
   }
 }
 
-/// Every query of `model` at (q, v) with `data`, gathered (task kinematics, reduced
-/// dynamics, x, momentum, energy), for comparing two evaluations bit for bit.
-Eigen::VectorXd AllQueries(const SimbodyModel& model, DynamicsModelData& data,
-                           const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
-  ReducedDynamics d = ReducedDynamics::Sized(model.num_base_v(), model.num_joints());
-  TaskKinematics k =
-      TaskKinematics::Sized(model.task_kind(), model.num_base_v(), model.num_joints());
-  Eigen::VectorXd x;
-  model.CalcTaskKinematics(data, q, v, &k);
-  model.CalcReducedDynamics(data, q, v, &d);
-  model.CalcGeneralizedParameters(data, q, v, &x);
-  Eigen::MatrixXd J_star;
-  model.CalcGeneralizedJacobian(data, q, v, &J_star);
-  const SystemMomentum h = model.CalcMomentum(data, q, v);
-  std::vector<double> all;
-  for (const Eigen::MatrixXd& m : {d.H_m, Eigen::MatrixXd(d.V_m), J_star, Eigen::MatrixXd(k.pose),
-                                   Eigen::MatrixXd(x), Eigen::MatrixXd(h.angular)}) {
-    all.insert(all.end(), m.data(), m.data() + m.size());
-  }
-  all.push_back(model.CalcKineticEnergy(data, q, v));
-  return Eigen::Map<Eigen::VectorXd>(all.data(), static_cast<Eigen::Index>(all.size()));
-}
-
 TEST(SimbodyModel, TwoThreadsQueryOneModelWithTwoDataObjectsAtOnce) {
   RobotSetup setup{LoadUrdfFile(RobotFile("ets7.urdf")), {}, {}};
   setup.task.kind = TaskKind::kPose;
@@ -528,17 +506,18 @@ TEST(SimbodyModel, TwoThreadsQueryOneModelWithTwoDataObjectsAtOnce) {
   DynamicsModelData reference = model.MakeData();
   for (int i = 0; i < 200; ++i) {
     RandomRobotState(setup.robot, rng, &qs[i], &vs[i]);
-    expected[i] = AllQueries(model, reference, qs[i], vs[i]);
+    expected[i] = testing::AllModelQueries(model, reference, qs[i], vs[i]);
   }
   // Each thread walks every state with its own data, in its own order, both at once.
   std::vector<Eigen::VectorXd> forward(200), backward(200);
   std::thread one([&] {
     DynamicsModelData data = model.MakeData();
-    for (int i = 0; i < 200; ++i) forward[i] = AllQueries(model, data, qs[i], vs[i]);
+    for (int i = 0; i < 200; ++i) forward[i] = testing::AllModelQueries(model, data, qs[i], vs[i]);
   });
   std::thread two([&] {
     DynamicsModelData data = model.MakeData();
-    for (int i = 199; i >= 0; --i) backward[i] = AllQueries(model, data, qs[i], vs[i]);
+    for (int i = 199; i >= 0; --i)
+      backward[i] = testing::AllModelQueries(model, data, qs[i], vs[i]);
   });
   one.join();
   two.join();
