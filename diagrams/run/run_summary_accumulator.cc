@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -52,6 +53,19 @@ std::vector<std::pair<int, int>> EstimatePairs(const std::vector<std::string>& n
     if (truth >= 0) pairs.emplace_back(static_cast<int>(c), truth);
   }
   return pairs;
+}
+
+/// |x_hat - x| / |x| over the `size` pairs (x_hat_i, x_i) = pair(i), summed in that order
+/// (so a run's last row and a CSV read back give the same number).
+template <class Pair>
+double RelativeError(int size, Pair pair) {
+  double err = 0.0, norm = 0.0;
+  for (int i = 0; i < size; ++i) {
+    const auto [x_hat, x] = pair(i);
+    err += (x_hat - x) * (x_hat - x);
+    norm += x * x;
+  }
+  return std::sqrt(err / norm);
 }
 
 /// The angle between two attitudes (w, x, y, z), rad, the short way.
@@ -162,29 +176,22 @@ RunSummary RunSummaryAccumulator::summary() const {
   s.momentum_drift_rel =
       linear_momentum_.empty() ? nan : std::max(drift_p_ / scale, drift_l_ / (scale * spec_.reach));
   s.max_rho_G = rho_ >= 0 ? max_rho_ : nan;
-  s.param_error_final = !spec_.adaptive ? nan : final_estimate_ ? final_param_error_ : ParamError();
+  s.param_error_final = !spec_.adaptive ? nan : final_param_error_.value_or(ParamError());
   return s;
 }
 
 void RunSummaryAccumulator::SetFinalEstimate(const Eigen::VectorXd& x_hat,
                                              const Eigen::VectorXd& x) {
-  final_estimate_ = true;
-  double err = 0.0, norm = 0.0;  // summed in ParamError's order: the same number
-  for (Eigen::Index i = 0; i < x.size(); ++i) {
-    err += (x_hat[i] - x[i]) * (x_hat[i] - x[i]);
-    norm += x[i] * x[i];
-  }
-  final_param_error_ = std::sqrt(err / norm);
+  final_param_error_ = RelativeError(static_cast<int>(x.size()), [&](int i) {
+    return std::pair{x_hat[i], x[i]};
+  });
 }
 
 double RunSummaryAccumulator::ParamError() const {
   if (estimate_.empty()) return std::numeric_limits<double>::quiet_NaN();
-  double err = 0.0, norm = 0.0;
-  for (const auto& [xhat, x] : estimate_) {
-    err += (last_[xhat] - last_[x]) * (last_[xhat] - last_[x]);
-    norm += last_[x] * last_[x];
-  }
-  return std::sqrt(err / norm);
+  return RelativeError(static_cast<int>(estimate_.size()), [&](int i) {
+    return std::pair{last_[estimate_[i].first], last_[estimate_[i].second]};
+  });
 }
 
 RunSummary RunSummaryAccumulator::FromLog(const LogTable& log, const SummarySpec& spec) {

@@ -1,6 +1,6 @@
 #pragma once
 
-#include <limits>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -68,8 +68,7 @@ class RunSummaryAccumulator : public LogObserver {
   double sum_squares_attitude_ = 0.0, max_attitude_ = 0.0, max_base_turn_ = 0.0;
   double max_speed_ = 0.0, drift_p_ = 0.0, drift_l_ = 0.0, max_rho_ = 0.0;
   double work_ = 0.0;
-  double final_param_error_ = std::numeric_limits<double>::quiet_NaN();
-  bool final_estimate_ = false;  // SetFinalEstimate was called
+  std::optional<double> final_param_error_;  // from SetFinalEstimate
   Small first_linear_, first_angular_, first_base_;
   Eigen::VectorXd last_;  // the last row
 };

@@ -10,6 +10,7 @@
 #include "framework/state_update.h"
 #include "plant/model/dynamics_reduction.h"
 #include "plant/model/free_rigid_body.h"
+#include "plant/model/realized_state.h"
 #include "plant/mujoco/mujoco_coordinates.h"
 #include "plant/mujoco/mujoco_load.h"
 #include "plant/mujoco/mujoco_mjcf.h"
@@ -134,8 +135,8 @@ struct MujocoPlant::Impl {
 };
 
 /// Per-context MuJoCo model and data, realized lazily, and the workspaces of every query.
-/// The stages that depend on (q, v) and the held payloads alone are keyed by `stamp`,
-/// which changes only when those do (an event that changes something else, or a context
+/// The stages that depend on (q, v) and the held payloads alone are keyed by the stamp of
+/// `realized`, which changes only when those do (an event that changes something else, or a context
 /// set to the state it had, keeps them); the accelerations by the context's epoch.
 class MujocoPlant::Scratch : public BlockScratch {
  public:
@@ -181,17 +182,15 @@ class MujocoPlant::Scratch : public BlockScratch {
   /// Forgets every realized stage.
   void Invalidate() {
     checked_epoch = acceleration_epoch = 0;
-    realized = false;
+    realized.Forget();
   }
 
   MujocoModelPointer model;
   MujocoDataPointer data;           // qacc stays zero: mj_rnePostConstraint then gives the bias
   std::vector<bool> held;           // payloads held in `model`
   std::vector<Vector7d> hold;       // and their X_FP there
-  std::uint64_t checked_epoch = 0;  // the context epoch whose (q, v) `stamp` names
-  std::uint64_t stamp = 0;          // of (last_q, last_v, the payloads held)
-  Eigen::VectorXd last_q, last_v;   // the state the stages below were realized at
-  bool realized = false;            // whether last_q, last_v hold one
+  std::uint64_t checked_epoch = 0;  // the context epoch whose (q, v) `realized` keeps
+  RealizedState realized;           // the (q, v) the stages below were realized at
   std::uint64_t kinematics_stamp = 0, dynamics_stamp = 0, task_stamp = 0, model_stamp = 0;
   std::uint64_t acceleration_epoch = 0;
   Eigen::VectorXd qfrc, qacc, product;  // MuJoCo's order (product: M qvel)
@@ -329,32 +328,26 @@ MujocoPlant::Scratch& MujocoPlant::Kinematics(const BlockContext& context) const
     const bool payloads = SyncPayloads(context, s);
     const auto q = q_->Get(context);
     const auto v = v_->Get(context);
-    if (payloads || !s.realized || (s.last_q.array() != q.array()).any() ||
-        (s.last_v.array() != v.array()).any()) {
-      s.last_q = q;
-      s.last_v = v;
-      s.realized = true;
-      ++s.stamp;
-    }
+    if (payloads || s.realized.Differs(q, v)) s.realized.Keep(q, v);
     s.checked_epoch = context.epoch();
   }
-  if (s.kinematics_stamp != s.stamp) {
-    RunKinematics(s, s.last_q, s.last_v);
-    s.kinematics_stamp = s.stamp;
+  if (s.kinematics_stamp != s.realized.stamp()) {
+    RunKinematics(s, s.realized.q(), s.realized.v());
+    s.kinematics_stamp = s.realized.stamp();
   }
   return s;
 }
 
 MujocoPlant::Scratch& MujocoPlant::Dynamics(const BlockContext& context) const {
   Scratch& s = Kinematics(context);
-  if (s.dynamics_stamp == s.stamp) return s;
+  if (s.dynamics_stamp == s.realized.stamp()) return s;
   const mjModel* model = s.model.get();
   mjData* data = s.data.get();
   mj_crb(model, data);
   mj_factorM(model, data);
   mj_rne(model, data, 0, data->qfrc_bias);
   ThrowOnWarning(*data);
-  s.dynamics_stamp = s.stamp;
+  s.dynamics_stamp = s.realized.stamp();
   return s;
 }
 
@@ -381,17 +374,17 @@ MujocoPlant::Scratch& MujocoPlant::Acceleration(const BlockContext& context) con
 
 MujocoPlant::Scratch& MujocoPlant::Task(const BlockContext& context) const {
   Scratch& s = Kinematics(context);
-  if (s.task_stamp == s.stamp) return s;
+  if (s.task_stamp == s.realized.stamp()) return s;
   const Impl& m = *impl_;
   m.task.CalcJacobianAndBias(*s.model, *s.data, m.coordinates, q_->Get(context), s.task_scratch,
                              s.J, s.bias);
-  s.task_stamp = s.stamp;
+  s.task_stamp = s.realized.stamp();
   return s;
 }
 
 MujocoPlant::Scratch& MujocoPlant::TrueModel(const BlockContext& context) const {
   Scratch& s = Dynamics(context);
-  if (s.model_stamp == s.stamp) return s;
+  if (s.model_stamp == s.realized.stamp()) return s;
   Task(context);
   const Impl& m = *impl_;
   const auto q = q_->Get(context);
@@ -400,7 +393,7 @@ MujocoPlant::Scratch& MujocoPlant::TrueModel(const BlockContext& context) const 
   m.coordinates.VFromQvel(q, Eigen::Map<const Eigen::VectorXd>(s.data->qfrc_bias, m.nv), s.V);
   s.reduction.Reduce(s.H, s.V, &s.reduced);
   s.reduction.GeneralizedParameters(s.reduced, &s.x);
-  s.model_stamp = s.stamp;
+  s.model_stamp = s.realized.stamp();
   return s;
 }
 

@@ -10,6 +10,7 @@
 #include "framework/numerical_failure.h"
 #include "framework/state_update.h"
 #include "plant/model/dynamics_reduction.h"
+#include "plant/model/realized_state.h"
 #include "plant/simbody/simbody_system.h"
 #include "plant/simbody/simbody_task.h"
 
@@ -68,10 +69,8 @@ class SimbodyPlant::Scratch : public BlockScratch {
   SimTK::State state;
   std::uint64_t velocity_epoch = 0;      // state realized to Velocity at this epoch
   std::uint64_t acceleration_epoch = 0;  // state realized to Acceleration at this epoch
-  std::uint64_t stamp = 0;               // of the (q, v, locks) `state` was realized at
-  std::uint64_t model_stamp = 0;         // the true model below computed at this stamp
-  Eigen::VectorXd last_q, last_v;        // those q and v
-  bool realized = false;                 // whether last_q, last_v hold them
+  RealizedState realized;                // the (q, v) (and locks) `state` was realized at
+  std::uint64_t model_stamp = 0;         // the true model below computed at its stamp
   std::vector<bool> locked;              // payload mobilizers locked in `state`
   SimTK::Vector torques;                 // mobility forces, nu (zero but on the joints)
   SimbodyTask::Scratch task;
@@ -232,8 +231,7 @@ const SimTK::State& SimbodyPlant::RealizeVelocity(const BlockContext& context) c
   const Impl& m = *impl_;
   const auto q_value = q_->Get(context);
   const auto u_value = v_->Get(context);
-  bool changed = !s.realized || (s.last_q.array() != q_value.array()).any() ||
-                 (s.last_v.array() != u_value.array()).any();
+  bool changed = s.realized.Differs(q_value, u_value);
   for (int k = 0; k < num_payloads(); ++k) {
     const bool lock = held_[k]->Get(context);
     if (lock == s.locked[k]) continue;
@@ -251,16 +249,13 @@ const SimTK::State& SimbodyPlant::RealizeVelocity(const BlockContext& context) c
     s.velocity_epoch = context.epoch();
     return s.state;
   }
-  s.realized = false;  // until realized: a failure below leaves nothing to reuse
+  s.realized.Forget();  // until realized: a failure below leaves nothing to reuse
   SimTK::Vector& q = s.state.updQ();
   for (int i = 0; i < m.nq_all; ++i) q[i] = q_value[i];
   SimTK::Vector& u = s.state.updU();
   for (int i = 0; i < m.nu_all; ++i) u[i] = u_value[i];
   Realize(s.state, SimTK::Stage::Velocity);
-  s.last_q = q_value;
-  s.last_v = u_value;
-  s.realized = true;
-  ++s.stamp;
+  s.realized.Keep(q_value, u_value);
   s.velocity_epoch = context.epoch();
   return s.state;
 }
@@ -329,7 +324,7 @@ void SimbodyPlant::Grasp(int k, const BlockContext& pre, StateUpdate& next) cons
 const SimbodyPlant::Scratch& SimbodyPlant::TrueModel(const BlockContext& context) const {
   Scratch& s = context.scratch<Scratch>();
   const SimTK::State& state = RealizeVelocity(context);
-  if (s.model_stamp == s.stamp) return s;
+  if (s.model_stamp == s.realized.stamp()) return s;
   const Impl& m = *impl_;
   m.system.matter().calcM(state, s.M_simbody);
   m.system.matter().calcResidualForceIgnoringConstraints(state, s.no_forces, s.no_body_forces,
@@ -363,7 +358,7 @@ const SimbodyPlant::Scratch& SimbodyPlant::TrueModel(const BlockContext& context
   m.task.CalcBias(state, s.task, s.bias);
   s.reduction.Reduce(s.H, s.V, &s.reduced);
   s.reduction.GeneralizedParameters(s.reduced, &s.x);
-  s.model_stamp = s.stamp;
+  s.model_stamp = s.realized.stamp();
   return s;
 }
 
